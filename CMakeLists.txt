@@ -1,0 +1,99 @@
+# PLANTCELL: SPH-DEM plant tissue drying for LAMMPS.
+#
+#   cmake -S . -B build [-DLAMMPS_SOURCE_DIR=/path/to/lammps] && cmake --build build
+#
+# Builds (1) LAMMPS with the PLANTCELL styles compiled in (build/lammps/lmp, liblammps.so),
+# (2) plantcellplugin.so for any PLUGIN-enabled LAMMPS of the same version, (3) the tests (ctest).
+cmake_minimum_required(VERSION 3.16)
+project(plantcell VERSION 0.1 LANGUAGES C CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "PLANTCELL: build out of source, e.g. cmake -S . -B build")
+endif()
+
+set(CMAKE_CXX_STANDARD 11)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree (default: Debian's source package)")
+option(PLANTCELL_BUILD_LAMMPS "Build a LAMMPS with PLANTCELL compiled in" ON)
+option(PLANTCELL_BUILD_TESTS "Build and register the tests" ON)
+set(PLANTCELL_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python used for LAMMPS and pytest")
+cmake_host_system_information(RESULT PLANTCELL_NPROC QUERY NUMBER_OF_LOGICAL_CORES)
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(PlantCellLAMMPS)
+
+set(PLANTCELL_PACKAGE_DIR "${PROJECT_SOURCE_DIR}/src/USER-PLANTCELL")
+file(GLOB PLANTCELL_SOURCES CONFIGURE_DEPENDS "${PLANTCELL_PACKAGE_DIR}/*.cpp")
+file(GLOB PLANTCELL_HEADERS CONFIGURE_DEPENDS "${PLANTCELL_PACKAGE_DIR}/*.h")
+
+plantcell_resolve_lammps_tree(PLANTCELL_LAMMPS_TREE)
+plantcell_lammps_version("${PLANTCELL_LAMMPS_TREE}" PLANTCELL_LAMMPS_VERSION)
+message(STATUS "PLANTCELL: LAMMPS ${PLANTCELL_LAMMPS_VERSION} from ${PLANTCELL_LAMMPS_TREE}")
+
+find_package(MPI REQUIRED COMPONENTS CXX)
+
+# --------------------------------------------------------------------------------------------
+# (1) LAMMPS with PLANTCELL compiled in
+set(PLANTCELL_LAMMPS_BINARY_DIR "${CMAKE_BINARY_DIR}/lammps")
+if(PLANTCELL_BUILD_LAMMPS)
+  set(overlay "${CMAKE_BINARY_DIR}/lammps-tree")
+  plantcell_overlay("${PLANTCELL_LAMMPS_TREE}" "${overlay}" "${PLANTCELL_PACKAGE_DIR}"
+                    ${PLANTCELL_LAMMPS_VERSION})
+  set(PLANTCELL_LAMMPS_OPTIONS
+      -DCMAKE_BUILD_TYPE=Release -DBUILD_MPI=on -DBUILD_OMP=off -DBUILD_SHARED_LIBS=on
+      -DLAMMPS_EXCEPTIONS=on -DLAMMPS_SIZES=smallbig
+      -DPKG_MOLECULE=on -DPKG_PLUGIN=on -DPKG_PYTHON=on -DPKG_SPH=on -DPKG_EXTRA-FIX=on
+      -DPython_EXECUTABLE=${PLANTCELL_PYTHON} -DPYTHON_EXECUTABLE=${PLANTCELL_PYTHON}
+      -DWITH_PNG=on -DWITH_JPEG=off -DWITH_FFMPEG=off -DWITH_GZIP=on
+      -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER})
+  message(STATUS "PLANTCELL: configuring LAMMPS in ${PLANTCELL_LAMMPS_BINARY_DIR}")
+  execute_process(COMMAND ${CMAKE_COMMAND} -S "${overlay}/cmake" -B "${PLANTCELL_LAMMPS_BINARY_DIR}"
+                          ${PLANTCELL_LAMMPS_OPTIONS}
+                  OUTPUT_FILE "${CMAKE_BINARY_DIR}/lammps-configure.log"
+                  ERROR_FILE "${CMAKE_BINARY_DIR}/lammps-configure.log"
+                  RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "PLANTCELL: LAMMPS configure failed, see "
+                        "${CMAKE_BINARY_DIR}/lammps-configure.log")
+  endif()
+  add_custom_target(lammps ALL
+    COMMAND ${CMAKE_COMMAND} --build "${PLANTCELL_LAMMPS_BINARY_DIR}" --parallel ${PLANTCELL_NPROC}
+    COMMENT "Building LAMMPS with PLANTCELL compiled in"
+    USES_TERMINAL)
+  set(PLANTCELL_LMP "${PLANTCELL_LAMMPS_BINARY_DIR}/lmp")
+  set(PLANTCELL_PYTHONPATH "${overlay}/python")
+endif()
+
+# --------------------------------------------------------------------------------------------
+# (2) the plugin: same sources, registered by src/plugin/plantcellplugin.cpp
+set(generated "${CMAKE_BINARY_DIR}/generated")
+file(MAKE_DIRECTORY "${generated}")
+plantcell_write_version_header("${generated}" ${PLANTCELL_LAMMPS_VERSION})
+add_library(plantcellplugin MODULE src/plugin/plantcellplugin.cpp ${PLANTCELL_SOURCES})
+target_include_directories(plantcellplugin PRIVATE "${PLANTCELL_PACKAGE_DIR}" "${generated}"
+                           "${PLANTCELL_LAMMPS_TREE}/src")
+target_compile_definitions(plantcellplugin PRIVATE LAMMPS_SMALLBIG LAMMPS_EXCEPTIONS
+                           OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+target_link_libraries(plantcellplugin PRIVATE MPI::MPI_CXX)
+# Hidden symbols and -Bsymbolic: the plugin uses its own copy of each style even when loaded
+# into a LAMMPS that has PLANTCELL compiled in.
+set_target_properties(plantcellplugin PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden
+                      VISIBILITY_INLINES_HIDDEN ON LINK_FLAGS "-rdynamic -Wl,-Bsymbolic")
+target_compile_options(plantcellplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
+
+# --------------------------------------------------------------------------------------------
+# (3) tests
+if(PLANTCELL_BUILD_TESTS AND PLANTCELL_BUILD_LAMMPS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# build/env.sh: lmp on PATH, import lammps, LAMMPS_POTENTIALS, plugin path
+if(PLANTCELL_BUILD_LAMMPS)
+  configure_file(cmake/env.sh.in "${CMAKE_BINARY_DIR}/env.sh" @ONLY)
+endif()

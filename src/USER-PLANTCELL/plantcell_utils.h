@@ -1,0 +1,32 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Argument parsing shared by all PLANTCELL styles: every message names the style, the argument
+   and the offending value, e.g. "Bond plantcell/pectin: k_pectin must be >= 0, got -1".
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PLANTCELL_UTILS_H
+#define LMP_PLANTCELL_UTILS_H
+
+#include "pointers.h"
+
+#include <string>
+
+namespace LAMMPS_NS {
+namespace PlantCellUtils {
+
+  // Parse a finite floating-point number; error->all naming style/argument otherwise.
+  double numeric(const char *file, int line, Error *error, const std::string &style,
+                 const std::string &name, const char *str);
+
+  // Range checks: each one errors with "<style>: <name> must be <rule>, got <value>".
+  void require_positive(const char *file, int line, Error *error, const std::string &style,
+                        const std::string &name, double value);
+  void require_non_negative(const char *file, int line, Error *error, const std::string &style,
+                            const std::string &name, double value);
+
+}    // namespace PlantCellUtils
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,44 @@
+/* ----------------------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Plugin entry point: "plugin load plantcellplugin.so" registers every PLANTCELL style with a
+   LAMMPS built with the PLUGIN package. The same style sources compile into LAMMPS directly.
+------------------------------------------------------------------------- */
+
+#include "lammpsplugin.h"
+#include "version.h"
+
+#include "bond_plantcell_pectin.h"
+
+using namespace LAMMPS_NS;
+
+namespace {
+template <class T, class Base> Base *create_style(LAMMPS *lmp)
+{
+  return new T(lmp);
+}
+
+void register_v1(lammpsplugin_regfunc reg, void *lmp, void *handle, const char *style,
+                 const char *name, const char *info, lammpsplugin_factory1 *creator)
+{
+  lammpsplugin_t plugin;
+  plugin.version = LAMMPS_VERSION;
+  plugin.style = style;
+  plugin.name = name;
+  plugin.info = info;
+  plugin.author = "PLANTCELL developers";
+  plugin.creator.v1 = creator;
+  plugin.handle = handle;
+  (*reg)(&plugin, lmp);
+}
+}    // namespace
+
+extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *lmp, void *handle,
+                                                                         void *regfunc)
+{
+  lammpsplugin_regfunc reg = (lammpsplugin_regfunc) regfunc;
+  register_v1(reg, lmp, handle, "bond", "plantcell/pectin",
+              "PLANTCELL pectin-layer spring, eqn (22)",
+              (lammpsplugin_factory1 *) &create_style<BondPlantCellPectin, Bond>);
+}
