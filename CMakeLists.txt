@@ -77,7 +77,7 @@ plantcell_write_version_header("${generated}" ${PLANTCELL_LAMMPS_VERSION})
 add_library(plantcellplugin MODULE src/plugin/plantcellplugin.cpp ${PLANTCELL_SOURCES})
 target_include_directories(plantcellplugin PRIVATE "${PLANTCELL_PACKAGE_DIR}" "${generated}"
                            "${PLANTCELL_LAMMPS_TREE}/src")
-target_compile_definitions(plantcellplugin PRIVATE LAMMPS_SMALLBIG LAMMPS_EXCEPTIONS
+target_compile_definitions(plantcellplugin PRIVATE LAMMPS_SMALLBIG LAMMPS_EXCEPTIONS LAMMPS_CXX11
                            OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
 target_link_libraries(plantcellplugin PRIVATE MPI::MPI_CXX)
 # Hidden symbols and -Bsymbolic: the plugin uses its own copy of each style even when loaded

@@ -4,7 +4,7 @@ find_package(GTest REQUIRED)
 add_executable(test_plantcell_cpp cpp/test_pectin.cpp)
 add_dependencies(test_plantcell_cpp lammps)
 target_include_directories(test_plantcell_cpp PRIVATE "${CMAKE_BINARY_DIR}/lammps-tree/src")
-target_compile_definitions(test_plantcell_cpp PRIVATE LAMMPS_SMALLBIG LAMMPS_EXCEPTIONS
+target_compile_definitions(test_plantcell_cpp PRIVATE LAMMPS_SMALLBIG LAMMPS_EXCEPTIONS LAMMPS_CXX11
                            OMPI_SKIP_MPICXX=1)
 target_link_libraries(test_plantcell_cpp PRIVATE "${PLANTCELL_LAMMPS_BINARY_DIR}/liblammps.so"
                       GTest::gtest GTest::gtest_main MPI::MPI_CXX)

@@ -9,7 +9,10 @@
 #include "lammpsplugin.h"
 #include "version.h"
 
+#include "angle_plantcell_bend.h"
 #include "bond_plantcell_pectin.h"
+#include "bond_plantcell_wall.h"
+#include "pair_plantcell_lj.h"
 
 using namespace LAMMPS_NS;
 
@@ -41,4 +44,13 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
   register_v1(reg, lmp, handle, "bond", "plantcell/pectin",
               "PLANTCELL pectin-layer spring, eqn (22)",
               (lammpsplugin_factory1 *) &create_style<BondPlantCellPectin, Bond>);
+  register_v1(reg, lmp, handle, "bond", "plantcell/wall",
+              "PLANTCELL neo-Hookean cell wall element, eqns (2)-(4), (8)",
+              (lammpsplugin_factory1 *) &create_style<BondPlantCellWall, Bond>);
+  register_v1(reg, lmp, handle, "angle", "plantcell/bend",
+              "PLANTCELL cell wall bending stiffness, eqn (7)",
+              (lammpsplugin_factory1 *) &create_style<AnglePlantCellBend, Angle>);
+  register_v1(reg, lmp, handle, "pair", "plantcell/lj",
+              "PLANTCELL LJ-type wall contacts, eqns (5)-(6), (23)",
+              (lammpsplugin_factory1 *) &create_style<PairPlantCellLJ, Pair>);
 }

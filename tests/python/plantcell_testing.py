@@ -166,10 +166,11 @@ def restart_roundtrip(setup, tmp_path, steps=10, after_read=""):
     return ref, got
 
 
-def data_roundtrip(setup, tmp_path, before_read, after_read=""):
+def data_roundtrip(setup, tmp_path, before_read, after_read="", read_args=""):
     """write_data from one instance, read_data into another; return both (forces, pe, x).
 
-    ``before_read`` holds the commands a data file needs first (units, atom_style, styles).
+    ``before_read`` holds the commands a data file needs first (units, atom_style, styles);
+    ``read_args`` extra read_data keywords (e.g. ``fix ID NULL Section``).
     """
     data = str(tmp_path / "roundtrip.data")
     lmp = new_lammps()
@@ -183,13 +184,22 @@ def data_roundtrip(setup, tmp_path, before_read, after_read=""):
     lmp = new_lammps()
     try:
         run_commands(lmp, before_read)
-        lmp.command(f"read_data {data}")
+        lmp.command(f"read_data {data} {read_args}")
         run_commands(lmp, after_read)
         f, e = forces_energy(lmp)
         got = (f, e, positions(lmp))
     finally:
         lmp.close()
     return ref, got
+
+
+def lammps_version():
+    """Version of the LAMMPS library in use as yyyymmdd (e.g. 20210929)."""
+    lmp = new_lammps()
+    try:
+        return int(lmp.version())
+    finally:
+        lmp.close()
 
 
 def lmp_executable():

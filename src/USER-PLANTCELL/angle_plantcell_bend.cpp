@@ -1,0 +1,337 @@
+/* ----------------------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Contributing authors: the PLANTCELL developers
+
+   Bending stiffness of the cell wall: Karunasena et al., Soft Matter 2014, eqn (7), derived
+   from U = -2 k_b ln cos(dphi/2), dphi = phi - phi0 the change of the wall's external angle.
+------------------------------------------------------------------------- */
+
+#include "angle_plantcell_bend.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "math_const.h"
+#include "memory.h"
+#include "neighbor.h"
+#include "plantcell_bond_store.h"
+#include "plantcell_utils.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using MathConst::MY_PI;
+
+static const char STYLE[] = "Angle plantcell/bend";
+static const char FIX_ID[] = "PLANTCELL_BEND";
+static constexpr double FOLD_LIMIT = 0.999;    // |dphi| / pi beyond which the wall has folded
+
+/* ---------------------------------------------------------------------- */
+
+AnglePlantCellBend::AnglePlantCellBend(LAMMPS *_lmp) :
+    Angle(_lmp), k_b(nullptr), ref_mode(nullptr), phi_ref(nullptr), store(nullptr)
+{
+  writedata = 1;
+  store = new PlantCellBondStore(lmp, STYLE, FIX_ID, "pcbend", {"phi0"}, 3);
+}
+
+/* ---------------------------------------------------------------------- */
+
+AnglePlantCellBend::~AnglePlantCellBend()
+{
+  delete store;
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(k_b);
+    memory->destroy(ref_mode);
+    memory->destroy(phi_ref);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   external angle phi = angle from element 1->2 to element 2->3, signed (> 0: left turn)
+------------------------------------------------------------------------- */
+
+double AnglePlantCellBend::turning_angle(const double *x1, const double *x2, const double *x3)
+{
+  const double ax = x2[0] - x1[0], ay = x2[1] - x1[1];
+  const double bx = x3[0] - x2[0], by = x3[1] - x2[1];
+  return atan2(ax * by - ay * bx, ax * bx + ay * by);
+}
+
+/* ----------------------------------------------------------------------
+   reference external angle phi0 of angle (i1, i2, i3); false while not yet captured.
+   Captured = the angle at the first step it is computed with k_b > 0, so a settling phase
+   run with k_b = 0 leaves the reference to the settled shape.
+------------------------------------------------------------------------- */
+
+bool AnglePlantCellBend::reference(int i1, int i2, int i3, int type, double phi, double &phi0)
+{
+  if (ref_mode[type] == REF_FIXED) {
+    phi0 = phi_ref[type];
+    return true;
+  }
+  const int nlocal = atom->nlocal;
+  tagint *tag = atom->tag;
+  const tagint centre = tag[i2];
+  // newton_bond on: the angle lives on its centre atom; off: on every atom of the angle
+  const int owners[3] = {i2, i1, i3};
+  const int nowner = force->newton_bond ? 1 : 3;
+  for (int k = 0; k < nowner; k++) {
+    const int i = owners[k];
+    if (i >= nlocal) continue;
+    const int s = store->find(i, centre);
+    if (s >= 0) {
+      phi0 = store->value(i, s, 0);
+      return true;
+    }
+  }
+  if (k_b[type] <= 0.0) return false;
+  for (int k = 0; k < nowner; k++)
+    if (owners[k] < nlocal) store->value(owners[k], store->claim(owners[k], centre), 0) = phi;
+  phi0 = phi;
+  return true;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AnglePlantCellBend::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  store->fetch();
+
+  double **x = atom->x;
+  double **f = atom->f;
+  int **anglelist = neighbor->anglelist;
+  const int nanglelist = neighbor->nanglelist;
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+  double f1[3], f3[3];
+
+  for (int n = 0; n < nanglelist; n++) {
+    const int i1 = anglelist[n][0];
+    const int i2 = anglelist[n][1];
+    const int i3 = anglelist[n][2];
+    const int type = anglelist[n][3];
+
+    const double phi = turning_angle(x[i1], x[i2], x[i3]);
+    double phi0;
+    if (!reference(i1, i2, i3, type, phi, phi0) || k_b[type] == 0.0) continue;
+
+    double dphi = phi - phi0;    // wrapped to (-pi, pi]
+    if (dphi > MY_PI) dphi -= 2.0 * MY_PI;
+    if (dphi <= -MY_PI) dphi += 2.0 * MY_PI;
+    if (fabs(dphi) > FOLD_LIMIT * MY_PI)
+      error->one(FLERR, "{}: the wall folded back on itself at atom {} (angle change {:.4g} deg) "
+                 "at step {}", STYLE, atom->tag[i2], dphi * 180.0 / MY_PI, update->ntimestep);
+
+    // eqn (7): dU/dphi = k_b tan(dphi/2); |F| on an end particle = k_b tan(dphi/2) / L
+    const double dudphi = k_b[type] * tan(0.5 * dphi);
+    const double ax = x[i2][0] - x[i1][0], ay = x[i2][1] - x[i1][1];
+    const double bx = x[i3][0] - x[i2][0], by = x[i3][1] - x[i2][1];
+    const double asq = ax * ax + ay * ay, bsq = bx * bx + by * by;
+    f1[0] = dudphi * ay / asq;
+    f1[1] = -dudphi * ax / asq;
+    f1[2] = 0.0;
+    f3[0] = dudphi * by / bsq;
+    f3[1] = -dudphi * bx / bsq;
+    f3[2] = 0.0;
+
+    if (newton_bond || i1 < nlocal) {
+      f[i1][0] += f1[0];
+      f[i1][1] += f1[1];
+    }
+    if (newton_bond || i2 < nlocal) {
+      f[i2][0] -= f1[0] + f3[0];
+      f[i2][1] -= f1[1] + f3[1];
+    }
+    if (newton_bond || i3 < nlocal) {
+      f[i3][0] += f3[0];
+      f[i3][1] += f3[1];
+    }
+
+    if (evflag) {
+      const double eangle = eflag ? -2.0 * k_b[type] * log(cos(0.5 * dphi)) : 0.0;
+      ev_tally(i1, i2, i3, nlocal, newton_bond, eangle, f1, f3, x[i1][0] - x[i2][0],
+               x[i1][1] - x[i2][1], 0.0, x[i3][0] - x[i2][0], x[i3][1] - x[i2][1], 0.0);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AnglePlantCellBend::allocate()
+{
+  allocated = 1;
+  const int np1 = atom->nangletypes + 1;
+  memory->create(k_b, np1, "angle:k_b");
+  memory->create(ref_mode, np1, "angle:ref_mode");
+  memory->create(phi_ref, np1, "angle:phi_ref");
+  memory->create(setflag, np1, "angle:setflag");
+  for (int i = 1; i < np1; i++) setflag[i] = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AnglePlantCellBend::settings(int narg, char **arg)
+{
+  if (narg != 0)
+    error->all(FLERR, "{}: takes no arguments, got '{}'", STYLE, arg[0]);
+  store->ensure_fix();
+}
+
+/* ----------------------------------------------------------------------
+   angle_coeff N k_b [reference capture|straight|<external angle in degrees>]
+------------------------------------------------------------------------- */
+
+void AnglePlantCellBend::coeff(int narg, char **arg)
+{
+  if (narg != 2 && narg != 4)
+    error->all(FLERR, "{}: expected angle type, k_b [reference capture|straight|degrees], got {} "
+               "values", STYLE, narg);
+  if (!allocated) allocate();
+
+  int ilo, ihi;
+  utils::bounds(FLERR, arg[0], 1, atom->nangletypes, ilo, ihi, error);
+  const double kb_one = PlantCellUtils::numeric(FLERR, error, STYLE, "k_b", arg[1]);
+  PlantCellUtils::require_non_negative(FLERR, error, STYLE, "k_b", kb_one);
+
+  int mode = REF_CAPTURE;
+  double ref = 0.0;
+  if (narg == 4) {
+    if (strcmp(arg[2], "reference") != 0)
+      error->all(FLERR, "{}: unknown keyword '{}' (expected: reference)", STYLE, arg[2]);
+    if (strcmp(arg[3], "capture") == 0)
+      mode = REF_CAPTURE;
+    else if (strcmp(arg[3], "straight") == 0)
+      mode = REF_FIXED;
+    else {
+      mode = REF_FIXED;
+      const double deg = PlantCellUtils::numeric(FLERR, error, STYLE, "reference", arg[3]);
+      if (fabs(deg) >= 180.0)
+        error->all(FLERR, "{}: reference external angle must be in (-180, 180) degrees, got {}",
+                   STYLE, deg);
+      ref = deg * MY_PI / 180.0;
+    }
+  }
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    k_b[i] = kb_one;
+    ref_mode[i] = mode;
+    phi_ref[i] = ref;
+    setflag[i] = 1;
+    count++;
+  }
+  if (count == 0) error->all(FLERR, "{}: angle type range '{}' selects no type", STYLE, arg[0]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AnglePlantCellBend::init_style()
+{
+  if (domain->dimension != 2)
+    error->all(FLERR, "{}: needs a 2-d simulation (dimension 2): the wall's external angle is "
+               "signed in the x-y plane", STYLE);
+  store->ensure_fix();
+  store->fetch();
+  if (comm->me == 0)
+    for (int i = 1; i <= atom->nangletypes; i++)
+      if (setflag[i]) {
+        std::string ref = (ref_mode[i] == REF_CAPTURE)
+            ? "captured per angle at its first step with k_b > 0"
+            : fmt::format("{:.6g} deg", phi_ref[i] * 180.0 / MY_PI);
+        utils::logmesg(lmp, "{}: angle type {}: k_b = {:.6g}, reference {}\n", STYLE, i, k_b[i],
+                       ref);
+      }
+}
+
+/* ----------------------------------------------------------------------
+   interior angle of the fixed reference (LAMMPS convention, degrees -> radians)
+------------------------------------------------------------------------- */
+
+double AnglePlantCellBend::equilibrium_angle(int i)
+{
+  return MY_PI - phi_ref[i];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AnglePlantCellBend::write_restart(FILE *fp)
+{
+  const int n = atom->nangletypes;
+  fwrite(&k_b[1], sizeof(double), n, fp);
+  fwrite(&ref_mode[1], sizeof(int), n, fp);
+  fwrite(&phi_ref[1], sizeof(double), n, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AnglePlantCellBend::read_restart(FILE *fp)
+{
+  allocate();
+  const int n = atom->nangletypes;
+  if (comm->me == 0) {
+    utils::sfread(FLERR, &k_b[1], sizeof(double), n, fp, nullptr, error);
+    utils::sfread(FLERR, &ref_mode[1], sizeof(int), n, fp, nullptr, error);
+    utils::sfread(FLERR, &phi_ref[1], sizeof(double), n, fp, nullptr, error);
+  }
+  MPI_Bcast(&k_b[1], n, MPI_DOUBLE, 0, world);
+  MPI_Bcast(&ref_mode[1], n, MPI_INT, 0, world);
+  MPI_Bcast(&phi_ref[1], n, MPI_DOUBLE, 0, world);
+  for (int i = 1; i <= n; i++) setflag[i] = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AnglePlantCellBend::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->nangletypes; i++) {
+    if (ref_mode[i] == REF_CAPTURE)
+      fprintf(fp, "%d %.17g reference capture\n", i, k_b[i]);
+    else
+      fprintf(fp, "%d %.17g reference %.17g\n", i, k_b[i], phi_ref[i] * 180.0 / MY_PI);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double AnglePlantCellBend::single(int type, int i1, int i2, int i3)
+{
+  store->fetch();
+  double **x = atom->x;
+  const double phi = turning_angle(x[i1], x[i2], x[i3]);
+  double phi0 = phi;
+  if (ref_mode[type] == REF_FIXED)
+    phi0 = phi_ref[type];
+  else {
+    const int owners[3] = {i2, i1, i3};
+    for (int i : owners)
+      if (i < atom->nlocal) {
+        const int s = store->find(i, atom->tag[i2]);
+        if (s >= 0) {
+          phi0 = store->value(i, s, 0);
+          break;
+        }
+      }
+  }
+  double dphi = phi - phi0;
+  if (dphi > MY_PI) dphi -= 2.0 * MY_PI;
+  if (dphi <= -MY_PI) dphi += 2.0 * MY_PI;
+  return -2.0 * k_b[type] * log(cos(0.5 * dphi));
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *AnglePlantCellBend::extract(const char *str, int &dim)
+{
+  dim = 1;
+  if (strcmp(str, "k_b") == 0) return (void *) k_b;
+  return nullptr;
+}

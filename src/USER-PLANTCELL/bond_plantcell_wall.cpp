@@ -1,0 +1,487 @@
+/* ----------------------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Contributing authors: the PLANTCELL developers
+
+   One cell-wall element between neighbouring wall particles of a cell:
+   Karunasena et al., Soft Matter 2014, eqns (2)-(4) and (8).
+------------------------------------------------------------------------- */
+
+#include "bond_plantcell_wall.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neighbor.h"
+#include "plantcell_bond_store.h"
+#include "plantcell_utils.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+static const char STYLE[] = "Bond plantcell/wall";
+static const char FIX_ID[] = "PLANTCELL_WALL";
+enum { L0 = 0, LT0 = 1 };    // columns of the per-bond store
+
+/* ---------------------------------------------------------------------- */
+
+BondPlantCellWall::BondPlantCellWall(LAMMPS *_lmp) :
+    Bond(_lmp), damping(DAMP_BOND), g_mod(nullptr), z0(nullptr), t0(nullptr), gamma(nullptr),
+    k_wc(nullptr), beta(nullptr), a_wc(nullptr), b_wc(nullptr), moisture(nullptr),
+    r_max(nullptr), store(nullptr)
+{
+  writedata = 1;
+  reinitflag = 1;
+  store = new PlantCellBondStore(lmp, STYLE, FIX_ID, "pcwall", {"L0", "Lt0"}, 2);
+}
+
+/* ---------------------------------------------------------------------- */
+
+BondPlantCellWall::~BondPlantCellWall()
+{
+  delete store;
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(g_mod);
+    memory->destroy(z0);
+    memory->destroy(t0);
+    memory->destroy(gamma);
+    memory->destroy(k_wc);
+    memory->destroy(beta);
+    memory->destroy(a_wc);
+    memory->destroy(b_wc);
+    memory->destroy(moisture);
+    memory->destroy(r_max);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   eqn (3): alpha(lambda) = sqrt([beta + sqrt(beta^2 - 4 (beta - 1) / lambda^6)] / 2)
+------------------------------------------------------------------------- */
+
+double BondPlantCellWall::alpha(double lambda, double b)
+{
+  const double l6 = lambda * lambda * lambda * lambda * lambda * lambda;
+  return sqrt(0.5 * (b + sqrt(b * b - 4.0 * (b - 1.0) / l6)));
+}
+
+/* ----------------------------------------------------------------------
+   eqn (2): stiff force magnitude along the bond, tension > 0
+   F^e = G Z0 T0 (lambda - 1 / (alpha^2 lambda^5))
+------------------------------------------------------------------------- */
+
+double BondPlantCellWall::stiff_force(int type, double lambda) const
+{
+  const double a = alpha(lambda, beta[type]);
+  const double l5 = lambda * lambda * lambda * lambda * lambda;
+  return g_mod[type] * z0[type] * t0[type] * (lambda - 1.0 / (a * a * l5));
+}
+
+/* ----------------------------------------------------------------------
+   U^e(L) = integral of F^e dL from L0 to L = L0 G Z0 T0 [ (lambda^2 - 1)/2 - I(lambda) ],
+   I(lambda) = integral_1^lambda ds / (alpha(s)^2 s^5), by composite 8-point Gauss-Legendre
+   (panels of at most 0.05 in ln s: relative error below 1e-14 for 0.2 < lambda < 5)
+------------------------------------------------------------------------- */
+
+double BondPlantCellWall::stiff_energy(int type, double lambda, double l0) const
+{
+  static const double xg[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                               0.9602898564975363};
+  static const double wg[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                               0.1012285362903763};
+  const double b = beta[type];
+  const double span = log(lambda);
+  const int npanel = 1 + (int) (fabs(span) / 0.05);
+  double integral = 0.0;
+  for (int p = 0; p < npanel; p++) {
+    // panel in ln s: s = exp(u), ds = s du
+    const double u0 = span * p / npanel, u1 = span * (p + 1) / npanel;
+    const double mid = 0.5 * (u0 + u1), half = 0.5 * (u1 - u0);
+    for (int g = 0; g < 4; g++)
+      for (int sgn = -1; sgn <= 1; sgn += 2) {
+        const double s = exp(mid + sgn * half * xg[g]);
+        const double a = alpha(s, b);
+        integral += wg[g] * half * s / (a * a * s * s * s * s * s);
+      }
+  }
+  return l0 * g_mod[type] * z0[type] * t0[type] * (0.5 * (lambda * lambda - 1.0) - integral);
+}
+
+/* ----------------------------------------------------------------------
+   eqn (8): contraction target width L'0 [1 - (a/b)(1 - X/X0)]
+------------------------------------------------------------------------- */
+
+double BondPlantCellWall::contraction_target(int type, double lt0) const
+{
+  return lt0 * (1.0 - a_wc[type] / b_wc[type] * (1.0 - moisture[type]));
+}
+
+/* ----------------------------------------------------------------------
+   per-bond rest width L0 and turgid width L'0 of bond (i1, i2), i1 local and owning the bond.
+   L0 is the length when the bond first takes part in a run; L'0 the length at the first step
+   with X/X0 < 1 (the end of the fresh, fully turgid state). lt0 = 0: not captured yet.
+------------------------------------------------------------------------- */
+
+void BondPlantCellWall::bond_state(int i1, int i2, double r, int type, double &l0, double &lt0)
+{
+  tagint *tag = atom->tag;
+  const int slot = store->claim(i1, tag[i2]);
+  double &rest = store->value(i1, slot, L0);
+  double &turgid = store->value(i1, slot, LT0);
+  const bool set_rest = (rest == 0.0);
+  const bool set_turgid = (turgid == 0.0 && moisture[type] < 1.0);
+  if (set_rest) rest = r;
+  if (set_turgid) turgid = r;
+  // newton_bond off: the partner keeps its own copy; set it here if it is local too
+  if ((set_rest || set_turgid) && !force->newton_bond && i2 < atom->nlocal) {
+    const int s2 = store->claim(i2, tag[i1]);
+    if (set_rest) store->value(i2, s2, L0) = r;
+    if (set_turgid) store->value(i2, s2, LT0) = r;
+  }
+  l0 = rest;
+  lt0 = turgid;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondPlantCellWall::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  store->fetch();
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = neighbor->nbondlist;
+  const int nlocal = atom->nlocal;
+  const int newton_bond = force->newton_bond;
+
+  for (int n = 0; n < nbondlist; n++) {
+    const int i1 = bondlist[n][0];
+    const int i2 = bondlist[n][1];
+    const int type = bondlist[n][2];
+
+    const double delx = x[i1][0] - x[i2][0];
+    const double dely = x[i1][1] - x[i2][1];
+    const double delz = x[i1][2] - x[i2][2];
+    const double rsq = delx * delx + dely * dely + delz * delz;
+    const double r = sqrt(rsq);
+    if (r <= 0.0)
+      error->one(FLERR, "{}: wall particles {} and {} coincide (bond length 0) at step {}", STYLE,
+                 atom->tag[i1], atom->tag[i2], update->ntimestep);
+
+    double l0, lt0;
+    bond_state(i1, i2, r, type, l0, lt0);
+    const double lambda = r / l0;
+
+    // eqns (2)-(3): neo-Hookean stiff force; eqn (8): contraction (once L'0 is known)
+    double tension = stiff_force(type, lambda);
+    double target = 0.0;
+    if (lt0 > 0.0) {
+      target = contraction_target(type, lt0);
+      tension += k_wc[type] * (r - target);
+    }
+    double fbond = -tension / r;
+
+    // eqn (4): dashpot on the relative velocity (along the bond, or in full)
+    const double dvx = v[i1][0] - v[i2][0];
+    const double dvy = v[i1][1] - v[i2][1];
+    const double dvz = v[i1][2] - v[i2][2];
+    double fdx = 0.0, fdy = 0.0, fdz = 0.0;
+    if (damping == DAMP_BOND) {
+      fbond -= gamma[type] * (dvx * delx + dvy * dely + dvz * delz) / rsq;
+    } else {
+      fdx = -gamma[type] * dvx;
+      fdy = -gamma[type] * dvy;
+      fdz = -gamma[type] * dvz;
+    }
+
+    double ebond = 0.0;
+    if (eflag) {
+      ebond = stiff_energy(type, lambda, l0);
+      if (lt0 > 0.0) ebond += 0.5 * k_wc[type] * (r - target) * (r - target);
+    }
+
+    if (newton_bond || i1 < nlocal) {
+      f[i1][0] += delx * fbond + fdx;
+      f[i1][1] += dely * fbond + fdy;
+      f[i1][2] += delz * fbond + fdz;
+    }
+    if (newton_bond || i2 < nlocal) {
+      f[i2][0] -= delx * fbond + fdx;
+      f[i2][1] -= dely * fbond + fdy;
+      f[i2][2] -= delz * fbond + fdz;
+    }
+
+    if (evflag) {
+      ev_tally(i1, i2, nlocal, newton_bond, ebond, fbond, delx, dely, delz);
+      if (vflag_global && damping == DAMP_FULL) {
+        // non-central part of the full dashpot: global virial only (documented)
+        double scale = 1.0;
+        if (!newton_bond) scale = 0.5 * ((i1 < nlocal) + (i2 < nlocal));
+        virial[0] += scale * delx * fdx;
+        virial[1] += scale * dely * fdy;
+        virial[2] += scale * delz * fdz;
+        virial[3] += scale * delx * fdy;
+        virial[4] += scale * delx * fdz;
+        virial[5] += scale * dely * fdz;
+      }
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondPlantCellWall::allocate()
+{
+  allocated = 1;
+  const int np1 = atom->nbondtypes + 1;
+  memory->create(g_mod, np1, "bond:G");
+  memory->create(z0, np1, "bond:Z0");
+  memory->create(t0, np1, "bond:T0");
+  memory->create(gamma, np1, "bond:gamma");
+  memory->create(k_wc, np1, "bond:k_wc");
+  memory->create(beta, np1, "bond:beta");
+  memory->create(a_wc, np1, "bond:a");
+  memory->create(b_wc, np1, "bond:b");
+  memory->create(moisture, np1, "bond:moisture");
+  memory->create(r_max, np1, "bond:r_max");
+  memory->create(setflag, np1, "bond:setflag");
+  for (int i = 1; i < np1; i++) {
+    setflag[i] = 0;
+    r_max[i] = 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   bond_style plantcell/wall [damping bond|full]
+------------------------------------------------------------------------- */
+
+void BondPlantCellWall::settings(int narg, char **arg)
+{
+  int iarg = 0;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "damping") == 0) {
+      if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword damping needs bond or full", STYLE);
+      if (strcmp(arg[iarg + 1], "bond") == 0)
+        damping = DAMP_BOND;
+      else if (strcmp(arg[iarg + 1], "full") == 0)
+        damping = DAMP_FULL;
+      else
+        error->all(FLERR, "{}: damping must be bond or full, got '{}'", STYLE, arg[iarg + 1]);
+      iarg += 2;
+    } else
+      error->all(FLERR, "{}: unknown keyword '{}' (expected: damping)", STYLE, arg[iarg]);
+  }
+  // the per-bond state must exist before read_data, so that data files can fill it
+  store->ensure_fix();
+}
+
+/* ----------------------------------------------------------------------
+   bond_coeff N G Z0 T0 gamma k_wc [beta B] [a A] [b B] [moisture X]
+------------------------------------------------------------------------- */
+
+void BondPlantCellWall::coeff(int narg, char **arg)
+{
+  if (narg < 6)
+    error->all(FLERR, "{}: expected bond type, G, Z0, T0, gamma, k_wc [keywords], got {} values",
+               STYLE, narg);
+  if (!allocated) allocate();
+
+  int ilo, ihi;
+  utils::bounds(FLERR, arg[0], 1, atom->nbondtypes, ilo, ihi, error);
+
+  using namespace PlantCellUtils;
+  const double g_one = numeric(FLERR, error, STYLE, "G", arg[1]);
+  const double z0_one = numeric(FLERR, error, STYLE, "Z0", arg[2]);
+  const double t0_one = numeric(FLERR, error, STYLE, "T0", arg[3]);
+  const double gamma_one = numeric(FLERR, error, STYLE, "gamma", arg[4]);
+  const double kwc_one = numeric(FLERR, error, STYLE, "k_wc", arg[5]);
+  require_positive(FLERR, error, STYLE, "G", g_one);
+  require_positive(FLERR, error, STYLE, "Z0", z0_one);
+  require_positive(FLERR, error, STYLE, "T0", t0_one);
+  require_non_negative(FLERR, error, STYLE, "gamma", gamma_one);
+  require_non_negative(FLERR, error, STYLE, "k_wc", kwc_one);
+
+  double beta_one = 0.5, a_one = 0.2, b_one = 0.9, x_one = 1.0;
+  for (int iarg = 6; iarg < narg; iarg += 2) {
+    if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword '{}' needs a value", STYLE, arg[iarg]);
+    const char *key = arg[iarg];
+    if (strcmp(key, "beta") == 0)
+      beta_one = numeric(FLERR, error, STYLE, "beta", arg[iarg + 1]);
+    else if (strcmp(key, "a") == 0)
+      a_one = numeric(FLERR, error, STYLE, "a", arg[iarg + 1]);
+    else if (strcmp(key, "b") == 0)
+      b_one = numeric(FLERR, error, STYLE, "b", arg[iarg + 1]);
+    else if (strcmp(key, "moisture") == 0)
+      x_one = numeric(FLERR, error, STYLE, "moisture", arg[iarg + 1]);
+    else
+      error->all(FLERR, "{}: unknown keyword '{}' (expected: beta, a, b, moisture)", STYLE, key);
+  }
+  if (beta_one < 0.0 || beta_one > 1.0)
+    error->all(FLERR, "{}: beta must be in [0, 1], got {}", STYLE, beta_one);
+  require_non_negative(FLERR, error, STYLE, "a", a_one);
+  require_positive(FLERR, error, STYLE, "b", b_one);
+  if (a_one > b_one)
+    error->all(FLERR, "{}: a must not exceed b (the target width would turn negative), got a = {}, b = {}",
+               STYLE, a_one, b_one);
+  if (!(x_one > 0.0 && x_one <= 1.0))
+    error->all(FLERR, "{}: moisture X/X0 must be in (0, 1], got {}", STYLE, x_one);
+
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++) {
+    g_mod[i] = g_one;
+    z0[i] = z0_one;
+    t0[i] = t0_one;
+    gamma[i] = gamma_one;
+    k_wc[i] = kwc_one;
+    beta[i] = beta_one;
+    a_wc[i] = a_one;
+    b_wc[i] = b_one;
+    moisture[i] = x_one;
+    setflag[i] = 1;
+    count++;
+  }
+  if (count == 0) error->all(FLERR, "{}: bond type range '{}' selects no type", STYLE, arg[0]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondPlantCellWall::init_style()
+{
+  store->ensure_fix();    // e.g. after read_restart, which restores the style but no fix
+  store->fetch();
+
+  bool damped = false;
+  for (int i = 1; i <= atom->nbondtypes; i++)
+    if (setflag[i] && gamma[i] > 0.0) damped = true;
+  if (damped && !comm->ghost_velocity)
+    error->all(FLERR, "{}: damping (gamma > 0) needs ghost velocities: use 'comm_modify vel yes'",
+               STYLE);
+
+  // an upper bound of the bond length for the communication cutoff check: 1.5 x longest L0
+  double lmax = 0.0, lmax_all = 0.0;
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int s = 0; s < store->slots(); s++) lmax = MAX(lmax, store->value(i, s, L0));
+  MPI_Allreduce(&lmax, &lmax_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  for (int i = 1; i <= atom->nbondtypes; i++) r_max[i] = 1.5 * lmax_all;
+
+  if (comm->me == 0)
+    for (int i = 1; i <= atom->nbondtypes; i++)
+      if (setflag[i])
+        utils::logmesg(lmp,
+                       "{}: bond type {}: G = {:.6g}, Z0 = {:.6g}, T0 = {:.6g}, gamma = {:.6g}, "
+                       "k_wc = {:.6g}, beta = {:.6g}, a = {:.6g}, b = {:.6g}, X/X0 = {:.6g}, "
+                       "damping {}\n",
+                       STYLE, i, g_mod[i], z0[i], t0[i], gamma[i], k_wc[i], beta[i], a_wc[i],
+                       b_wc[i], moisture[i], damping == DAMP_BOND ? "along bond" : "full");
+}
+
+/* ---------------------------------------------------------------------- */
+
+double BondPlantCellWall::equilibrium_distance(int i)
+{
+  return r_max[i];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondPlantCellWall::write_restart(FILE *fp)
+{
+  const int n = atom->nbondtypes;
+  for (double *arr : {g_mod, z0, t0, gamma, k_wc, beta, a_wc, b_wc, moisture})
+    fwrite(&arr[1], sizeof(double), n, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondPlantCellWall::read_restart(FILE *fp)
+{
+  allocate();
+  const int n = atom->nbondtypes;
+  for (double *arr : {g_mod, z0, t0, gamma, k_wc, beta, a_wc, b_wc, moisture}) {
+    if (comm->me == 0) utils::sfread(FLERR, &arr[1], sizeof(double), n, fp, nullptr, error);
+    MPI_Bcast(&arr[1], n, MPI_DOUBLE, 0, world);
+  }
+  for (int i = 1; i <= n; i++) setflag[i] = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondPlantCellWall::write_restart_settings(FILE *fp)
+{
+  fwrite(&damping, sizeof(int), 1, fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondPlantCellWall::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) utils::sfread(FLERR, &damping, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&damping, 1, MPI_INT, 0, world);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void BondPlantCellWall::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->nbondtypes; i++)
+    fprintf(fp, "%d %.17g %.17g %.17g %.17g %.17g beta %.17g a %.17g b %.17g moisture %.17g\n", i,
+            g_mod[i], z0[i], t0[i], gamma[i], k_wc[i], beta[i], a_wc[i], b_wc[i], moisture[i]);
+}
+
+/* ----------------------------------------------------------------------
+   conservative part only (stiff + contraction); damping needs velocities
+------------------------------------------------------------------------- */
+
+double BondPlantCellWall::single(int type, double rsq, int i, int j, double &fforce)
+{
+  store->fetch();
+  const double r = sqrt(rsq);
+  double l0 = r, lt0 = 0.0;
+  // the state sits on the atom that owns the bond; only local atoms carry it
+  const int nlocal = atom->nlocal;
+  int owner = i, slot = (i < nlocal) ? store->find(i, atom->tag[j]) : -1;
+  if (slot < 0 && j < nlocal) {
+    owner = j;
+    slot = store->find(j, atom->tag[i]);
+  }
+  if (slot >= 0) {
+    if (store->value(owner, slot, L0) > 0.0) l0 = store->value(owner, slot, L0);
+    lt0 = store->value(owner, slot, LT0);
+  }
+  const double lambda = r / l0;
+  double tension = stiff_force(type, lambda);
+  double energy = stiff_energy(type, lambda, l0);
+  if (lt0 > 0.0) {
+    const double dl = r - contraction_target(type, lt0);
+    tension += k_wc[type] * dl;
+    energy += 0.5 * k_wc[type] * dl * dl;
+  }
+  fforce = (r > 0.0) ? -tension / r : 0.0;
+  return energy;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *BondPlantCellWall::extract(const char *str, int &dim)
+{
+  dim = 1;
+  if (strcmp(str, "G") == 0) return (void *) g_mod;
+  if (strcmp(str, "Z0") == 0) return (void *) z0;
+  if (strcmp(str, "T0") == 0) return (void *) t0;
+  if (strcmp(str, "gamma") == 0) return (void *) gamma;
+  if (strcmp(str, "k_wc") == 0) return (void *) k_wc;
+  if (strcmp(str, "beta") == 0) return (void *) beta;
+  if (strcmp(str, "a") == 0) return (void *) a_wc;
+  if (strcmp(str, "b") == 0) return (void *) b_wc;
+  if (strcmp(str, "moisture") == 0) return (void *) moisture;
+  return nullptr;
+}

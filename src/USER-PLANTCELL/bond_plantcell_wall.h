@@ -1,0 +1,67 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Contributing authors: the PLANTCELL developers
+------------------------------------------------------------------------- */
+
+#ifdef BOND_CLASS
+// clang-format off
+BondStyle(plantcell/wall,BondPlantCellWall);
+// clang-format on
+#else
+
+#ifndef LMP_BOND_PLANTCELL_WALL_H
+#define LMP_BOND_PLANTCELL_WALL_H
+
+#include "bond.h"
+
+namespace LAMMPS_NS {
+
+class BondPlantCellWall : public Bond {
+ public:
+  BondPlantCellWall(class LAMMPS *);
+  ~BondPlantCellWall() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double equilibrium_distance(int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  void write_data(FILE *) override;
+  double single(int, double, int, int, double &) override;
+  void *extract(const char *, int &) override;
+
+  // the pieces of eqns (2)-(3) and (8), also used by the tests through single()
+  static double alpha(double lambda, double beta);
+  double stiff_force(int type, double lambda) const;
+  double stiff_energy(int type, double lambda, double l0) const;
+  double contraction_target(int type, double lt0) const;
+
+ protected:
+  enum { DAMP_BOND, DAMP_FULL };
+  int damping;    // DAMP_BOND: dashpot along the bond (objective); DAMP_FULL: eqn (4) as printed
+
+  // per bond type
+  double *g_mod;       // shear modulus G (pressure)
+  double *z0, *t0;     // initial cell height Z0 and wall thickness T0 (distance)
+  double *gamma;       // damping constant gamma (force*time/distance), eqn (4)
+  double *k_wc;        // contraction coefficient k_wc (force/distance), eqn (8)
+  double *beta;        // cylindrical-cell constant beta of eqn (3)
+  double *a_wc, *b_wc; // empirical factors a, b of eqn (8)
+  double *moisture;    // normalized moisture content X/X0 of eqn (8)
+  double *r_max;       // upper bound of the bond length, for the communication cutoff check
+
+  class PlantCellBondStore *store;    // per bond: L0 (rest width) and Lt0 (turgid width L'0)
+
+  void allocate();
+  void bond_state(int i1, int i2, double r, int type, double &l0, double &lt0);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,61 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Contributing authors: the PLANTCELL developers
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(plantcell/lj,PairPlantCellLJ);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_PLANTCELL_LJ_H
+#define LMP_PAIR_PLANTCELL_LJ_H
+
+#include "pair.h"
+
+namespace LAMMPS_NS {
+
+class PairPlantCellLJ : public Pair {
+ public:
+  PairPlantCellLJ(class LAMMPS *);
+  ~PairPlantCellLJ() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+
+  static constexpr int MAXTERM = 4;
+  enum { REPULSIVE = 0, ATTRACTIVE = 1 };
+  enum { CELLS_ANY = 0, CELLS_SAME = 1, CELLS_OTHER = 2 };
+
+  // one LJ-type term of eqns (5)-(6): f = f0 [(r0/r)^8 - (r0/r)^4] / r^2 on the separation
+  // vector, acting for r < r0 (repulsive) or r0 < r < rc (attractive), between particles of
+  // the same cell, of different cells, or any
+  struct Term {
+    int branch, cells;
+    double f0, r0, rc;
+  };
+  static double term_force(const Term &t, double r, double &energy);
+
+ protected:
+  int **nterm;     // number of terms per type pair (0 = no interaction)
+  Term ***term;    // term[i][j][k]
+  double **cut;
+
+  void allocate();
+  void write_terms(FILE *fp, int i, int j);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,62 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Per-bond (or per-angle) state kept on the atoms that own the bond: up to NSLOT entries per
+   atom, each keyed by the tag of a partner atom (a wall bond: the other atom; a bending angle:
+   the centre atom) and holding NVALUE doubles. The storage is a LAMMPS "fix property/atom"
+   (i2_<prefix>_key NSLOT and d2_<prefix>_<value> NSLOT ...), so it migrates with atoms, is kept
+   in restart files and is written to and read from data files like any property/atom section.
+   A value of 0 means "not captured yet".
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PLANTCELL_BOND_STORE_H
+#define LMP_PLANTCELL_BOND_STORE_H
+
+#include "lmptype.h"
+#include "pointers.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PlantCellBondStore : protected Pointers {
+ public:
+  // fix_id: ID of the property/atom fix; prefix: name stem of its columns;
+  // values: one name per stored double; nslot: entries per atom
+  PlantCellBondStore(class LAMMPS *, const std::string &style, const std::string &fix_id,
+                     const std::string &prefix, const std::vector<std::string> &values, int nslot);
+
+  // create the fix property/atom if it does not exist yet (allowed before the box exists)
+  void ensure_fix();
+  // refresh the array pointers (atom arrays move when they grow); errors if the fix is gone
+  void fetch();
+
+  // slot of partner `key` on local atom i, or -1
+  int find(int i, tagint key) const
+  {
+    for (int s = 0; s < nslot; s++)
+      if (keys[i][s] == key) return s;
+    return -1;
+  }
+  // find the slot of `key` on atom i, or claim a free one; error->one if all are taken
+  int claim(int i, tagint key);
+
+  double &value(int i, int slot, int k) { return vals[k][i][slot]; }
+  const std::string &fix_id() const { return id; }
+  int slots() const { return nslot; }
+
+ private:
+  std::string style, id, prefix;
+  std::vector<std::string> names;
+  int nslot;
+  int ikey;                  // index of the key array in atom->iarray
+  std::vector<int> ivals;    // indices of the value arrays in atom->darray
+  int **keys;
+  std::vector<double **> vals;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
