@@ -294,9 +294,9 @@ void AnglePlantCellBend::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->nangletypes; i++) {
     if (ref_mode[i] == REF_CAPTURE)
-      fprintf(fp, "%d %.17g reference capture\n", i, k_b[i]);
+      fmt::print(fp, "{} {} reference capture\n", i, k_b[i]);
     else
-      fprintf(fp, "%d %.17g reference %.17g\n", i, k_b[i], phi_ref[i] * 180.0 / MY_PI);
+      fmt::print(fp, "{} {} reference {}\n", i, k_b[i], phi_ref[i] * 180.0 / MY_PI);
   }
 }
 

@@ -172,9 +172,8 @@ void BondPlantCellPectin::read_restart(FILE *fp)
 
 void BondPlantCellPectin::write_data(FILE *fp)
 {
-  // full precision, so that write_data + read_data reproduces the run bit for bit
-  for (int i = 1; i <= atom->nbondtypes; i++)
-    fprintf(fp, "%d %.17g %.17g\n", i, k_pectin[i], t_p[i]);
+  // shortest exact representation: write_data + read_data reproduces the run bit for bit
+  for (int i = 1; i <= atom->nbondtypes; i++) fmt::print(fp, "{} {} {}\n", i, k_pectin[i], t_p[i]);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -433,8 +433,8 @@ void BondPlantCellWall::read_restart_settings(FILE *fp)
 void BondPlantCellWall::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->nbondtypes; i++)
-    fprintf(fp, "%d %.17g %.17g %.17g %.17g %.17g beta %.17g a %.17g b %.17g moisture %.17g\n", i,
-            g_mod[i], z0[i], t0[i], gamma[i], k_wc[i], beta[i], a_wc[i], b_wc[i], moisture[i]);
+    fmt::print(fp, "{} {} {} {} {} {} beta {} a {} b {} moisture {}\n", i, g_mod[i], z0[i], t0[i],
+               gamma[i], k_wc[i], beta[i], a_wc[i], b_wc[i], moisture[i]);
 }
 
 /* ----------------------------------------------------------------------

@@ -357,15 +357,15 @@ void PairPlantCellLJ::read_restart(FILE *fp)
 
 void PairPlantCellLJ::write_terms(FILE *fp, int i, int j)
 {
-  fprintf(fp, "%d %d", i, j);
-  if (nterm[i][j] == 0) fprintf(fp, " none");
+  std::string line = fmt::format("{} {}", i, j);
+  if (nterm[i][j] == 0) line += " none";
   for (int k = 0; k < nterm[i][j]; k++) {
     const Term &t = term[i][j][k];
-    fprintf(fp, " %s %.17g %.17g", BRANCH_NAME[t.branch], t.f0, t.r0);
-    if (t.branch == ATTRACTIVE) fprintf(fp, " %.17g", t.rc);
-    fprintf(fp, " cells %s", CELLS_NAME[t.cells]);
+    line += fmt::format(" {} {} {}", BRANCH_NAME[t.branch], t.f0, t.r0);
+    if (t.branch == ATTRACTIVE) line += fmt::format(" {}", t.rc);
+    line += fmt::format(" cells {}", CELLS_NAME[t.cells]);
   }
-  fprintf(fp, "\n");
+  fmt::print(fp, "{}\n", line);
 }
 
 /* ----------------------------------------------------------------------

@@ -87,10 +87,8 @@ def ring_commands(u, n, radius, mol=1, first_id=1, centre=(0.0, 0.0), bonds=True
     return "\n".join(lines) + "\n"
 
 
-def box_commands(u, half_width, ntypes=1, bond_types=1, angle_types=1, periodic=False):
-    """units / dimension 2 / atom_style angle / box of +-half_width (SI metres)."""
-    h = u.to(half_width, "length")
-    dz = u.to(1e-6, "length")
+def header_commands(u, periodic=False):
+    """units, dimension 2, atom_style angle, boundary: what read_data or create_box needs first."""
     bnd = "p p p" if periodic else "f f p"
     return f"""
 units {u.name}
@@ -98,8 +96,22 @@ dimension 2
 atom_style angle
 boundary {bnd}
 atom_modify map array
-region box block {-h!r} {h!r} {-h!r} {h!r} {-dz!r} {dz!r} units box
-create_box {ntypes} box bond/types {bond_types} extra/bond/per/atom 3 angle/types {angle_types} extra/angle/per/atom 3 extra/special/per/atom 8
+"""
+
+
+def settings_commands(u):
+    """Neighbour skin and communication for wall scenes (neither is kept in restart files)."""
+    return f"""
 neighbor {u.to(2e-6, 'length')!r} bin
 comm_modify vel yes cutoff {u.to(14e-6, 'length')!r}
 """
+
+
+def box_commands(u, half_width, ntypes=1, bond_types=1, angle_types=1, periodic=False):
+    """Header, a box of +-half_width (SI metres) in x and y, and the settings."""
+    h = u.to(half_width, "length")
+    dz = u.to(1e-6, "length")
+    return header_commands(u, periodic) + f"""
+region box block {-h!r} {h!r} {-h!r} {h!r} {-dz!r} {dz!r} units box
+create_box {ntypes} box bond/types {bond_types} extra/bond/per/atom 3 angle/types {angle_types} extra/angle/per/atom 3 extra/special/per/atom 8
+""" + settings_commands(u)

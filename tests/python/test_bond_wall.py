@@ -186,7 +186,7 @@ def test_newton_on_off_identical():
 
 def test_restart_roundtrip_keeps_rest_and_turgid_widths(tmp_path):
     ref, got = pt.restart_roundtrip(lambda l: hexagon(l, periodic=True), tmp_path, steps=100,
-                                    after_read="fix nve all nve\nfix 2d all enforce2d\n")
+                                    after_read=scenes.settings_commands(SI) + "fix nve all nve\nfix 2d all enforce2d\n")
     np.testing.assert_allclose(got[0], ref[0], rtol=0, atol=1e-20)
     np.testing.assert_allclose(got[1], ref[1], rtol=1e-12, atol=1e-14)
     assert got[2] == pytest.approx(ref[2], rel=1e-12)
@@ -198,7 +198,7 @@ def test_write_data_roundtrip_keeps_rest_and_turgid_widths(tmp_path):
     LAMMPS 29Sep2021 writes property/atom values with %g (6 digits); later versions write them
     exactly. Forces agree to that precision, energies likewise.
     """
-    before = scenes.box_commands(SI, 50e-6).split("region")[0] + "bond_style plantcell/wall\n"
+    before = scenes.header_commands(SI) + "bond_style plantcell/wall\n"
     ref, got = pt.data_roundtrip(hexagon, tmp_path, before + "comm_modify vel yes\n",
                                  read_args="fix PLANTCELL_WALL NULL PLANTCELL_WALL")
     text = (tmp_path / "roundtrip.data").read_text()
@@ -216,7 +216,7 @@ def test_reading_data_without_section_keyword_fails_clearly(tmp_path):
         lmp.command(f"write_data {tmp_path / 'w.data'}")
     finally:
         lmp.close()
-    setup = scenes.box_commands(SI, 50e-6).split("region")[0] + "bond_style plantcell/wall\n"
+    setup = scenes.header_commands(SI) + "bond_style plantcell/wall\n"
     pt.assert_fails(f"read_data {tmp_path / 'w.data'}", "PLANTCELL_WALL", setup=setup)
 
 

@@ -1,0 +1,241 @@
+"""angle_style plantcell/bend: wall bending stiffness, eqn (7), from U = -2 k_b ln cos(dphi/2).
+
+phi is the signed external (turning) angle of the wall at the centre atom, in the x-y plane;
+dphi = phi - phi0. The end particles feel k_b tan(dphi/2) / L perpendicular to their element,
+the centre particle the balancing force.
+"""
+
+import math
+import re
+
+import numpy as np
+import pytest
+
+import plantcell_testing as pt
+import scenes
+from scenes import SI, MICRO
+
+KB = 1e-12      # N m (Table 1)
+L = 5e-6        # m
+
+
+def three_atoms(lmp, u=SI, phi=math.radians(20), kb=KB, ref="straight", l1=L, l2=L):
+    """Wall corner:   1 o------o 2        atom 3 at angle phi from the +x axis, seen from 2
+                                 \\ phi
+                                  o 3
+    """
+    x3 = (l2 * math.cos(phi), l2 * math.sin(phi))
+    ref_arg = "" if ref is None else f" reference {ref}"
+    pt.run_commands(lmp, scenes.box_commands(u, 50e-6) + f"""
+create_atoms 1 single {u.to(-l1, 'length')!r} 0 0 units box
+create_atoms 1 single 0 0 0 units box
+create_atoms 1 single {u.to(x3[0], 'length')!r} {u.to(x3[1], 'length')!r} 0 units box
+set atom 1*3 mol 1
+mass 1 {u.to(1.84e-12, 'mass')!r}
+angle_style plantcell/bend
+angle_coeff 1 {u.to(kb, 'force_length')!r}{ref_arg}
+create_bonds single/angle 1 1 2 3
+""")
+
+
+def expected(phi, phi0=0.0, kb=KB, l1=L, l2=L):
+    """Forces on atoms 1, 2, 3 and the energy, by hand."""
+    d = phi - phi0
+    g = kb * math.tan(d / 2)
+    # dphi/dx1 = (-a_y, a_x)/|a|^2 with a = x2 - x1 = (l1, 0); dphi/dx3 = (-b_y, b_x)/|b|^2
+    b = (l2 * math.cos(phi), l2 * math.sin(phi))
+    f1 = np.array([0.0, -g / l1])
+    f3 = -g * np.array([-b[1], b[0]]) / l2 ** 2
+    return f1, -(f1 + f3), f3, -2 * kb * math.log(math.cos(d / 2))
+
+
+@pytest.mark.parametrize("phi_deg", [20.0, -35.0, 90.0])
+def test_hand_computed_straight_reference(lmp, phi_deg):
+    phi = math.radians(phi_deg)
+    three_atoms(lmp, phi=phi)
+    f, e = pt.forces_energy(lmp)
+    f1, f2, f3, ee = expected(phi)
+    assert e == pytest.approx(ee, rel=1e-12)
+    np.testing.assert_allclose(f[0, :2], f1, rtol=1e-12, atol=1e-20)
+    np.testing.assert_allclose(f[1, :2], f2, rtol=1e-12, atol=1e-20)
+    np.testing.assert_allclose(f[2, :2], f3, rtol=1e-12, atol=1e-20)
+    # eqn (7): magnitude on an end particle is k_b tan(dphi/2) / L
+    assert np.linalg.norm(f[2, :2]) == pytest.approx(KB * math.tan(abs(phi) / 2) / L, rel=1e-12)
+
+
+def test_unequal_elements_and_fixed_reference(lmp):
+    phi, phi0 = math.radians(30), math.radians(10)
+    three_atoms(lmp, phi=phi, ref="10", l1=4e-6, l2=7e-6)
+    f, e = pt.forces_energy(lmp)
+    f1, f2, f3, ee = expected(phi, phi0, l1=4e-6, l2=7e-6)
+    assert e == pytest.approx(ee, rel=1e-12)
+    np.testing.assert_allclose(f[:, :2], np.array([f1, f2, f3]), rtol=1e-12, atol=1e-20)
+
+
+def test_sign_matters_convex_vs_concave(lmp):
+    """A reference of +20 deg and a wall bent to -20 deg (a wrinkle) is strained by 40 deg."""
+    three_atoms(lmp, phi=math.radians(-20), ref="20")
+    _, e = pt.forces_energy(lmp)
+    assert e == pytest.approx(expected(math.radians(-20), math.radians(20))[3], rel=1e-12)
+    assert e > 0
+
+
+def test_capture_skips_settling_with_kb_zero(lmp):
+    """k_b = 0 (settling): nothing captured; k_b > 0 later captures the shape of that step."""
+    three_atoms(lmp, phi=math.radians(25), kb=0.0, ref=None)
+    f, e = pt.forces_energy(lmp)
+    assert np.all(f == 0.0) and e == 0.0
+    x = lmp.numpy.extract_atom("x")
+    ids = np.array(lmp.numpy.extract_atom("id"))[:3]
+    i3 = int(np.nonzero(ids == 3)[0][0])
+    x[i3, :2] = [L * math.cos(math.radians(15)), L * math.sin(math.radians(15))]
+    lmp.command(f"angle_coeff 1 {KB!r}")            # bending on: captures phi0 = 15 deg
+    f, e = pt.forces_energy(lmp)
+    assert np.abs(f).max() < 1e-25 and abs(e) < 1e-30
+    x = lmp.numpy.extract_atom("x")
+    x[i3, :2] = [L * math.cos(math.radians(40)), L * math.sin(math.radians(40))]
+    f, e = pt.forces_energy(lmp)
+    assert e == pytest.approx(expected(math.radians(40), math.radians(15))[3], rel=1e-12)
+    # switching off and on again keeps the captured reference
+    lmp.command("angle_coeff 1 0.0")
+    assert pt.forces_energy(lmp)[1] == 0.0
+    lmp.command(f"angle_coeff 1 {KB!r}")
+    assert pt.forces_energy(lmp)[1] == pytest.approx(e, rel=1e-12)
+
+
+def bent_ring(lmp, u=SI, periodic=False, seed=3):
+    """An 8-particle wall ring (radius 10 um): reference captured on the regular octagon, then
+    every particle displaced at random by up to 0.5 um and given a random velocity."""
+    rng = np.random.default_rng(seed)
+    pt.run_commands(lmp, scenes.box_commands(u, 16e-6 if periodic else 50e-6, periodic=periodic))
+    pt.run_commands(lmp, scenes.ring_commands(u, 8, 10e-6, bonds=False, angles=True))
+    pt.run_commands(lmp, f"""
+mass 1 {u.to(1.84e-12, 'mass')!r}
+angle_style plantcell/bend
+angle_coeff 1 {u.to(KB, 'force_length')!r}
+run 0 post no
+""")
+    n = lmp.extract_global("nlocal")
+    x = lmp.numpy.extract_atom("x")
+    x[:n, :2] += u.to(0.5e-6, "length") * rng.uniform(-1, 1, (n, 2))
+    v = lmp.numpy.extract_atom("v")
+    v[:n, :2] = u.to(0.01, "velocity") * rng.standard_normal((n, 2))
+    pt.run_commands(lmp, f"fix nve all nve\nfix 2d all enforce2d\ntimestep {u.to(2e-9, 'time')!r}\n")
+
+
+def test_central_difference_matches_force(lmp):
+    bent_ring(lmp)
+    f, _ = pt.forces_energy(lmp)
+    fd = pt.central_difference(lmp, 1e-12, dims=(0, 1))
+    np.testing.assert_allclose(fd, f, rtol=0, atol=1e-6 * np.abs(f).max())
+
+
+def test_third_law_and_single(lmp):
+    bent_ring(lmp)
+    f, e = pt.forces_energy(lmp)
+    assert np.abs(f.sum(axis=0)).max() < 1e-12 * np.abs(f).max()
+    pt.run_commands(lmp, "compute al all angle/local eng\ncompute es all reduce sum c_al\n"
+                         "run 0 post no\n")
+    assert lmp.extract_compute("es", 0, 0) == pytest.approx(e, rel=1e-12)
+
+
+def test_newton_on_off_identical():
+    (f1, e1, x1), (f2, e2, x2) = pt.run_both_newton(lambda l: bent_ring(l, periodic=True), 300)
+    np.testing.assert_allclose(x1, x2, rtol=0, atol=1e-18)
+    np.testing.assert_allclose(f1, f2, rtol=1e-10, atol=1e-12 * np.abs(f1).max())
+    assert e1 == pytest.approx(e2, rel=1e-11)
+
+
+def test_restart_keeps_reference(tmp_path):
+    ref, got = pt.restart_roundtrip(lambda l: bent_ring(l, periodic=True), tmp_path, steps=100,
+                                    after_read=scenes.settings_commands(SI) + "fix nve all nve\nfix 2d all enforce2d\n")
+    np.testing.assert_allclose(got[0], ref[0], rtol=0, atol=1e-20)
+    np.testing.assert_allclose(got[1], ref[1], rtol=1e-12, atol=1e-14 * np.abs(ref[1]).max())
+
+
+def test_write_data_keeps_reference(tmp_path):
+    before = scenes.header_commands(SI) + "angle_style plantcell/bend\n"
+    ref, got = pt.data_roundtrip(bent_ring, tmp_path, before,
+                                 read_args="fix PLANTCELL_BEND NULL PLANTCELL_BEND")
+    tol = 1e-12 if pt.lammps_version() >= 20230208 else 1e-4
+    np.testing.assert_allclose(got[0], ref[0], rtol=0, atol=tol * np.abs(ref[0]).max())
+    assert "reference capture" in (tmp_path / "roundtrip.data").read_text()
+
+
+def test_same_in_si_and_micro(lmp):
+    res = {}
+    for u in (SI, MICRO):
+        inst = pt.new_lammps()
+        try:
+            bent_ring(inst, u)
+            f, e = pt.forces_energy(inst)
+            res[u.name] = (f * u.force, e * u.energy)
+        finally:
+            inst.close()
+    np.testing.assert_allclose(res["micro"][0], res["si"][0], rtol=1e-9,
+                               atol=1e-9 * np.abs(res["si"][0]).max())
+    assert res["micro"][1] == pytest.approx(res["si"][1], rel=1e-9)
+
+
+def test_folded_wall_stops_with_message(lmp):
+    three_atoms(lmp, phi=math.radians(179.9), ref="straight")
+    with pytest.raises(Exception, match="wall folded back on itself at atom 2"):
+        lmp.command("run 0 post no")
+
+
+@pytest.mark.mpi
+def test_one_vs_two_ranks(tmp_path):
+    text = scenes.box_commands(SI, 16e-6, periodic=True)
+    text += scenes.ring_commands(SI, 8, 10e-6, bonds=False, angles=True)
+    text += f"""
+mass 1 1.84e-12
+angle_style plantcell/bend
+angle_coeff 1 {KB!r}
+run 0 post no
+displace_atoms all random 0.5e-6 0.5e-6 0 8123 units box
+velocity all create 1e10 4711 loop geom
+fix nve all nve
+fix 2d all enforce2d
+timestep 2e-9
+run 400
+write_dump all custom final.dump id x y z fx fy fz modify sort id format float %.17g
+"""
+    _, one = pt.run_deck_mpi(text, tmp_path / "np1", 1)
+    _, two = pt.run_deck_mpi(text, tmp_path / "np2", 2)
+    assert re.search(r"(2 by 1 by 1|1 by 2 by 1) MPI processor grid",
+                     (tmp_path / "np2" / "log.lammps").read_text())
+    np.testing.assert_allclose(two[:, :3], one[:, :3], rtol=0, atol=1e-17)
+    np.testing.assert_allclose(two[:, 3:], one[:, 3:], rtol=1e-9,
+                               atol=1e-10 * np.abs(one[:, 3:]).max())
+
+
+BAD = [
+    ("angle_coeff 1", "expected angle type, k_b"),
+    ("angle_coeff 1 1e-12 reference", "expected angle type, k_b"),
+    ("angle_coeff 1 bendy", "k_b must be a finite number, got 'bendy'"),
+    ("angle_coeff 1 -1e-12", "k_b must be >= 0, got -1e-12"),
+    ("angle_coeff 1 1e-12 ref straight", "unknown keyword 'ref'"),
+    ("angle_coeff 1 1e-12 reference curved", "reference must be a finite number, got 'curved'"),
+    ("angle_coeff 1 1e-12 reference 180", "must be in (-180, 180) degrees, got 180"),
+    ("angle_style plantcell/bend soft", "takes no arguments, got 'soft'"),
+]
+
+
+@pytest.mark.parametrize("command,message", BAD, ids=[c.split(" ", 1)[1] for c, _ in BAD])
+def test_bad_input(command, message):
+    setup = scenes.box_commands(SI, 50e-6) + "angle_style plantcell/bend\n"
+    assert "Angle plantcell/bend:" in pt.assert_fails(command, message, setup=setup)
+
+
+def test_three_dimensional_scene_fails():
+    setup = """
+units si
+atom_style angle
+region box block -1e-5 1e-5 -1e-5 1e-5 -1e-5 1e-5 units box
+create_box 1 box angle/types 1 extra/angle/per/atom 1
+create_atoms 1 single 0 0 0 units box
+mass 1 1e-12
+angle_style plantcell/bend
+angle_coeff 1 1e-12
+"""
+    pt.assert_fails("run 0", "needs a 2-d simulation (dimension 2)", setup=setup)
