@@ -62,6 +62,15 @@ def forces_energy(lmp):
     return f, float(lmp.extract_compute("thermo_pe", 0, 0))
 
 
+def local_sum(lmp, compute_id, column):
+    """Sum of one column of a local compute (with two or more values) over all entries.
+
+    Reads the values through the library (not ``compute reduce``, whose syntax for local
+    inputs differs between LAMMPS versions). Single rank only.
+    """
+    return float(np.sum(lmp.numpy.extract_compute(compute_id, 2, 2)[:, column]))
+
+
 def positions(lmp):
     """Positions sorted by atom ID, shape (N, 3)."""
     return _by_tag(lmp, "x")[1]

@@ -134,9 +134,8 @@ def test_third_law_and_single(lmp):
     bent_ring(lmp)
     f, e = pt.forces_energy(lmp)
     assert np.abs(f.sum(axis=0)).max() < 1e-12 * np.abs(f).max()
-    pt.run_commands(lmp, "compute al all angle/local eng\ncompute es all reduce sum c_al\n"
-                         "run 0 post no\n")
-    assert lmp.extract_compute("es", 0, 0) == pytest.approx(e, rel=1e-12)
+    pt.run_commands(lmp, "compute al all angle/local theta eng\nrun 0 post no\n")
+    assert pt.local_sum(lmp, "al", column=1) == pytest.approx(e, rel=1e-12)
 
 
 def test_newton_on_off_identical():

@@ -132,11 +132,9 @@ def test_newtons_third_law_and_energy_sum(lmp):
     # energy equals the sum of per-bond energies from single(), via compute bond/local
     pt.run_commands(lmp, """
 compute bl all bond/local dist engpot force
-compute bsum all reduce sum c_bl[2]
-thermo_style custom step pe c_bsum
 run 0 post no
 """)
-    assert lmp.extract_compute("bsum", 0, 0) == pytest.approx(e, rel=1e-13)
+    assert pt.local_sum(lmp, "bl", column=1) == pytest.approx(e, rel=1e-13)
 
 
 def test_single_equals_compute(lmp):

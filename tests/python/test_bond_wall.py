@@ -170,9 +170,8 @@ def test_newtons_third_law_with_damping(lmp):
 def test_single_equals_compute(lmp):
     hexagon(lmp, gamma=0.0)
     f, e = pt.forces_energy(lmp)
-    pt.run_commands(lmp, "compute bl all bond/local dist engpot force\n"
-                         "compute esum all reduce sum c_bl[2]\nrun 0 post no\n")
-    assert lmp.extract_compute("esum", 0, 0) == pytest.approx(e, rel=1e-12)
+    pt.run_commands(lmp, "compute bl all bond/local dist engpot force\nrun 0 post no\n")
+    assert pt.local_sum(lmp, "bl", column=1) == pytest.approx(e, rel=1e-12)
     arr = lmp.numpy.extract_compute("bl", 2, 2)
     assert arr.shape[0] == 6 and np.all(np.abs(arr[:, 2]) > 0)
 
