@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's main job. Expects build/env.sh to be sourced (tools/plantcell demo does that).
+# The README's main job. Expects build/env.sh to be sourced (tools/run demo does that).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 out=${PLANTCELL_DEMO_OUT:-$PLANTCELL_BUILD/demo}

@@ -29,24 +29,27 @@ namespace LAMMPS_NS {
 namespace PlantCellCompat {
 
   // Full neighbour list for a pair style (a half list needs no shim: Pair::init_style()).
-  inline void request_full_list(Neighbor *neighbor, class Pair *pair)
+  // `instance` is the style's instance_me (protected, so the caller passes it).
+  inline void request_full_list(Neighbor *neighbor, class Pair *pair, int instance)
   {
 #if PLANTCELL_NEW_NEIGH_COMM_API
+    (void) instance;
     neighbor->add_request(pair, NeighConst::REQ_FULL);
 #else
-    int irequest = neighbor->request(pair, pair->instance_me);
+    int irequest = neighbor->request(pair, instance);
     neighbor->requests[irequest]->half = 0;
     neighbor->requests[irequest]->full = 1;
 #endif
   }
 
   // Occasional half list for a fix (built on demand by the fix).
-  inline void request_occasional_list(Neighbor *neighbor, class Fix *fix)
+  inline void request_occasional_list(Neighbor *neighbor, class Fix *fix, int instance)
   {
 #if PLANTCELL_NEW_NEIGH_COMM_API
+    (void) instance;
     neighbor->add_request(fix, NeighConst::REQ_OCCASIONAL);
 #else
-    int irequest = neighbor->request(fix, fix->instance_me);
+    int irequest = neighbor->request(fix, instance);
     neighbor->requests[irequest]->pair = 0;
     neighbor->requests[irequest]->fix = 1;
     neighbor->requests[irequest]->occasional = 1;

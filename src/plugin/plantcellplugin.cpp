@@ -12,7 +12,9 @@
 #include "angle_plantcell_bend.h"
 #include "bond_plantcell_pectin.h"
 #include "bond_plantcell_wall.h"
+#include "fix_plantcell_drying.h"
 #include "pair_plantcell_lj.h"
+#include "pair_plantcell_sph.h"
 
 using namespace LAMMPS_NS;
 
@@ -20,6 +22,11 @@ namespace {
 template <class T, class Base> Base *create_style(LAMMPS *lmp)
 {
   return new T(lmp);
+}
+
+template <class T, class Base> Base *create_fix(LAMMPS *lmp, int narg, char **arg)
+{
+  return new T(lmp, narg, arg);
 }
 
 void register_v1(lammpsplugin_regfunc reg, void *lmp, void *handle, const char *style,
@@ -53,4 +60,17 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
   register_v1(reg, lmp, handle, "pair", "plantcell/lj",
               "PLANTCELL LJ-type wall contacts, eqns (5)-(6), (23)",
               (lammpsplugin_factory1 *) &create_style<PairPlantCellLJ, Pair>);
+  register_v1(reg, lmp, handle, "pair", "plantcell/sph",
+              "PLANTCELL cell fluid SPH, eqns (10)-(16)",
+              (lammpsplugin_factory1 *) &create_style<PairPlantCellSPH, Pair>);
+
+  lammpsplugin_t fix;
+  fix.version = LAMMPS_VERSION;
+  fix.style = "fix";
+  fix.name = "plantcell/drying";
+  fix.info = "PLANTCELL per-cell registry, fluid density/mass integration, moisture schedule";
+  fix.author = "PLANTCELL developers";
+  fix.creator.v2 = (lammpsplugin_factory2 *) &create_fix<FixPlantCellDrying, Fix>;
+  fix.handle = handle;
+  (*reg)(&fix, lmp);
 }

@@ -1,0 +1,689 @@
+/* ----------------------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Contributing authors: the PLANTCELL developers
+
+   fix plantcell/drying: the per-cell registry (turgor P_T, osmotic potential Pi, permeability
+   L_p, cell height Z, smoothing-length ratio D/D0, wall geometry, fluid mass), the time
+   integration of the fluid's density and mass, and the health checks that stop a failing run.
+   Karunasena et al., Soft Matter 2014, eqns (13), (15), (17)-(19), section 2.5.
+------------------------------------------------------------------------- */
+
+#include "fix_plantcell_drying.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "math_const.h"
+#include "memory.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "pair.h"
+#include "plantcell_compat.h"
+#include "plantcell_sph_kernel.h"
+#include "plantcell_utils.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using MathConst::MY_PI;
+
+static const char STYLE[] = "Fix plantcell/drying";
+enum { SUM_AREA, SUM_PERIM, SUM_NFLUID, SUM_MFLUID, SUM_P, SUM_P2, SUM_RHO, SUM_FLUX, NSUM };
+enum { COMM_STATE };
+
+/* ---------------------------------------------------------------------- */
+
+FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
+    Fix(_lmp, narg, arg), ncell(0), wall_type(0), fluid_type(0), rhostar(nullptr),
+    drhostar(nullptr), rho0(0.0), k_mod(0.0), z0(0.0), beta(0.5), area_total(1),
+    check_every(100), density_tol(0.05), dtf(0.0), leaks_last(0), max_deviation(0.0),
+    comm_mode(COMM_STATE), sph(nullptr)
+{
+  using namespace PlantCellUtils;
+  double turgor = NAN, osmotic = NAN, perm = NAN;
+  bool have_osmotic = false;
+  int iarg = 3;
+  auto value = [&](const char *key) -> const char * {
+    if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword '{}' needs a value", STYLE, key);
+    return arg[iarg + 1];
+  };
+  while (iarg < narg) {
+    const char *key = arg[iarg];
+    if (strcmp(key, "wall") == 0 || strcmp(key, "fluid") == 0) {
+      const char *v = value(key);
+      const double t = numeric(FLERR, error, STYLE, key, v);
+      if (t != floor(t) || t < 1 || t > atom->ntypes)
+        error->all(FLERR, "{}: {} type must be an atom type 1-{}, got '{}'", STYLE, key,
+                   atom->ntypes, v);
+      (strcmp(key, "wall") == 0 ? wall_type : fluid_type) = (int) t;
+    } else if (strcmp(key, "turgor") == 0) {
+      turgor = numeric(FLERR, error, STYLE, "turgor", value(key));
+      require_non_negative(FLERR, error, STYLE, "turgor P_T", turgor);
+    } else if (strcmp(key, "osmotic") == 0) {
+      osmotic = numeric(FLERR, error, STYLE, "osmotic", value(key));
+      if (osmotic > 0.0)
+        error->all(FLERR, "{}: osmotic potential Pi must be <= 0, got {}", STYLE, osmotic);
+      have_osmotic = true;
+    } else if (strcmp(key, "permeability") == 0) {
+      perm = numeric(FLERR, error, STYLE, "permeability", value(key));
+      require_non_negative(FLERR, error, STYLE, "permeability L_p", perm);
+    } else if (strcmp(key, "height") == 0) {
+      z0 = numeric(FLERR, error, STYLE, "height", value(key));
+      require_positive(FLERR, error, STYLE, "height Z0", z0);
+    } else if (strcmp(key, "beta") == 0) {
+      beta = numeric(FLERR, error, STYLE, "beta", value(key));
+      if (beta < 0.0 || beta > 1.0)
+        error->all(FLERR, "{}: beta must be in [0, 1], got {}", STYLE, beta);
+    } else if (strcmp(key, "area") == 0) {
+      const char *v = value(key);
+      if (strcmp(v, "total") == 0)
+        area_total = 1;
+      else if (strcmp(v, "lateral") == 0)
+        area_total = 0;
+      else
+        error->all(FLERR, "{}: area must be total or lateral, got '{}'", STYLE, v);
+    } else if (strcmp(key, "check") == 0) {
+      const double c = numeric(FLERR, error, STYLE, "check", value(key));
+      if (c != floor(c) || c < 0)
+        error->all(FLERR, "{}: check must be an integer >= 0 (steps), got {}", STYLE, c);
+      check_every = (int) c;
+    } else if (strcmp(key, "density_tolerance") == 0) {
+      density_tol = numeric(FLERR, error, STYLE, "density_tolerance", value(key));
+      if (!(density_tol > 0.0 && density_tol < 1.0))
+        error->all(FLERR, "{}: density_tolerance must be in (0, 1), got {}", STYLE, density_tol);
+    } else
+      error->all(FLERR,
+                 "{}: unknown keyword '{}' (expected: wall, fluid, turgor, osmotic, "
+                 "permeability, height, beta, area, check, density_tolerance)",
+                 STYLE, key);
+    iarg += 2;
+  }
+  if (fluid_type == 0) error->all(FLERR, "{}: keyword 'fluid' (fluid atom type) is required", STYLE);
+  if (wall_type == fluid_type)
+    error->all(FLERR, "{}: wall and fluid must be different atom types, got {} for both", STYLE,
+               wall_type);
+  if (std::isnan(turgor)) error->all(FLERR, "{}: keyword 'turgor' (P_T) is required", STYLE);
+  if (std::isnan(perm))
+    error->all(FLERR, "{}: keyword 'permeability' (L_p, 0 for no osmotic flux) is required",
+               STYLE);
+  if (z0 <= 0.0) error->all(FLERR, "{}: keyword 'height' (Z0) is required", STYLE);
+  if (!have_osmotic) osmotic = -turgor;    // eqn (19) with Pi = -P_T (Table 1)
+  if (!atom->molecule_flag)
+    error->all(FLERR, "{}: needs molecule IDs (cell = molecule): use atom_style angle or full",
+               STYLE);
+  if (domain->dimension != 2)
+    error->all(FLERR, "{}: the cell model is 2-d: use 'dimension 2'", STYLE);
+
+  // number of cells = largest molecule ID
+  tagint mmax = 0, mmax_all = 0;
+  for (int i = 0; i < atom->nlocal; i++) mmax = MAX(mmax, atom->molecule[i]);
+  MPI_Allreduce(&mmax, &mmax_all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (mmax_all < 1) error->all(FLERR, "{}: no atom has a molecule (cell) ID >= 1", STYLE);
+  if (mmax_all > 10000000) error->all(FLERR, "{}: molecule IDs up to {} are too many cells", STYLE, mmax_all);
+  ncell = (int) mmax_all;
+  const int n1 = ncell + 1;
+  p_turgor.assign(n1, turgor);
+  p_osmotic.assign(n1, osmotic);
+  l_p.assign(n1, perm);
+  z_cell.assign(n1, z0);
+  d_ratio.assign(n1, 1.0);
+  area.assign(n1, 0.0);
+  perimeter.assign(n1, 0.0);
+  perimeter0.assign(n1, 0.0);
+  diameter0.assign(n1, 0.0);
+  area_c.assign(n1, 0.0);
+  nfluid.assign(n1, 0);
+  mfluid.assign(n1, 0.0);
+  mflux_total.assign(n1, 0.0);
+  flux_local.assign(n1, 0.0);
+  p_mean.assign(n1, 0.0);
+  p_sq.assign(n1, 0.0);
+  rho_mean.assign(n1, 0.0);
+
+  restart_global = 1;
+  restart_peratom = 1;
+  comm_forward = 2;
+  scalar_flag = 1;
+  extscalar = 0;
+  vector_flag = 1;
+  size_vector = 5;
+  extvector = 0;
+  array_flag = 1;
+  size_array_rows = ncell;
+  size_array_cols = 10;
+  extarray = 0;
+  global_freq = 1;
+
+  grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nmax; i++) rhostar[i] = drhostar[i] = 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixPlantCellDrying::~FixPlantCellDrying()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(rhostar);
+  memory->destroy(drhostar);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixPlantCellDrying::setmask()
+{
+  return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE | END_OF_STEP;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellDrying::init()
+{
+  int count = 0;
+  for (int i = 0; i < modify->nfix; i++)
+    if (strcmp(modify->fix[i]->style, style) == 0) count++;
+  if (count > 1) error->all(FLERR, "{}: only one instance is allowed, found {}", STYLE, count);
+  if (!atom->rmass_flag)
+    error->all(FLERR, "{}: needs per-atom masses (rmass); pair_style plantcell/sph creates them",
+               STYLE);
+
+  sph = force->pair_match("plantcell/sph", 1, 0);
+  bigint nf = 0, nf_all = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->type[i] == fluid_type) nf++;
+  MPI_Allreduce(&nf, &nf_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nf_all > 0 && !sph)
+    error->all(FLERR, "{}: fluid atoms of type {} need pair_style plantcell/sph (alone or in "
+               "hybrid/overlay)", STYLE, fluid_type);
+  if (sph) {
+    int dim = 0;
+    auto rho0_arr = static_cast<double **>(sph->extract("rho0", dim));
+    auto k_arr = static_cast<double **>(sph->extract("K", dim));
+    if (!rho0_arr || !k_arr || dim != 2)
+      error->all(FLERR, "{}: cannot read rho0 and K from pair plantcell/sph", STYLE);
+    rho0 = rho0_arr[fluid_type][fluid_type];
+    k_mod = k_arr[fluid_type][fluid_type];
+    if (!(rho0 > 0.0))
+      error->all(FLERR, "{}: pair plantcell/sph has no coefficients for fluid type {} {}", STYLE,
+                 fluid_type, fluid_type);
+  }
+  dtf = 0.5 * update->dt;
+
+  // wall particles of a cell must be numbered consecutively: tag range per cell
+  const int n1 = ncell + 1;
+  tag_min.assign(n1, MAXTAGINT);
+  tag_max.assign(n1, 0);
+  std::vector<bigint> nwall(n1, 0), nwall_all(n1, 0);
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (atom->type[i] != wall_type) continue;
+    const tagint c = atom->molecule[i];
+    if (c < 1 || c > ncell)
+      error->one(FLERR, "{}: wall atom {} has molecule ID {} outside 1-{}", STYLE, atom->tag[i], c,
+                 ncell);
+    tag_min[c] = MIN(tag_min[c], atom->tag[i]);
+    tag_max[c] = MAX(tag_max[c], atom->tag[i]);
+    nwall[c]++;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, tag_min.data(), n1, MPI_LMP_TAGINT, MPI_MIN, world);
+  MPI_Allreduce(MPI_IN_PLACE, tag_max.data(), n1, MPI_LMP_TAGINT, MPI_MAX, world);
+  MPI_Allreduce(nwall.data(), nwall_all.data(), n1, MPI_LMP_BIGINT, MPI_SUM, world);
+  for (int c = 1; c <= ncell; c++)
+    if (nwall_all[c] > 0 && (bigint) (tag_max[c] - tag_min[c] + 1) != nwall_all[c])
+      error->all(FLERR, "{}: the {} wall particles of cell {} must have consecutive atom IDs "
+                 "(found {}-{}); the tissue builder numbers them so", STYLE, nwall_all[c], c,
+                 tag_min[c], tag_max[c]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellDrying::setup(int /*vflag*/)
+{
+  end_of_step();
+}
+
+/* ----------------------------------------------------------------------
+   first call: fill unset masses from per-type masses and rho* = Z0 rho0 for fluid
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::setup_pre_force(int vflag)
+{
+  double *rmass = atom->rmass;
+  int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (rmass[i] <= 0.0) {
+      if (!atom->mass || !atom->mass_setflag[type[i]] || atom->mass[type[i]] <= 0.0)
+        error->one(FLERR, "{}: atom {} has no mass: set it per type ('mass') or per atom", STYLE,
+                   atom->tag[i]);
+      rmass[i] = atom->mass[type[i]];
+    }
+    if (type[i] == fluid_type && rhostar[i] <= 0.0) rhostar[i] = z0 * rho0;
+  }
+  pre_force(vflag);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellDrying::initial_integrate(int /*vflag*/)
+{
+  // eqn (16) half step; velocity Verlet: rho*(t+dt) = rho*(t) + dt/2 [D(t) + D(t+dt)]
+  int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (type[i] == fluid_type) rhostar[i] += dtf * drhostar[i];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellDrying::pre_force(int /*vflag*/)
+{
+  comm_mode = COMM_STATE;
+  PlantCellCompat::forward_comm(comm, this);
+  cell_geometry();
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixPlantCellDrying::rho_of(int i) const
+{
+  return rhostar[i] / z_cell[atom->molecule[i]];
+}
+
+/* ----------------------------------------------------------------------
+   one reduction per step: wall polygon area and perimeter (shoelace over the wall bonds,
+   oriented by consecutive atom IDs), fluid counts, mass, pressure, density; mass flux of the
+   last step. Then Z (eqn 18), D/D0 (eqn 13) and A_c (eqn 19) per cell.
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::cell_geometry()
+{
+  const int n1 = ncell + 1;
+  std::vector<double> sums(NSUM * n1, 0.0);
+  double **x = atom->x;
+  imageint *image = atom->image;
+  tagint *tag = atom->tag;
+  tagint *molecule = atom->molecule;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+
+  int **bondlist = neighbor->bondlist;
+  for (int n = 0; n < neighbor->nbondlist; n++) {
+    int a = bondlist[n][0], b = bondlist[n][1];
+    if (type[a] != wall_type || type[b] != wall_type) continue;
+    const tagint c = molecule[a];
+    if (molecule[b] != c) continue;    // pectin bond between cells
+    if (tag[b] < tag[a]) std::swap(a, b);
+    if (a >= nlocal) continue;          // newton_bond off: count each bond once
+    // orientation: counter-clockwise is increasing atom ID, closing from last to first
+    const tagint ta = tag[a], tb = tag[b];
+    int sign;
+    if (tb == ta + 1)
+      sign = 1;
+    else if (ta == tag_min[c] && tb == tag_max[c])
+      sign = -1;
+    else
+      error->one(FLERR, "{}: wall bond {}-{} of cell {} does not join consecutive wall "
+                 "particles", STYLE, ta, tb, c);
+    double pa[3];
+    domain->unmap(x[a], image[a], pa);
+    const double dx = x[b][0] - x[a][0], dy = x[b][1] - x[a][1];
+    const double pbx = pa[0] + dx, pby = pa[1] + dy;
+    sums[SUM_AREA * n1 + c] += 0.5 * sign * (pa[0] * pby - pbx * pa[1]);
+    sums[SUM_PERIM * n1 + c] += sqrt(dx * dx + dy * dy);
+  }
+
+  double dev_local = 0.0;
+  int dev_tag = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (type[i] != fluid_type) continue;
+    const tagint c = molecule[i];
+    const double rho = rho_of(i);
+    const double p = PlantCellSPH::pressure(rho, rho0, k_mod, p_turgor[c]);
+    sums[SUM_NFLUID * n1 + c] += 1.0;
+    sums[SUM_MFLUID * n1 + c] += atom->rmass[i];
+    sums[SUM_P * n1 + c] += p;
+    sums[SUM_P2 * n1 + c] += p * p;
+    sums[SUM_RHO * n1 + c] += rho;
+    double dev = fabs(rho / rho0 - 1.0);
+    if (!std::isfinite(dev) || !std::isfinite(x[i][0]) || !std::isfinite(atom->v[i][0]))
+      dev = 1e300;
+    if (dev > dev_local) {
+      dev_local = dev;
+      dev_tag = (int) tag[i];
+    }
+  }
+  // mass exchanged in the last final_integrate, reduced here with everything else
+  for (int c = 1; c <= ncell; c++) sums[SUM_FLUX * n1 + c] = flux_local[c];
+  MPI_Allreduce(MPI_IN_PLACE, sums.data(), NSUM * n1, MPI_DOUBLE, MPI_SUM, world);
+
+  struct {
+    double value;
+    int tag;
+  } in = {dev_local, dev_tag}, out;
+  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  max_deviation = out.value;
+
+  for (int c = 1; c <= ncell; c++) {
+    area[c] = sums[SUM_AREA * n1 + c];
+    perimeter[c] = sums[SUM_PERIM * n1 + c];
+    nfluid[c] = (int) sums[SUM_NFLUID * n1 + c];
+    mfluid[c] = sums[SUM_MFLUID * n1 + c];
+    const double nf = MAX(1.0, sums[SUM_NFLUID * n1 + c]);
+    p_mean[c] = sums[SUM_P * n1 + c] / nf;
+    p_sq[c] = sums[SUM_P2 * n1 + c] / nf;
+    rho_mean[c] = sums[SUM_RHO * n1 + c] / nf;
+    mflux_total[c] += sums[SUM_FLUX * n1 + c];
+    flux_local[c] = 0.0;
+    if (perimeter[c] > 0.0) {
+      if (area[c] <= 0.0)
+        error->all(FLERR, "{}: cell {} has wall polygon area {} <= 0: its wall particles must "
+                   "run counter-clockwise with increasing atom ID", STYLE, c, area[c]);
+      if (perimeter0[c] <= 0.0) {    // the fresh geometry, first step
+        perimeter0[c] = perimeter[c];
+        diameter0[c] = sqrt(4.0 * area[c] / MY_PI);
+      }
+      // eqn (18) with the cell's mean wall stretch lambda = P/P0 (README erratum 10)
+      const double lambda = perimeter[c] / perimeter0[c];
+      const double l6 = pow(lambda, 6.0);
+      const double alpha = sqrt(0.5 * (beta + sqrt(beta * beta - 4.0 * (beta - 1.0) / l6)));
+      z_cell[c] = alpha * lambda * z0;
+      d_ratio[c] = sqrt(4.0 * area[c] / MY_PI) / diameter0[c];    // eqn (13): D/D0
+      area_c[c] = perimeter[c] * z_cell[c] + (area_total ? 2.0 * area[c] : 0.0);
+    } else {
+      z_cell[c] = z0;
+      d_ratio[c] = 1.0;
+      area_c[c] = 0.0;
+    }
+  }
+
+  if (max_deviation > density_tol) {
+    if (max_deviation >= 1e300)
+      error->all(FLERR, "{}: atom {} has a non-finite position, velocity or density at step {}: "
+                 "the run went unstable (time step too large?)", STYLE, out.tag,
+                 update->ntimestep);
+    error->all(FLERR, "{}: density of fluid atom {} deviates by {:.3g} % from rho0 at step {} "
+               "(limit {:.3g} %): the fluid is compressed or torn apart, usually a time step "
+               "above the CFL limit or a leaking wall", STYLE, out.tag, 100.0 * max_deviation,
+               update->ntimestep, 100.0 * density_tol);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   osmotic mass flux, eqn (19): dm_i/dt = -A_c L_p rho_i (P_i + Pi) / n_i, integrated
+   implicitly (linearized backward Euler in m_i): the explicit step is unstable for Table 1
+   values (relaxation time ~1e-10 s << dt). rho* follows the mass (third term of eqn 15).
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::exchange_mass()
+{
+  const double dt = update->dt;
+  double *rmass = atom->rmass;
+  int *type = atom->type;
+  tagint *molecule = atom->molecule;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (type[i] != fluid_type) continue;
+    const tagint c = molecule[i];
+    if (l_p[c] <= 0.0 || area_c[c] <= 0.0 || nfluid[c] == 0) continue;
+    const double rho = rho_of(i);
+    const double p = PlantCellSPH::pressure(rho, rho0, k_mod, p_turgor[c]);
+    const double kflux = area_c[c] * l_p[c] * rho / nfluid[c];
+    const double dpdm = PlantCellSPH::pressure_slope(rho, rho0, k_mod) * rho / rmass[i];
+    const double dm = -dt * kflux * (p + p_osmotic[c]) / (1.0 + dt * kflux * dpdm);
+    const double mnew = rmass[i] + dm;
+    rhostar[i] *= mnew / rmass[i];
+    rmass[i] = mnew;
+    flux_local[c] += dm;    // reduced at the next cell_geometry()
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellDrying::final_integrate()
+{
+  int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (type[i] == fluid_type) rhostar[i] += dtf * drhostar[i];
+  exchange_mass();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellDrying::end_of_step()
+{
+  if (check_every > 0 && update->ntimestep % check_every == 0) {
+    leaks_last = count_leaks();
+    if (leaks_last > 0)
+      error->all(FLERR, "{}: {} fluid particle(s) outside their cell's wall at step {} (leak): "
+                 "the wall-fluid repulsion is too weak or the time step too large", STYLE,
+                 leaks_last, update->ntimestep);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   fluid particles outside their own cell's wall polygon (even-odd rule); every rank gets
+   all wall edges once (n_cells x N_w x 5 doubles)
+------------------------------------------------------------------------- */
+
+int FixPlantCellDrying::count_leaks()
+{
+  double **x = atom->x;
+  imageint *image = atom->image;
+  tagint *tag = atom->tag;
+  tagint *molecule = atom->molecule;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  std::vector<double> edges;
+  int **bondlist = neighbor->bondlist;
+  for (int n = 0; n < neighbor->nbondlist; n++) {
+    int a = bondlist[n][0], b = bondlist[n][1];
+    if (type[a] != wall_type || type[b] != wall_type || molecule[a] != molecule[b]) continue;
+    if (tag[b] < tag[a]) std::swap(a, b);
+    if (a >= nlocal) continue;
+    double pa[3];
+    domain->unmap(x[a], image[a], pa);
+    edges.insert(edges.end(), {(double) molecule[a], pa[0], pa[1], pa[0] + x[b][0] - x[a][0],
+                               pa[1] + x[b][1] - x[a][1]});
+  }
+  int nmine = (int) edges.size(), nprocs = comm->nprocs;
+  std::vector<int> counts(nprocs), displs(nprocs, 0);
+  MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+  std::vector<double> all(displs[nprocs - 1] + counts[nprocs - 1]);
+  MPI_Allgatherv(edges.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                 MPI_DOUBLE, world);
+  // edges by cell
+  std::vector<std::vector<int>> by_cell(ncell + 1);
+  for (size_t e = 0; e < all.size(); e += 5) by_cell[(int) all[e]].push_back((int) e);
+
+  int outside = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (type[i] != fluid_type) continue;
+    const auto &list = by_cell[molecule[i]];
+    if (list.empty()) continue;
+    double p[3];
+    domain->unmap(x[i], image[i], p);
+    bool in = false;
+    for (int e : list) {
+      const double x1 = all[e + 1], y1 = all[e + 2], x2 = all[e + 3], y2 = all[e + 4];
+      if ((y1 > p[1]) != (y2 > p[1]) && p[0] < x1 + (p[1] - y1) * (x2 - x1) / (y2 - y1)) in = !in;
+    }
+    if (!in) outside++;
+  }
+  int total = 0;
+  MPI_Allreduce(&outside, &total, 1, MPI_INT, MPI_SUM, world);
+  return total;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixPlantCellDrying::compute_scalar()
+{
+  return max_deviation;
+}
+
+/* ----------------------------------------------------------------------
+   0: max |rho/rho0 - 1|, 1: leaks at the last check, 2: mean fluid pressure,
+   3: total fluid mass, 4: total mass exchanged through the walls
+------------------------------------------------------------------------- */
+
+double FixPlantCellDrying::compute_vector(int n)
+{
+  if (n == 0) return max_deviation;
+  if (n == 1) return leaks_last;
+  double psum = 0.0, msum = 0.0, flux = 0.0, nf = 0.0;
+  for (int c = 1; c <= ncell; c++) {
+    psum += p_mean[c] * nfluid[c];
+    nf += nfluid[c];
+    msum += mfluid[c];
+    flux += mflux_total[c];
+  }
+  if (n == 2) return nf > 0 ? psum / nf : 0.0;
+  if (n == 3) return msum;
+  return flux;
+}
+
+/* ----------------------------------------------------------------------
+   per cell (row = cell - 1): area, perimeter, diameter sqrt(4A/pi), Z, D/D0, A_c,
+   fluid particles, fluid mass, mean pressure, mass exchanged
+------------------------------------------------------------------------- */
+
+double FixPlantCellDrying::compute_array(int i, int j)
+{
+  const int c = i + 1;
+  switch (j) {
+    case 0: return area[c];
+    case 1: return perimeter[c];
+    case 2: return sqrt(4.0 * MAX(area[c], 0.0) / MY_PI);
+    case 3: return z_cell[c];
+    case 4: return d_ratio[c];
+    case 5: return area_c[c];
+    case 6: return nfluid[c];
+    case 7: return mfluid[c];
+    case 8: return p_mean[c];
+    default: return mflux_total[c];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellDrying::grow_arrays(int nmax)
+{
+  memory->grow(rhostar, nmax, "plantcell/drying:rhostar");
+  memory->grow(drhostar, nmax, "plantcell/drying:drhostar");
+}
+
+void FixPlantCellDrying::copy_arrays(int i, int j, int /*delflag*/)
+{
+  rhostar[j] = rhostar[i];
+  drhostar[j] = drhostar[i];
+}
+
+int FixPlantCellDrying::pack_exchange(int i, double *buf)
+{
+  buf[0] = rhostar[i];
+  buf[1] = drhostar[i];
+  return 2;
+}
+
+int FixPlantCellDrying::unpack_exchange(int nlocal, double *buf)
+{
+  rhostar[nlocal] = buf[0];
+  drhostar[nlocal] = buf[1];
+  return 2;
+}
+
+int FixPlantCellDrying::pack_restart(int i, double *buf)
+{
+  buf[0] = 3;    // LAMMPS convention: first value = count including itself
+  buf[1] = rhostar[i];
+  buf[2] = drhostar[i];
+  return 3;
+}
+
+void FixPlantCellDrying::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  rhostar[nlocal] = extra[nlocal][m + 1];
+  drhostar[nlocal] = extra[nlocal][m + 2];
+}
+
+int FixPlantCellDrying::size_restart(int /*nlocal*/)
+{
+  return 3;
+}
+
+int FixPlantCellDrying::maxsize_restart()
+{
+  return 3;
+}
+
+/* ----------------------------------------------------------------------
+   global restart: per cell P0, D0, mass exchanged (the registry's history)
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  std::vector<double> buf;
+  buf.push_back(ncell);
+  for (int c = 1; c <= ncell; c++) {
+    buf.push_back(perimeter0[c]);
+    buf.push_back(diameter0[c]);
+    buf.push_back(mflux_total[c]);
+  }
+  int size = (int) (buf.size() * sizeof(double));
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(buf.data(), sizeof(double), buf.size(), fp);
+}
+
+void FixPlantCellDrying::restart(char *buf)
+{
+  auto *list = reinterpret_cast<double *>(buf);
+  const int n = (int) list[0];
+  if (n != ncell)
+    error->all(FLERR, "{}: restart file has {} cells, this system {}", STYLE, n, ncell);
+  for (int c = 1; c <= ncell; c++) {
+    perimeter0[c] = list[3 * c - 2];
+    diameter0[c] = list[3 * c - 1];
+    mflux_total[c] = list[3 * c];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixPlantCellDrying::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                          int * /*pbc*/)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    buf[m++] = rhostar[list[k]];
+    buf[m++] = atom->rmass[list[k]];
+  }
+  return m;
+}
+
+void FixPlantCellDrying::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    rhostar[i] = buf[m++];
+    atom->rmass[i] = buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixPlantCellDrying::memory_usage()
+{
+  return 2.0 * atom->nmax * sizeof(double) + 20.0 * (ncell + 1) * sizeof(double);
+}

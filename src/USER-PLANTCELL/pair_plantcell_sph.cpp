@@ -1,0 +1,415 @@
+/* ----------------------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Contributing authors: the PLANTCELL developers
+
+   Cell fluid: quartic-kernel SPH with a turgor equation of state and Morris-type viscosity,
+   per-cell smoothing length and cell height. Karunasena et al., Soft Matter 2014,
+   eqns (10)-(14), (16). Fluid particles of different cells never interact.
+------------------------------------------------------------------------- */
+
+#include "pair_plantcell_sph.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_plantcell_drying.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "plantcell_compat.h"
+#include "plantcell_sph_kernel.h"
+#include "plantcell_utils.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+static const char STYLE[] = "Pair plantcell/sph";
+static const char MASS_FIX_ID[] = "PLANTCELL_MASS";
+
+/* ---------------------------------------------------------------------- */
+
+PairPlantCellSPH::PairPlantCellSPH(LAMMPS *_lmp) :
+    Pair(_lmp), rho0(nullptr), k_mod(nullptr), mu(nullptr), h0(nullptr), hmax(nullptr),
+    cut(nullptr), cells(nullptr), pfac(nullptr), rho(nullptr), nmax(0)
+{
+  writedata = 1;
+  single_enable = 1;
+  restartinfo = 1;
+  comm_reverse = 1;
+  no_virial_fdotr_compute = 1;    // the viscous force is not central
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairPlantCellSPH::~PairPlantCellSPH()
+{
+  memory->destroy(pfac);
+  memory->destroy(rho);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(cut);
+    memory->destroy(rho0);
+    memory->destroy(k_mod);
+    memory->destroy(mu);
+    memory->destroy(h0);
+    memory->destroy(hmax);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPlantCellSPH::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  double **x = atom->x;
+  double **v = atom->v;
+  double **f = atom->f;
+  double *rmass = atom->rmass;
+  int *type = atom->type;
+  tagint *molecule = atom->molecule;
+  const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int newton_pair = force->newton_pair;
+  const int ftype = cells->fluid_type;
+  double *drho = cells->drhostar;
+  const double *zc = cells->z_cell.data();
+  const double *dr = cells->d_ratio.data();
+  const double *pt = cells->p_turgor.data();
+
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->grow(pfac, nmax, "pair:pfac");
+    memory->grow(rho, nmax, "pair:rho");
+  }
+  // per atom once: rho = rho*/Z (eqn 15) and P/rho^2 with P from eqn (14)
+  const double r0 = rho0[ftype][ftype], kk = k_mod[ftype][ftype];
+  for (int i = 0; i < nall; i++) {
+    drho[i] = 0.0;
+    if (type[i] != ftype) continue;
+    rho[i] = cells->rhostar[i] / zc[molecule[i]];
+    pfac[i] = PlantCellSPH::pressure(rho[i], r0, kk, pt[molecule[i]]) / (rho[i] * rho[i]);
+  }
+
+  const int inum = list->inum;
+  int *ilist = list->ilist;
+  int *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int itype = type[i];
+    if (itype != ftype) continue;
+    const tagint cell = molecule[i];
+    const double h = h0[itype][itype] * dr[cell];
+    const double cutsq_cell = 4.0 * h * h;
+    const double zinv = 1.0 / zc[cell];
+    const double two_mu = 2.0 * mu[itype][itype];
+    const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
+    const double mi = rmass[i];
+    int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      // only fluid pairs of one cell, decided before any arithmetic
+      if (type[j] != ftype || molecule[j] != cell) continue;
+      const double delx = xi - x[j][0];
+      const double dely = yi - x[j][1];
+      const double delz = zi - x[j][2];
+      const double rsq = delx * delx + dely * dely + delz * delz;
+      if (rsq >= cutsq_cell) continue;
+      const double r = sqrt(rsq);
+      const double wr = PlantCellSPH::kernel_derivative(r, h) / r;    // (1/r) dW/dr
+      const double mj = rmass[j];
+      const double dvx = v[i][0] - v[j][0];
+      const double dvy = v[i][1] - v[j][1];
+      const double dvz = v[i][2] - v[j][2];
+
+      // eqn (10): F_i = -m_i m_j (P_i/rho_i^2 + P_j/rho_j^2) (1/Z) grad_i W
+      const double fp = -mi * mj * (pfac[i] + pfac[j]) * zinv * wr;
+      // eqn (11): F_i = m_i m_j (mu_i + mu_j) v_ij / (rho_i rho_j) (1/Z) (1/r) dW/dr
+      const double fv = mi * mj * two_mu / (rho[i] * rho[j]) * zinv * wr;
+      const double fx = fp * delx + fv * dvx;
+      const double fy = fp * dely + fv * dvy;
+      const double fz = fp * delz + fv * dvz;
+      f[i][0] += fx;
+      f[i][1] += fy;
+      f[i][2] += fz;
+
+      // eqn (16) with the neighbour's mass (README erratum 8): d rho*_i/dt = sum m_j v_ij.grad_i W
+      const double vdotgrad = (dvx * delx + dvy * dely + dvz * delz) * wr;
+      drho[i] += mj * vdotgrad;
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+        drho[j] += mi * vdotgrad;
+      }
+      if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
+    }
+  }
+  if (newton_pair) PlantCellCompat::reverse_comm(comm, this);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPlantCellSPH::allocate()
+{
+  allocated = 1;
+  const int np1 = atom->ntypes + 1;
+  memory->create(setflag, np1, np1, "pair:setflag");
+  memory->create(cutsq, np1, np1, "pair:cutsq");
+  memory->create(cut, np1, np1, "pair:cut");
+  memory->create(rho0, np1, np1, "pair:rho0");
+  memory->create(k_mod, np1, np1, "pair:K");
+  memory->create(mu, np1, np1, "pair:mu");
+  memory->create(h0, np1, np1, "pair:h0");
+  memory->create(hmax, np1, np1, "pair:hmax");
+  for (int i = 0; i < np1; i++)
+    for (int j = 0; j < np1; j++) {
+      setflag[i][j] = 0;
+      cut[i][j] = rho0[i][j] = k_mod[i][j] = mu[i][j] = h0[i][j] = 0.0;
+      hmax[i][j] = 1.0;
+    }
+}
+
+/* ----------------------------------------------------------------------
+   pair_style plantcell/sph: per-atom masses (rmass) are needed; create them if the atom style
+   has none (fix property/atom, allowed before read_data)
+------------------------------------------------------------------------- */
+
+void PairPlantCellSPH::settings(int narg, char **arg)
+{
+  if (narg != 0) error->all(FLERR, "{}: takes no arguments, got '{}'", STYLE, arg[0]);
+  if (!atom->rmass_flag && modify->find_fix(MASS_FIX_ID) < 0)
+    modify->add_fix(std::string(MASS_FIX_ID) + " all property/atom rmass ghost yes");
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I I rho0 K mu h0 [hmax F]      (I = the fluid type)
+   pair_coeff I J none
+------------------------------------------------------------------------- */
+
+void PairPlantCellSPH::coeff(int narg, char **arg)
+{
+  if (narg < 3)
+    error->all(FLERR, "{}: expected I J rho0 K mu h0 [hmax F] or I J none, got {} values", STYLE,
+               narg);
+  if (!allocated) allocate();
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+
+  using namespace PlantCellUtils;
+  bool none = (strcmp(arg[2], "none") == 0);
+  double r0 = 0.0, k = 0.0, m = 0.0, h = 0.0, hm = 1.2;
+  if (none) {
+    if (narg != 3) error->all(FLERR, "{}: 'none' takes no further values", STYLE);
+  } else {
+    if (narg != 6 && narg != 8)
+      error->all(FLERR, "{}: expected I J rho0 K mu h0 [hmax F], got {} values", STYLE, narg);
+    r0 = numeric(FLERR, error, STYLE, "rho0", arg[2]);
+    k = numeric(FLERR, error, STYLE, "K", arg[3]);
+    m = numeric(FLERR, error, STYLE, "mu", arg[4]);
+    h = numeric(FLERR, error, STYLE, "h0", arg[5]);
+    require_positive(FLERR, error, STYLE, "rho0", r0);
+    require_positive(FLERR, error, STYLE, "K", k);
+    require_non_negative(FLERR, error, STYLE, "mu", m);
+    require_positive(FLERR, error, STYLE, "h0", h);
+    if (narg == 8) {
+      if (strcmp(arg[6], "hmax") != 0)
+        error->all(FLERR, "{}: unknown keyword '{}' (expected: hmax)", STYLE, arg[6]);
+      hm = numeric(FLERR, error, STYLE, "hmax", arg[7]);
+      if (hm < 1.0) error->all(FLERR, "{}: hmax must be >= 1, got {}", STYLE, hm);
+    }
+  }
+  int count = 0;
+  for (int i = ilo; i <= ihi; i++)
+    for (int j = MAX(jlo, i); j <= jhi; j++) {
+      if (!none && i != j)
+        error->all(FLERR, "{}: SPH coefficients are for the fluid type with itself (I = J), got "
+                   "{} {}; use 'none' for other pairs", STYLE, i, j);
+      rho0[i][j] = r0;
+      k_mod[i][j] = k;
+      mu[i][j] = m;
+      h0[i][j] = h;
+      hmax[i][j] = hm;
+      cut[i][j] = none ? 0.0 : 2.0 * h * hm;    // kernel support 2h, h up to hmax h0
+      setflag[i][j] = 1;
+      count++;
+    }
+  if (count == 0) error->all(FLERR, "{}: type ranges select no pair", STYLE);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPlantCellSPH::init_style()
+{
+  if (domain->dimension != 2)
+    error->all(FLERR, "{}: the cell fluid is 2-d (the cell height Z is a parameter): use "
+               "'dimension 2'", STYLE);
+  if (!atom->molecule_flag)
+    error->all(FLERR, "{}: needs molecule IDs (cell = molecule) to keep cells apart", STYLE);
+  if (!atom->rmass_flag)
+    error->all(FLERR, "{}: needs per-atom masses (rmass), created by 'pair_style plantcell/sph'",
+               STYLE);
+  if (!comm->ghost_velocity)
+    error->all(FLERR, "{}: viscosity and continuity need ghost velocities: use 'comm_modify vel "
+               "yes'", STYLE);
+  int ifix = modify->find_fix_by_style("^plantcell/drying$");
+  if (ifix < 0)
+    error->all(FLERR, "{}: needs fix plantcell/drying, the per-cell registry (turgor, cell "
+               "height, smoothing length)", STYLE);
+  cells = dynamic_cast<FixPlantCellDrying *>(modify->fix[ifix]);
+  const int ft = cells->fluid_type;
+  if (!setflag[ft][ft] || h0[ft][ft] <= 0.0)
+    error->all(FLERR, "{}: no coefficients for the fluid type {} of fix plantcell/drying", STYLE,
+               ft);
+  Pair::init_style();
+  if (comm->me == 0)
+    utils::logmesg(lmp, "{}: fluid type {}: rho0 = {:.6g}, K = {:.6g}, mu = {:.6g}, h0 = {:.6g}, "
+                   "cutoff 2 h0 hmax = {:.6g}, c0 = sqrt(7K/rho0) = {:.6g}, CFL dt <= 0.25 h0/c0 "
+                   "= {:.4g}\n", STYLE, ft, rho0[ft][ft], k_mod[ft][ft], mu[ft][ft], h0[ft][ft],
+                   cut[ft][ft], sqrt(7.0 * k_mod[ft][ft] / rho0[ft][ft]),
+                   0.25 * h0[ft][ft] / sqrt(7.0 * k_mod[ft][ft] / rho0[ft][ft]));
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairPlantCellSPH::init_one(int i, int j)
+{
+  if (!setflag[i][j])
+    error->all(FLERR, "{}: coefficients for types {} {} are not set (use 'none')", STYLE, i, j);
+  rho0[j][i] = rho0[i][j];
+  k_mod[j][i] = k_mod[i][j];
+  mu[j][i] = mu[i][j];
+  h0[j][i] = h0[i][j];
+  hmax[j][i] = hmax[i][j];
+  cut[j][i] = cut[i][j];
+  return cut[i][j];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPlantCellSPH::write_restart(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      fwrite(&setflag[i][j], sizeof(int), 1, fp);
+      if (setflag[i][j]) {
+        const double v[6] = {rho0[i][j], k_mod[i][j], mu[i][j], h0[i][j], hmax[i][j], cut[i][j]};
+        fwrite(v, sizeof(double), 6, fp);
+      }
+    }
+}
+
+void PairPlantCellSPH::read_restart(FILE *fp)
+{
+  allocate();
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (comm->me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
+      MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
+      if (!setflag[i][j]) continue;
+      double v[6];
+      if (comm->me == 0) utils::sfread(FLERR, v, sizeof(double), 6, fp, nullptr, error);
+      MPI_Bcast(v, 6, MPI_DOUBLE, 0, world);
+      rho0[i][j] = v[0];
+      k_mod[i][j] = v[1];
+      mu[i][j] = v[2];
+      h0[i][j] = v[3];
+      hmax[i][j] = v[4];
+      cut[i][j] = v[5];
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPlantCellSPH::write_data(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++) {
+    if (cut[i][i] > 0.0)
+      fmt::print(fp, "{} {} {} {} {} hmax {}\n", i, rho0[i][i], k_mod[i][i], mu[i][i], h0[i][i],
+                 hmax[i][i]);
+    else
+      fmt::print(fp, "{} none\n", i);
+  }
+}
+
+void PairPlantCellSPH::write_data_all(FILE *fp)
+{
+  for (int i = 1; i <= atom->ntypes; i++)
+    for (int j = i; j <= atom->ntypes; j++) {
+      if (cut[i][j] > 0.0)
+        fmt::print(fp, "{} {} {} {} {} {} hmax {}\n", i, j, rho0[i][j], k_mod[i][j], mu[i][j],
+                   h0[i][j], hmax[i][j]);
+      else
+        fmt::print(fp, "{} {} none\n", i, j);
+    }
+}
+
+/* ----------------------------------------------------------------------
+   the central (pressure) part of eqn (10) for a pair at rest; no potential energy
+------------------------------------------------------------------------- */
+
+double PairPlantCellSPH::single(int i, int j, int itype, int jtype, double rsq,
+                                double /*factor_coul*/, double /*factor_lj*/, double &fforce)
+{
+  fforce = 0.0;
+  if (!cells || itype != cells->fluid_type || jtype != itype) return 0.0;
+  tagint *molecule = atom->molecule;
+  if (molecule[i] != molecule[j]) return 0.0;
+  const tagint c = molecule[i];
+  const double h = h0[itype][itype] * cells->d_ratio[c];
+  const double r = sqrt(rsq);
+  if (r >= 2.0 * h) return 0.0;
+  const double ri = cells->rho_of(i), rj = cells->rho_of(j);
+  const double r0 = rho0[itype][itype], kk = k_mod[itype][itype], p = cells->p_turgor[c];
+  const double pf = PlantCellSPH::pressure(ri, r0, kk, p) / (ri * ri) +
+      PlantCellSPH::pressure(rj, r0, kk, p) / (rj * rj);
+  fforce = -atom->rmass[i] * atom->rmass[j] * pf / cells->z_cell[c] *
+      PlantCellSPH::kernel_derivative(r, h) / r;
+  return 0.0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void *PairPlantCellSPH::extract(const char *str, int &dim)
+{
+  dim = 2;
+  if (strcmp(str, "rho0") == 0) return (void *) rho0;
+  if (strcmp(str, "K") == 0) return (void *) k_mod;
+  if (strcmp(str, "mu") == 0) return (void *) mu;
+  if (strcmp(str, "h0") == 0) return (void *) h0;
+  return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairPlantCellSPH::pack_reverse_comm(int n, int first, double *buf)
+{
+  double *drho = cells->drhostar;
+  for (int k = 0; k < n; k++) buf[k] = drho[first + k];
+  return n;
+}
+
+void PairPlantCellSPH::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  double *drho = cells->drhostar;
+  for (int k = 0; k < n; k++) drho[list[k]] += buf[k];
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairPlantCellSPH::memory_usage()
+{
+  return Pair::memory_usage() + 2.0 * nmax * sizeof(double);
+}

@@ -1,0 +1,54 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Contributing authors: the PLANTCELL developers
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(plantcell/sph,PairPlantCellSPH);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_PLANTCELL_SPH_H
+#define LMP_PAIR_PLANTCELL_SPH_H
+
+#include "pair.h"
+
+namespace LAMMPS_NS {
+
+class PairPlantCellSPH : public Pair {
+ public:
+  PairPlantCellSPH(class LAMMPS *);
+  ~PairPlantCellSPH() override;
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_data(FILE *) override;
+  void write_data_all(FILE *) override;
+  double single(int, int, int, int, double, double, double, double &) override;
+  void *extract(const char *, int &) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+ protected:
+  double **rho0, **k_mod, **mu, **h0, **hmax;    // per type pair (fluid-fluid)
+  double **cut;
+  class FixPlantCellDrying *cells;               // the per-cell registry
+  double *pfac;                                  // per atom: P / rho^2
+  double *rho;                                   // per atom: rho = rho* / Z
+  int nmax;
+
+  void allocate();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

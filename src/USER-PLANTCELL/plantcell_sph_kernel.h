@@ -1,0 +1,52 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   The SPH formulas of the cell fluid, each written once:
+   quartic kernel (12) and the Tait-like equation of state (14), Karunasena et al. 2014.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PLANTCELL_SPH_KERNEL_H
+#define LMP_PLANTCELL_SPH_KERNEL_H
+
+#include <cmath>
+
+namespace LAMMPS_NS {
+namespace PlantCellSPH {
+
+  // eqn (12): W = 15/(7 pi h^2) (2/3 - 9/8 S^2 + 19/24 S^3 - 5/32 S^4), S = r/h <= 2 (2-d)
+  inline double kernel(double r, double h)
+  {
+    const double s = r / h;
+    if (s >= 2.0) return 0.0;
+    const double norm = 15.0 / (7.0 * M_PI * h * h);
+    return norm * (2.0 / 3.0 - 9.0 / 8.0 * s * s + 19.0 / 24.0 * s * s * s - 5.0 / 32.0 * s * s * s * s);
+  }
+
+  // dW/dr of eqn (12); the gradient is grad_i W_ij = dW/dr (x_i - x_j) / r
+  inline double kernel_derivative(double r, double h)
+  {
+    const double s = r / h;
+    if (s >= 2.0) return 0.0;
+    const double norm = 15.0 / (7.0 * M_PI * h * h * h);
+    return norm * (-9.0 / 4.0 * s + 19.0 / 8.0 * s * s - 5.0 / 8.0 * s * s * s);
+  }
+
+  // eqn (14): P = P_T + K [(rho/rho0)^7 - 1]
+  inline double pressure(double rho, double rho0, double k_mod, double p_turgor)
+  {
+    const double q = rho / rho0, q2 = q * q, q3 = q2 * q;
+    return p_turgor + k_mod * (q3 * q3 * q - 1.0);
+  }
+
+  // dP/drho of eqn (14)
+  inline double pressure_slope(double rho, double rho0, double k_mod)
+  {
+    const double q = rho / rho0, q2 = q * q;
+    return 7.0 * k_mod / rho0 * q2 * q2 * q2;
+  }
+
+}    // namespace PlantCellSPH
+}    // namespace LAMMPS_NS
+
+#endif

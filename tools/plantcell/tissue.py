@@ -1,0 +1,295 @@
+"""Hexagonal plant-tissue builder for PLANTCELL (LAMMPS data file + coefficient include).
+
+Cells are regular hexagons (flat top) whose area equals that of a circle of diameter D0, laid
+out in rings around a centre cell (1, 7, 19, 37 cells for 0-3 rings) with a pectin gap T_p
+between neighbouring walls; cells may be removed to make voids. Each cell has N_w wall
+particles evenly spaced along its perimeter (N_w divisible by 6, so a particle sits on every
+corner) and fluid particles on a square grid at the same spacing.
+
+Numbering and types: cell c is molecule c; its wall particles have consecutive atom IDs running
+counter-clockwise (fix plantcell/drying relies on this), followed by its fluid particles.
+Atom types: 1 wall, 2 fluid. Bond types: 1 wall element (k -> k+1), 2 pectin. Angle type 1:
+bending (k-1, k, k+1).
+
+Pectin pairing rule: two neighbouring cells have parallel facing edges whose particles lie
+exactly opposite each other, T_p apart; each such pair gets a pectin bond. A corner particle
+ends two edges and so is paired across each of them: at a triple junction the three corner
+particles are joined pairwise (three bonds).
+
+    python3 -m plantcell.tissue --rings 2 --out tissue19.data
+"""
+
+import argparse
+import math
+import pathlib
+import sys
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import params as _params
+
+# axial directions of the six neighbours of a flat-top hexagon cell
+_AXIAL = [(1, 0), (0, 1), (-1, 1), (-1, 0), (0, -1), (1, -1)]
+
+
+@dataclass
+class Tissue:
+    """A built tissue. Lengths in metres, masses in kg (SI)."""
+
+    positions: np.ndarray          # (N, 2)
+    types: np.ndarray              # (N,) 1 wall, 2 fluid
+    molecules: np.ndarray          # (N,) cell IDs 1..ncell
+    bonds: list                    # (type, id1, id2), 1-based IDs
+    angles: list                   # (type, id1, id2, id3)
+    masses: dict                   # type -> mass
+    spacing: float                 # wall particle spacing L0 (= fluid grid spacing)
+    side: float                    # hexagon side
+    centres: np.ndarray            # (ncell, 2)
+    rings: dict = field(default_factory=dict)   # cell ID -> ring index (0 = centre)
+
+    @property
+    def ncell(self):
+        return len(self.centres)
+
+    def count(self, atom_type, cell=None):
+        sel = self.types == atom_type
+        if cell is not None:
+            sel &= self.molecules == cell
+        return int(sel.sum())
+
+
+def hexagon_side(diameter):
+    """Side of the regular hexagon whose area equals that of a circle of ``diameter``."""
+    area = math.pi * diameter ** 2 / 4.0
+    return math.sqrt(2.0 * area / (3.0 * math.sqrt(3.0)))
+
+
+def hexagon_vertices(side, centre=(0.0, 0.0)):
+    """Vertices of a flat-top hexagon, counter-clockwise from angle 0."""
+    ang = np.arange(6) * math.pi / 3.0
+    return np.column_stack([centre[0] + side * np.cos(ang), centre[1] + side * np.sin(ang)])
+
+
+def wall_points(side, n_wall, centre=(0.0, 0.0)):
+    """``n_wall`` points evenly spaced counter-clockwise along the hexagon, one on each corner."""
+    if n_wall % 6 != 0 or n_wall < 6:
+        raise ValueError(f"n_wall must be a positive multiple of 6, got {n_wall}")
+    v = hexagon_vertices(side, centre)
+    per = n_wall // 6
+    pts = []
+    for k in range(6):
+        a, b = v[k], v[(k + 1) % 6]
+        for j in range(per):
+            pts.append(a + (b - a) * j / per)
+    return np.array(pts)
+
+
+def inside_hexagon(points, side, centre, margin):
+    """Points at least ``margin`` inside a flat-top hexagon."""
+    p = points - np.asarray(centre)
+    apothem = side * math.sqrt(3.0) / 2.0
+    normals = np.array([[math.cos(a), math.sin(a)] for a in (np.arange(6) * math.pi / 3 + math.pi / 6)])
+    d = p @ normals.T
+    return np.all(d <= apothem - margin, axis=1)
+
+
+def fluid_points(side, spacing, centre=(0.0, 0.0), clearance=0.95, wall=None):
+    """Square-grid fluid points (pitch ``spacing``) inside the hexagon.
+
+    The grid is centred on the cell (the centre between four grid points, or on one) and cut
+    at a distance from the wall line; of these candidates the one with the most points is
+    taken whose every point keeps at least ``clearance`` x spacing from every wall particle.
+    The default 0.95 keeps the fluid outside the wall-fluid LJ range r0 = spacing at the start
+    (pair plantcell/lj balances the turgor load near r0/r = 1.1), so a run starts without an
+    initial LJ kick; it gives 588 fluid particles for the default 96-particle cell (the paper
+    packs 656, half a spacing from the wall).
+    """
+    if wall is None:
+        raise ValueError("fluid_points needs the wall particle positions")
+    n = int(math.ceil(side / spacing)) + 2
+    best = None
+    for ox, oy in ((0.5, 0.5), (0.0, 0.0)):
+        gx, gy = np.meshgrid((np.arange(-n, n + 1) + ox) * spacing,
+                             (np.arange(-n, n + 1) + oy) * spacing)
+        grid = np.column_stack([gx.ravel(), gy.ravel()]) + np.asarray(centre)
+        for margin in np.linspace(0.0, 1.5, 151) * spacing:
+            sel = grid[inside_hexagon(grid, side, centre, margin)]
+            if len(sel) == 0:
+                continue
+            d = np.min(np.linalg.norm(sel[:, None, :] - wall[None, :, :], axis=2))
+            if d >= clearance * spacing * (1 - 1e-9):
+                if best is None or len(sel) > len(best):
+                    best = sel
+                break
+    if best is None:
+        raise ValueError(f"no fluid grid keeps {clearance} spacings from the wall")
+    return best
+
+
+def cell_layout(rings, voids=()):
+    """Axial coordinates of the cells: ``rings`` rings around a centre; ``voids`` removed
+    (indices into the ring-ordered list, 0 = centre). Returns [(q, r, ring)]."""
+    cells = [(0, 0, 0)]
+    for k in range(1, rings + 1):
+        q, r = -k, k          # start in direction 4 (-1, +1) scaled by k... walk the ring
+        q, r = _AXIAL[4][0] * k, _AXIAL[4][1] * k
+        for side in range(6):
+            for _ in range(k):
+                cells.append((q, r, k))
+                q += _AXIAL[side][0]
+                r += _AXIAL[side][1]
+    for v in voids:
+        if not 0 <= v < len(cells):
+            raise ValueError(f"void index {v} outside 0-{len(cells) - 1}")
+    return [c for i, c in enumerate(cells) if i not in set(voids)]
+
+
+def build(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, voids=(),
+          height=100e-6, rho0=1000.0, wall_mass_fraction=0.1, seed=None):
+    """Build a tissue (SI units).
+
+    Parameters
+    ----------
+    rings : int
+        Rings of cells around the centre cell: 0, 1, 2, 3 give 1, 7, 19, 37 cells.
+    diameter : float
+        D0 (m): each hexagon has the area of a circle of this diameter.
+    n_wall : int
+        Wall particles per cell (multiple of 6).
+    clearance : float
+        Smallest distance of a fluid particle from a wall particle, in wall spacings (see
+        :func:`fluid_points`).
+    pectin_gap : float
+        T_p (m), the gap between facing walls and the pectin bond rest length.
+    voids : sequence of int
+        Cells (ring-ordered indices, 0 = centre) left out.
+    height, rho0, wall_mass_fraction : float
+        Z0 (m), fluid density (kg/m^3), wall mass / fluid mass. A fluid particle gets the mass
+        of its grid square, rho0 spacing^2 Z0 (SPH-consistent); the wall gets
+        wall_mass_fraction x rho0 x (pi D0^2 / 4) x Z0 (Table 1: 10 % of the cell's fluid mass).
+    seed : None
+        Reserved (the layout is deterministic).
+    """
+    if rings < 0:
+        raise ValueError(f"rings must be >= 0, got {rings}")
+    if not diameter > 0 or not pectin_gap > 0 or not height > 0:
+        raise ValueError("diameter, pectin_gap and height must be > 0")
+    side = hexagon_side(diameter)
+    spacing = 6.0 * side / n_wall
+    pitch = math.sqrt(3.0) * side + pectin_gap      # centre-to-centre distance
+    layout = cell_layout(rings, voids)
+    centres, ring_of = [], {}
+    for idx, (q, r, k) in enumerate(layout):
+        # flat-top axial -> cartesian: neighbours at 30 deg + n 60 deg, distance `pitch`
+        x = pitch * (math.sqrt(3.0) / 2.0 * q)
+        y = pitch * (0.5 * q + r)
+        centres.append((x, y))
+        ring_of[idx + 1] = k
+    centres = np.array(centres)
+
+    pos, typ, mol, bonds, angles = [], [], [], [], []
+    wall_ids = {}
+    for c, centre in enumerate(centres, start=1):
+        w = wall_points(side, n_wall, centre)
+        first = len(pos) + 1
+        ids = list(range(first, first + n_wall))
+        wall_ids[c] = (ids, w)
+        pos.extend(w)
+        typ.extend([1] * n_wall)
+        mol.extend([c] * n_wall)
+        for k in range(n_wall):
+            bonds.append((1, ids[k], ids[(k + 1) % n_wall]))
+            angles.append((1, ids[k - 1], ids[k], ids[(k + 1) % n_wall]))
+        f = fluid_points(side, spacing, centre, clearance, w)
+        pos.extend(f)
+        typ.extend([2] * len(f))
+        mol.extend([c] * len(f))
+
+    # pectin: wall particles of different cells exactly T_p apart (facing edges)
+    all_w = np.vstack([wall_ids[c][1] for c in wall_ids])
+    all_id = np.concatenate([wall_ids[c][0] for c in wall_ids])
+    all_c = np.concatenate([[c] * n_wall for c in wall_ids])
+    tol = 1e-6 * pectin_gap
+    seen = set()
+    for a in range(len(all_w)):
+        d = np.linalg.norm(all_w - all_w[a], axis=1)
+        for b in np.nonzero((np.abs(d - pectin_gap) < tol) & (all_c != all_c[a]))[0]:
+            key = (min(all_id[a], all_id[b]), max(all_id[a], all_id[b]))
+            if key not in seen:
+                seen.add(key)
+                bonds.append((2, key[0], key[1]))
+
+    m_fluid_table = rho0 * math.pi * diameter ** 2 / 4.0 * height
+    masses = {1: wall_mass_fraction * m_fluid_table / n_wall, 2: rho0 * spacing ** 2 * height}
+    return Tissue(np.array(pos), np.array(typ), np.array(mol), bonds, angles, masses, spacing,
+                  side, centres, ring_of)
+
+
+def write_data(tissue, path, title="PLANTCELL tissue", margin=None):
+    """Write a LAMMPS data file (atom_style angle, 2-d, SI units)."""
+    path = pathlib.Path(path)
+    p = tissue.positions
+    margin = margin if margin is not None else 0.25 * (p[:, 0].max() - p[:, 0].min()) + 20e-6
+    lo, hi = p.min(axis=0) - margin, p.max(axis=0) + margin
+    lines = [f"# {title} (written by plantcell.tissue, units si)", "",
+             f"{len(p)} atoms", "2 atom types", f"{len(tissue.bonds)} bonds", "2 bond types",
+             f"{len(tissue.angles)} angles", "1 angle types", "",
+             f"{lo[0]!r} {hi[0]!r} xlo xhi", f"{lo[1]!r} {hi[1]!r} ylo yhi",
+             "-1e-06 1e-06 zlo zhi", "", "Masses", ""]
+    lines += [f"{t} {m!r}" for t, m in sorted(tissue.masses.items())]
+    lines += ["", "Atoms # angle", ""]
+    lines += [f"{i + 1} {tissue.molecules[i]} {tissue.types[i]} {p[i, 0]!r} {p[i, 1]!r} 0.0"
+              for i in range(len(p))]
+    lines += ["", "Bonds", ""]
+    lines += [f"{k + 1} {t} {a} {b}" for k, (t, a, b) in enumerate(tissue.bonds)]
+    lines += ["", "Angles", ""]
+    lines += [f"{k + 1} {t} {a} {b} {c}" for k, (t, a, b, c) in enumerate(tissue.angles)]
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+def write_coefficients(tissue, path, parameters="apple"):
+    """Write the LAMMPS include that matches the data file: geometry-dependent variables
+    (spacing, smoothing length, LJ ranges) on top of the parameter file's ``pc_*`` values."""
+    values, units = _params.read(parameters)
+    if units != "si":
+        raise ValueError(f"the builder writes SI data; parameter file has units {units}")
+    s = tissue.spacing
+    text = f"""# PLANTCELL coefficients for {tissue.ncell} cell(s), written by plantcell.tissue
+# needs: include of the parameter file (pc_* variables) before this file
+variable pc_spacing equal {s!r}          # m, wall spacing L0 = fluid grid spacing
+variable pc_h0      equal {values['pc_h0_ratio'] * s!r}    # m, initial smoothing length h0, eqn (13)
+variable pc_ncell   equal {tissue.ncell}
+"""
+    path = pathlib.Path(path)
+    path.write_text(text)
+    return path
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python3 -m plantcell.tissue",
+                                 description="Build a hexagonal PLANTCELL tissue (SI units).")
+    ap.add_argument("--rings", type=int, default=0, help="rings around the centre cell: 0,1,2,3 -> 1,7,19,37 cells")
+    ap.add_argument("--diameter", type=float, default=150e-6, help="D0 in m (default 150e-6)")
+    ap.add_argument("--n-wall", type=int, default=96, help="wall particles per cell (multiple of 6)")
+    ap.add_argument("--clearance", type=float, default=0.95,
+                    help="smallest fluid-wall particle distance in spacings (default 0.95)")
+    ap.add_argument("--pectin-gap", type=float, default=8e-6, help="T_p in m")
+    ap.add_argument("--voids", type=int, nargs="*", default=[], help="cells to leave out (0 = centre)")
+    ap.add_argument("--parameters", default="apple", help="parameter file stem or path")
+    ap.add_argument("--out", required=True, help="data file to write; the include goes to <out>.coeffs")
+    args = ap.parse_args(argv)
+    try:
+        t = build(args.rings, args.diameter, args.n_wall, args.clearance, args.pectin_gap, args.voids)
+    except ValueError as err:
+        ap.error(str(err))
+    write_data(t, args.out)
+    write_coefficients(t, args.out + ".coeffs", args.parameters)
+    print(f"{args.out}: {t.ncell} cells, {len(t.positions)} atoms "
+          f"({t.count(1)} wall, {t.count(2)} fluid), {len(t.bonds)} bonds, {len(t.angles)} angles")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
