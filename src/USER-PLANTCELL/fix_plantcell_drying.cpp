@@ -43,7 +43,7 @@ enum { COMM_STATE };
 
 FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), ncell(0), wall_type(0), fluid_type(0), rhostar(nullptr),
-    drhostar(nullptr), rho0(0.0), k_mod(0.0), z0(0.0), beta(0.5), area_total(1),
+    drhostar(nullptr), visc_corr(nullptr), trace_m(nullptr), rho0(0.0), k_mod(0.0), z0(0.0), beta(0.5), area_total(1),
     check_every(100), density_tol(0.05), dtf(0.0), leaks_last(0), max_deviation(0.0),
     comm_mode(COMM_STATE), sph(nullptr)
 {
@@ -150,7 +150,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
 
   restart_global = 1;
   restart_peratom = 1;
-  comm_forward = 2;
+  comm_forward = 3;
   scalar_flag = 1;
   extscalar = 0;
   vector_flag = 1;
@@ -165,7 +165,10 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
-  for (int i = 0; i < atom->nmax; i++) rhostar[i] = drhostar[i] = 0.0;
+  for (int i = 0; i < atom->nmax; i++) {
+    rhostar[i] = drhostar[i] = trace_m[i] = 0.0;
+    visc_corr[i] = 1.0;
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -176,6 +179,8 @@ FixPlantCellDrying::~FixPlantCellDrying()
   atom->delete_callback(id, Atom::RESTART);
   memory->destroy(rhostar);
   memory->destroy(drhostar);
+  memory->destroy(visc_corr);
+  memory->destroy(trace_m);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -314,8 +319,10 @@ void FixPlantCellDrying::cell_geometry()
   int *type = atom->type;
   const int nlocal = atom->nlocal;
 
+  // Neighbor keeps no bond list (and an undefined count) without a bond style
   int **bondlist = neighbor->bondlist;
-  for (int n = 0; n < neighbor->nbondlist; n++) {
+  const int nbondlist = force->bond ? neighbor->nbondlist : 0;
+  for (int n = 0; n < nbondlist; n++) {
     int a = bondlist[n][0], b = bondlist[n][1];
     if (type[a] != wall_type || type[b] != wall_type) continue;
     const tagint c = molecule[a];
@@ -481,8 +488,10 @@ int FixPlantCellDrying::count_leaks()
   int *type = atom->type;
   const int nlocal = atom->nlocal;
   std::vector<double> edges;
+  // Neighbor keeps no bond list (and an undefined count) without a bond style
   int **bondlist = neighbor->bondlist;
-  for (int n = 0; n < neighbor->nbondlist; n++) {
+  const int nbondlist = force->bond ? neighbor->nbondlist : 0;
+  for (int n = 0; n < nbondlist; n++) {
     int a = bondlist[n][0], b = bondlist[n][1];
     if (type[a] != wall_type || type[b] != wall_type || molecule[a] != molecule[b]) continue;
     if (tag[b] < tag[a]) std::swap(a, b);
@@ -578,34 +587,40 @@ void FixPlantCellDrying::grow_arrays(int nmax)
 {
   memory->grow(rhostar, nmax, "plantcell/drying:rhostar");
   memory->grow(drhostar, nmax, "plantcell/drying:drhostar");
+  memory->grow(visc_corr, nmax, "plantcell/drying:visc_corr");
+  memory->grow(trace_m, nmax, "plantcell/drying:trace_m");
 }
 
 void FixPlantCellDrying::copy_arrays(int i, int j, int /*delflag*/)
 {
   rhostar[j] = rhostar[i];
   drhostar[j] = drhostar[i];
+  visc_corr[j] = visc_corr[i];
 }
 
 int FixPlantCellDrying::pack_exchange(int i, double *buf)
 {
   buf[0] = rhostar[i];
   buf[1] = drhostar[i];
-  return 2;
+  buf[2] = visc_corr[i];
+  return 3;
 }
 
 int FixPlantCellDrying::unpack_exchange(int nlocal, double *buf)
 {
   rhostar[nlocal] = buf[0];
   drhostar[nlocal] = buf[1];
-  return 2;
+  visc_corr[nlocal] = buf[2];
+  return 3;
 }
 
 int FixPlantCellDrying::pack_restart(int i, double *buf)
 {
-  buf[0] = 3;    // LAMMPS convention: first value = count including itself
+  buf[0] = 4;    // LAMMPS convention: first value = count including itself
   buf[1] = rhostar[i];
   buf[2] = drhostar[i];
-  return 3;
+  buf[3] = visc_corr[i];
+  return 4;
 }
 
 void FixPlantCellDrying::unpack_restart(int nlocal, int nth)
@@ -615,16 +630,17 @@ void FixPlantCellDrying::unpack_restart(int nlocal, int nth)
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
   rhostar[nlocal] = extra[nlocal][m + 1];
   drhostar[nlocal] = extra[nlocal][m + 2];
+  visc_corr[nlocal] = extra[nlocal][m + 3];
 }
 
 int FixPlantCellDrying::size_restart(int /*nlocal*/)
 {
-  return 3;
+  return 4;
 }
 
 int FixPlantCellDrying::maxsize_restart()
 {
-  return 3;
+  return 4;
 }
 
 /* ----------------------------------------------------------------------
@@ -668,6 +684,7 @@ int FixPlantCellDrying::pack_forward_comm(int n, int *list, double *buf, int /*p
   for (int k = 0; k < n; k++) {
     buf[m++] = rhostar[list[k]];
     buf[m++] = atom->rmass[list[k]];
+    buf[m++] = visc_corr[list[k]];
   }
   return m;
 }
@@ -678,6 +695,7 @@ void FixPlantCellDrying::unpack_forward_comm(int n, int first, double *buf)
   for (int i = first; i < first + n; i++) {
     rhostar[i] = buf[m++];
     atom->rmass[i] = buf[m++];
+    visc_corr[i] = buf[m++];
   }
 }
 
@@ -685,5 +703,5 @@ void FixPlantCellDrying::unpack_forward_comm(int n, int first, double *buf)
 
 double FixPlantCellDrying::memory_usage()
 {
-  return 2.0 * atom->nmax * sizeof(double) + 20.0 * (ncell + 1) * sizeof(double);
+  return 4.0 * atom->nmax * sizeof(double) + 20.0 * (ncell + 1) * sizeof(double);
 }

@@ -64,8 +64,9 @@ class FixPlantCellDrying : public Fix {
   std::vector<int> nfluid;
   std::vector<double> mfluid, mflux_total, p_mean, p_sq, rho_mean;
 
-  // per atom: 2-d density rho* = Z rho (eqn 15) and its rate d rho*/dt (eqn 16)
-  double *rhostar, *drhostar;
+  // per atom: 2-d density rho* = Z rho (eqn 15) and its rate d rho*/dt (eqn 16);
+  // the viscous Laplacian correction c = -2 / tr(M) of the last step and its accumulator tr(M)
+  double *rhostar, *drhostar, *visc_corr, *trace_m;
 
   double rho_of(int i) const;    // 3-d density rho = rho*/Z of atom i (local or ghost)
   double rho0, k_mod;            // EOS constants of the fluid, from pair plantcell/sph

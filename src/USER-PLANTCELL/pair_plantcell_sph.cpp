@@ -36,12 +36,12 @@ static const char MASS_FIX_ID[] = "PLANTCELL_MASS";
 
 PairPlantCellSPH::PairPlantCellSPH(LAMMPS *_lmp) :
     Pair(_lmp), rho0(nullptr), k_mod(nullptr), mu(nullptr), h0(nullptr), hmax(nullptr),
-    cut(nullptr), cells(nullptr), pfac(nullptr), rho(nullptr), nmax(0)
+    visc_corrected(nullptr), cut(nullptr), cells(nullptr), pfac(nullptr), rho(nullptr), nmax(0)
 {
   writedata = 1;
   single_enable = 1;
   restartinfo = 1;
-  comm_reverse = 1;
+  comm_reverse = 2;
   no_virial_fdotr_compute = 1;    // the viscous force is not central
 }
 
@@ -60,6 +60,7 @@ PairPlantCellSPH::~PairPlantCellSPH()
     memory->destroy(mu);
     memory->destroy(h0);
     memory->destroy(hmax);
+    memory->destroy(visc_corrected);
   }
 }
 
@@ -80,6 +81,9 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
   const int newton_pair = force->newton_pair;
   const int ftype = cells->fluid_type;
   double *drho = cells->drhostar;
+  double *trm = cells->trace_m;
+  const double *corr = cells->visc_corr;
+  const double *rhostar = cells->rhostar;
   const double *zc = cells->z_cell.data();
   const double *dr = cells->d_ratio.data();
   const double *pt = cells->p_turgor.data();
@@ -91,10 +95,11 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
   }
   // per atom once: rho = rho*/Z (eqn 15) and P/rho^2 with P from eqn (14)
   const double r0 = rho0[ftype][ftype], kk = k_mod[ftype][ftype];
+  const int corrected = visc_corrected[ftype][ftype];
   for (int i = 0; i < nall; i++) {
-    drho[i] = 0.0;
+    drho[i] = trm[i] = 0.0;
     if (type[i] != ftype) continue;
-    rho[i] = cells->rhostar[i] / zc[molecule[i]];
+    rho[i] = rhostar[i] / zc[molecule[i]];
     pfac[i] = PlantCellSPH::pressure(rho[i], r0, kk, pt[molecule[i]]) / (rho[i] * rho[i]);
   }
 
@@ -135,8 +140,10 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
 
       // eqn (10): F_i = -m_i m_j (P_i/rho_i^2 + P_j/rho_j^2) (1/Z) grad_i W
       const double fp = -mi * mj * (pfac[i] + pfac[j]) * zinv * wr;
-      // eqn (11): F_i = m_i m_j (mu_i + mu_j) v_ij / (rho_i rho_j) (1/Z) (1/r) dW/dr
-      const double fv = mi * mj * two_mu / (rho[i] * rho[j]) * zinv * wr;
+      // eqn (11): F_i = m_i m_j (mu_i + mu_j) v_ij / (rho_i rho_j) (1/Z) (1/r) dW/dr,
+      // optionally renormalized by c_ij = (c_i + c_j)/2 with c = -2/tr(M) (see doc)
+      double fv = mi * mj * two_mu / (rho[i] * rho[j]) * zinv * wr;
+      if (corrected) fv *= 0.5 * (corr[i] + corr[j]);
       const double fx = fp * delx + fv * dvx;
       const double fy = fp * dely + fv * dvy;
       const double fz = fp * delz + fv * dvz;
@@ -147,16 +154,25 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
       // eqn (16) with the neighbour's mass (README erratum 8): d rho*_i/dt = sum m_j v_ij.grad_i W
       const double vdotgrad = (dvx * delx + dvy * dely + dvz * delz) * wr;
       drho[i] += mj * vdotgrad;
+      // tr(M_i) = sum_j V_j r dW/dr, V_j = m_j / rho*_j: -2 for an exact Laplacian in 2-d
+      const double rw = rsq * wr;
+      trm[i] += mj / rhostar[j] * rw;
       if (newton_pair || j < nlocal) {
         f[j][0] -= fx;
         f[j][1] -= fy;
         f[j][2] -= fz;
         drho[j] += mi * vdotgrad;
+        trm[j] += mi / rhostar[i] * rw;
       }
       if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
     }
   }
   if (newton_pair) PlantCellCompat::reverse_comm(comm, this);
+
+  // the correction for the next step (forward-communicated by the fix), bounded to [0.5, 2]
+  double *c = cells->visc_corr;
+  for (int i = 0; i < nlocal; i++)
+    if (type[i] == ftype) c[i] = (trm[i] < 0.0) ? MAX(0.5, MIN(2.0, -2.0 / trm[i])) : 1.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -173,11 +189,13 @@ void PairPlantCellSPH::allocate()
   memory->create(mu, np1, np1, "pair:mu");
   memory->create(h0, np1, np1, "pair:h0");
   memory->create(hmax, np1, np1, "pair:hmax");
+  memory->create(visc_corrected, np1, np1, "pair:visc_corrected");
   for (int i = 0; i < np1; i++)
     for (int j = 0; j < np1; j++) {
       setflag[i][j] = 0;
       cut[i][j] = rho0[i][j] = k_mod[i][j] = mu[i][j] = h0[i][j] = 0.0;
       hmax[i][j] = 1.0;
+      visc_corrected[i][j] = 1;
     }
 }
 
@@ -194,7 +212,7 @@ void PairPlantCellSPH::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   pair_coeff I I rho0 K mu h0 [hmax F]      (I = the fluid type)
+   pair_coeff I I rho0 K mu h0 [hmax F] [viscosity corrected|morris]   (I = the fluid type)
    pair_coeff I J none
 ------------------------------------------------------------------------- */
 
@@ -211,11 +229,12 @@ void PairPlantCellSPH::coeff(int narg, char **arg)
   using namespace PlantCellUtils;
   bool none = (strcmp(arg[2], "none") == 0);
   double r0 = 0.0, k = 0.0, m = 0.0, h = 0.0, hm = 1.2;
+  int corrected = 1;
   if (none) {
     if (narg != 3) error->all(FLERR, "{}: 'none' takes no further values", STYLE);
   } else {
-    if (narg != 6 && narg != 8)
-      error->all(FLERR, "{}: expected I J rho0 K mu h0 [hmax F], got {} values", STYLE, narg);
+    if (narg < 6)
+      error->all(FLERR, "{}: expected I J rho0 K mu h0 [keywords], got {} values", STYLE, narg);
     r0 = numeric(FLERR, error, STYLE, "rho0", arg[2]);
     k = numeric(FLERR, error, STYLE, "K", arg[3]);
     m = numeric(FLERR, error, STYLE, "mu", arg[4]);
@@ -224,11 +243,21 @@ void PairPlantCellSPH::coeff(int narg, char **arg)
     require_positive(FLERR, error, STYLE, "K", k);
     require_non_negative(FLERR, error, STYLE, "mu", m);
     require_positive(FLERR, error, STYLE, "h0", h);
-    if (narg == 8) {
-      if (strcmp(arg[6], "hmax") != 0)
-        error->all(FLERR, "{}: unknown keyword '{}' (expected: hmax)", STYLE, arg[6]);
-      hm = numeric(FLERR, error, STYLE, "hmax", arg[7]);
-      if (hm < 1.0) error->all(FLERR, "{}: hmax must be >= 1, got {}", STYLE, hm);
+    for (int iarg = 6; iarg < narg; iarg += 2) {
+      if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword '{}' needs a value", STYLE, arg[iarg]);
+      if (strcmp(arg[iarg], "hmax") == 0) {
+        hm = numeric(FLERR, error, STYLE, "hmax", arg[iarg + 1]);
+        if (hm < 1.0) error->all(FLERR, "{}: hmax must be >= 1, got {}", STYLE, hm);
+      } else if (strcmp(arg[iarg], "viscosity") == 0) {
+        if (strcmp(arg[iarg + 1], "corrected") == 0)
+          corrected = 1;
+        else if (strcmp(arg[iarg + 1], "morris") == 0)
+          corrected = 0;
+        else
+          error->all(FLERR, "{}: viscosity must be corrected or morris, got '{}'", STYLE,
+                     arg[iarg + 1]);
+      } else
+        error->all(FLERR, "{}: unknown keyword '{}' (expected: hmax, viscosity)", STYLE, arg[iarg]);
     }
   }
   int count = 0;
@@ -242,6 +271,7 @@ void PairPlantCellSPH::coeff(int narg, char **arg)
       mu[i][j] = m;
       h0[i][j] = h;
       hmax[i][j] = hm;
+      visc_corrected[i][j] = corrected;
       cut[i][j] = none ? 0.0 : 2.0 * h * hm;    // kernel support 2h, h up to hmax h0
       setflag[i][j] = 1;
       count++;
@@ -293,6 +323,7 @@ double PairPlantCellSPH::init_one(int i, int j)
   mu[j][i] = mu[i][j];
   h0[j][i] = h0[i][j];
   hmax[j][i] = hmax[i][j];
+  visc_corrected[j][i] = visc_corrected[i][j];
   cut[j][i] = cut[i][j];
   return cut[i][j];
 }
@@ -305,8 +336,9 @@ void PairPlantCellSPH::write_restart(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j]) {
-        const double v[6] = {rho0[i][j], k_mod[i][j], mu[i][j], h0[i][j], hmax[i][j], cut[i][j]};
-        fwrite(v, sizeof(double), 6, fp);
+        const double v[7] = {rho0[i][j], k_mod[i][j], mu[i][j], h0[i][j], hmax[i][j], cut[i][j],
+                             (double) visc_corrected[i][j]};
+        fwrite(v, sizeof(double), 7, fp);
       }
     }
 }
@@ -319,15 +351,16 @@ void PairPlantCellSPH::read_restart(FILE *fp)
       if (comm->me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
       MPI_Bcast(&setflag[i][j], 1, MPI_INT, 0, world);
       if (!setflag[i][j]) continue;
-      double v[6];
-      if (comm->me == 0) utils::sfread(FLERR, v, sizeof(double), 6, fp, nullptr, error);
-      MPI_Bcast(v, 6, MPI_DOUBLE, 0, world);
+      double v[7];
+      if (comm->me == 0) utils::sfread(FLERR, v, sizeof(double), 7, fp, nullptr, error);
+      MPI_Bcast(v, 7, MPI_DOUBLE, 0, world);
       rho0[i][j] = v[0];
       k_mod[i][j] = v[1];
       mu[i][j] = v[2];
       h0[i][j] = v[3];
       hmax[i][j] = v[4];
       cut[i][j] = v[5];
+      visc_corrected[i][j] = (int) v[6];
     }
 }
 
@@ -337,8 +370,8 @@ void PairPlantCellSPH::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++) {
     if (cut[i][i] > 0.0)
-      fmt::print(fp, "{} {} {} {} {} hmax {}\n", i, rho0[i][i], k_mod[i][i], mu[i][i], h0[i][i],
-                 hmax[i][i]);
+      fmt::print(fp, "{} {} {} {} {} hmax {} viscosity {}\n", i, rho0[i][i], k_mod[i][i], mu[i][i],
+                 h0[i][i], hmax[i][i], visc_corrected[i][i] ? "corrected" : "morris");
     else
       fmt::print(fp, "{} none\n", i);
   }
@@ -349,8 +382,8 @@ void PairPlantCellSPH::write_data_all(FILE *fp)
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       if (cut[i][j] > 0.0)
-        fmt::print(fp, "{} {} {} {} {} {} hmax {}\n", i, j, rho0[i][j], k_mod[i][j], mu[i][j],
-                   h0[i][j], hmax[i][j]);
+        fmt::print(fp, "{} {} {} {} {} {} hmax {} viscosity {}\n", i, j, rho0[i][j], k_mod[i][j],
+                   mu[i][j], h0[i][j], hmax[i][j], visc_corrected[i][j] ? "corrected" : "morris");
       else
         fmt::print(fp, "{} {} none\n", i, j);
     }
@@ -396,15 +429,23 @@ void *PairPlantCellSPH::extract(const char *str, int &dim)
 
 int PairPlantCellSPH::pack_reverse_comm(int n, int first, double *buf)
 {
-  double *drho = cells->drhostar;
-  for (int k = 0; k < n; k++) buf[k] = drho[first + k];
-  return n;
+  double *drho = cells->drhostar, *trm = cells->trace_m;
+  int m = 0;
+  for (int k = first; k < first + n; k++) {
+    buf[m++] = drho[k];
+    buf[m++] = trm[k];
+  }
+  return m;
 }
 
 void PairPlantCellSPH::unpack_reverse_comm(int n, int *list, double *buf)
 {
-  double *drho = cells->drhostar;
-  for (int k = 0; k < n; k++) drho[list[k]] += buf[k];
+  double *drho = cells->drhostar, *trm = cells->trace_m;
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    drho[list[k]] += buf[m++];
+    trm[list[k]] += buf[m++];
+  }
 }
 
 /* ---------------------------------------------------------------------- */

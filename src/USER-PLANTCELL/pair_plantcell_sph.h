@@ -39,6 +39,7 @@ class PairPlantCellSPH : public Pair {
 
  protected:
   double **rho0, **k_mod, **mu, **h0, **hmax;    // per type pair (fluid-fluid)
+  int **visc_corrected;                          // Laplacian renormalization on/off
   double **cut;
   class FixPlantCellDrying *cells;               // the per-cell registry
   double *pfac;                                  // per atom: P / rho^2

@@ -27,7 +27,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import params as _params
 
 # axial directions of the six neighbours of a flat-top hexagon cell
 _AXIAL = [(1, 0), (0, 1), (-1, 1), (-1, 0), (0, -1), (1, -1)]
@@ -249,18 +248,43 @@ def write_data(tissue, path, title="PLANTCELL tissue", margin=None):
     return path
 
 
-def write_coefficients(tissue, path, parameters="apple"):
-    """Write the LAMMPS include that matches the data file: geometry-dependent variables
-    (spacing, smoothing length, LJ ranges) on top of the parameter file's ``pc_*`` values."""
-    values, units = _params.read(parameters)
-    if units != "si":
-        raise ValueError(f"the builder writes SI data; parameter file has units {units}")
+L0_REFERENCE = 5.1545442693340670e-06   # m, wall spacing of the default cell (D0 150 um, 96 particles)
+
+
+def write_coefficients(tissue, path):
+    """Write the LAMMPS include that matches the data file.
+
+    It holds the geometry-dependent values and every coefficient line; the physical values
+    come from the parameter file's ``pc_*`` variables, which the deck includes first. The
+    LJ strengths of the parameter file are calibrated at the default wall spacing L0_ref; the
+    turgor load per wall element and the LJ range both grow with the spacing L0, so the
+    wall-fluid and wall-wall strengths scale with (L0/L0_ref)^2 and the cell-cell strength
+    (range T_p/2, fixed) with L0/L0_ref.
+    """
     s = tissue.spacing
     text = f"""# PLANTCELL coefficients for {tissue.ncell} cell(s), written by plantcell.tissue
-# needs: include of the parameter file (pc_* variables) before this file
-variable pc_spacing equal {s!r}          # m, wall spacing L0 = fluid grid spacing
-variable pc_h0      equal {values['pc_h0_ratio'] * s!r}    # m, initial smoothing length h0, eqn (13)
+# needs: the parameter file's pc_* variables (include it first); styles:
+#   pair_style hybrid/overlay plantcell/sph plantcell/lj
+#   bond_style hybrid plantcell/wall plantcell/pectin
+#   angle_style plantcell/bend
+variable pc_spacing equal {s!r}    # m, wall spacing L0 = fluid grid spacing
+variable pc_h0      equal v_pc_h0_ratio*v_pc_spacing          # m, initial smoothing length, eqn (13)
 variable pc_ncell   equal {tissue.ncell}
+variable pc_scale   equal v_pc_spacing/{L0_REFERENCE!r}
+variable pc_f0_rf_L equal v_pc_f0_rf*v_pc_scale^2
+variable pc_f0_rw_L equal v_pc_f0_rw*v_pc_scale^2
+variable pc_f0_a_L  equal v_pc_f0_a*v_pc_scale^2
+variable pc_f0_c_L  equal v_pc_f0_c*v_pc_scale
+variable pc_r0_c    equal v_pc_T_p*v_pc_r0_c_ratio
+variable pc_rc_a    equal v_pc_spacing*v_pc_rc_a_ratio
+
+pair_coeff 2 2 plantcell/sph ${{pc_rho0}} ${{pc_K}} ${{pc_mu}} ${{pc_h0}}
+pair_coeff 1 1 plantcell/lj repulsive ${{pc_f0_rw_L}} ${{pc_spacing}} cells same repulsive ${{pc_f0_c_L}} ${{pc_r0_c}} cells other
+pair_coeff 1 2 plantcell/lj repulsive ${{pc_f0_rf_L}} ${{pc_spacing}} cells same attractive ${{pc_f0_a_L}} ${{pc_spacing}} ${{pc_rc_a}} cells same
+bond_coeff 1 plantcell/wall ${{pc_G}} ${{pc_Z0}} ${{pc_T0}} ${{pc_gamma}} ${{pc_k_wc}}
+bond_coeff 2 plantcell/pectin ${{pc_k_pectin}} ${{pc_T_p}}
+angle_coeff 1 ${{pc_k_b}}
+special_bonds lj 0.0 1.0 1.0
 """
     path = pathlib.Path(path)
     path.write_text(text)
@@ -277,7 +301,6 @@ def main(argv=None):
                     help="smallest fluid-wall particle distance in spacings (default 0.95)")
     ap.add_argument("--pectin-gap", type=float, default=8e-6, help="T_p in m")
     ap.add_argument("--voids", type=int, nargs="*", default=[], help="cells to leave out (0 = centre)")
-    ap.add_argument("--parameters", default="apple", help="parameter file stem or path")
     ap.add_argument("--out", required=True, help="data file to write; the include goes to <out>.coeffs")
     args = ap.parse_args(argv)
     try:
@@ -285,7 +308,7 @@ def main(argv=None):
     except ValueError as err:
         ap.error(str(err))
     write_data(t, args.out)
-    write_coefficients(t, args.out + ".coeffs", args.parameters)
+    write_coefficients(t, args.out + ".coeffs")
     print(f"{args.out}: {t.ncell} cells, {len(t.positions)} atoms "
           f"({t.count(1)} wall, {t.count(2)} fluid), {len(t.bonds)} bonds, {len(t.angles)} angles")
     return 0
