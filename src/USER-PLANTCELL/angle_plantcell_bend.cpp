@@ -30,7 +30,7 @@ using MathConst::MY_PI;
 
 static const char STYLE[] = "Angle plantcell/bend";
 static const char FIX_ID[] = "PLANTCELL_BEND";
-static constexpr double FOLD_LIMIT = 0.999;    // |dphi| / pi beyond which the wall has folded
+static constexpr double FOLD_LIMIT = 0.999; // |dphi| / pi beyond which the wall has folded
 
 /* ---------------------------------------------------------------------- */
 
@@ -124,12 +124,12 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
     double phi0;
     if (!reference(i1, i2, i3, type, phi, phi0) || k_b[type] == 0.0) continue;
 
-    double dphi = phi - phi0;    // wrapped to (-pi, pi]
+    double dphi = phi - phi0; // wrapped to (-pi, pi]
     if (dphi > MY_PI) dphi -= 2.0 * MY_PI;
     if (dphi <= -MY_PI) dphi += 2.0 * MY_PI;
     if (fabs(dphi) > FOLD_LIMIT * MY_PI)
-      error->one(FLERR, "{}: the wall folded back on itself at atom {} (angle change {:.4g} deg) "
-                 "at step {}", STYLE, atom->tag[i2], dphi * 180.0 / MY_PI, update->ntimestep);
+      error->one(FLERR, "{}: wall folded at atom {} step {} (angle change {:.4g} deg)", STYLE,
+                 atom->tag[i2], update->ntimestep, dphi * 180.0 / MY_PI);
 
     // eqn (7): dU/dphi = k_b tan(dphi/2); |F| on an end particle = k_b tan(dphi/2) / L
     const double dudphi = k_b[type] * tan(0.5 * dphi);
@@ -181,8 +181,7 @@ void AnglePlantCellBend::allocate()
 
 void AnglePlantCellBend::settings(int narg, char **arg)
 {
-  if (narg != 0)
-    error->all(FLERR, "{}: takes no arguments, got '{}'", STYLE, arg[0]);
+  if (narg != 0) error->all(FLERR, "{}: takes no arguments, got '{}'", STYLE, arg[0]);
   store->ensure_fix();
 }
 
@@ -193,8 +192,7 @@ void AnglePlantCellBend::settings(int narg, char **arg)
 void AnglePlantCellBend::coeff(int narg, char **arg)
 {
   if (narg != 2 && narg != 4)
-    error->all(FLERR, "{}: expected angle type, k_b [reference capture|straight|degrees], got {} "
-               "values", STYLE, narg);
+    error->all(FLERR, "{}: expected angle type, k_b [reference R], got {} values", STYLE, narg);
   if (!allocated) allocate();
 
   int ilo, ihi;
@@ -237,16 +235,15 @@ void AnglePlantCellBend::coeff(int narg, char **arg)
 void AnglePlantCellBend::init_style()
 {
   if (domain->dimension != 2)
-    error->all(FLERR, "{}: needs a 2-d simulation (dimension 2): the wall's external angle is "
-               "signed in the x-y plane", STYLE);
+    error->all(FLERR, "{}: needs 'dimension 2' (the wall angle is signed in the x-y plane)", STYLE);
   store->ensure_fix();
   store->fetch();
   if (comm->me == 0)
     for (int i = 1; i <= atom->nangletypes; i++)
       if (setflag[i]) {
         std::string ref = (ref_mode[i] == REF_CAPTURE)
-            ? "captured per angle at its first step with k_b > 0"
-            : fmt::format("{:.6g} deg", phi_ref[i] * 180.0 / MY_PI);
+                              ? "captured per angle at its first step with k_b > 0"
+                              : fmt::format("{:.6g} deg", phi_ref[i] * 180.0 / MY_PI);
         utils::logmesg(lmp, "{}: angle type {}: k_b = {:.6g}, reference {}\n", STYLE, i, k_b[i],
                        ref);
       }
@@ -332,6 +329,6 @@ double AnglePlantCellBend::single(int type, int i1, int i2, int i3)
 void *AnglePlantCellBend::extract(const char *str, int &dim)
 {
   dim = 1;
-  if (strcmp(str, "k_b") == 0) return (void *) k_b;
+  if (strcmp(str, "k_b") == 0) return (void *)k_b;
   return nullptr;
 }

@@ -27,8 +27,7 @@ static const char STYLE[] = "Bond plantcell/pectin";
 
 /* ---------------------------------------------------------------------- */
 
-BondPlantCellPectin::BondPlantCellPectin(LAMMPS *_lmp) :
-    Bond(_lmp), k_pectin(nullptr), t_p(nullptr)
+BondPlantCellPectin::BondPlantCellPectin(LAMMPS *_lmp) : Bond(_lmp), k_pectin(nullptr), t_p(nullptr)
 {
   writedata = 1;
   reinitflag = 1;
@@ -182,7 +181,7 @@ double BondPlantCellPectin::single(int type, double rsq, int /*i*/, int /*j*/, d
 {
   const double r = sqrt(rsq);
   const double dr = r - t_p[type];
-  fforce = (r > 0.0) ? -k_pectin[type] * dr / r : 0.0;    // eqn (22)
+  fforce = (r > 0.0) ? -k_pectin[type] * dr / r : 0.0; // eqn (22)
   return 0.5 * k_pectin[type] * dr * dr;
 }
 
@@ -191,7 +190,7 @@ double BondPlantCellPectin::single(int type, double rsq, int /*i*/, int /*j*/, d
 void *BondPlantCellPectin::extract(const char *str, int &dim)
 {
   dim = 1;
-  if (strcmp(str, "k_pectin") == 0) return (void *) k_pectin;
-  if (strcmp(str, "T_p") == 0) return (void *) t_p;
+  if (strcmp(str, "k_pectin") == 0) return (void *)k_pectin;
+  if (strcmp(str, "T_p") == 0) return (void *)t_p;
   return nullptr;
 }

@@ -27,14 +27,14 @@ using namespace LAMMPS_NS;
 
 static const char STYLE[] = "Bond plantcell/wall";
 static const char FIX_ID[] = "PLANTCELL_WALL";
-enum { L0 = 0, LT0 = 1 };    // columns of the per-bond store
+enum { L0 = 0, LT0 = 1 }; // columns of the per-bond store
 
 /* ---------------------------------------------------------------------- */
 
 BondPlantCellWall::BondPlantCellWall(LAMMPS *_lmp) :
     Bond(_lmp), damping(DAMP_BOND), g_mod(nullptr), z0(nullptr), t0(nullptr), gamma(nullptr),
-    k_wc(nullptr), beta(nullptr), a_wc(nullptr), b_wc(nullptr), moisture(nullptr),
-    r_max(nullptr), store(nullptr)
+    k_wc(nullptr), beta(nullptr), a_wc(nullptr), b_wc(nullptr), moisture(nullptr), r_max(nullptr),
+    store(nullptr)
 {
   writedata = 1;
   reinitflag = 1;
@@ -97,7 +97,7 @@ double BondPlantCellWall::stiff_energy(int type, double lambda, double l0) const
                                0.1012285362903763};
   const double b = beta[type];
   const double span = log(lambda);
-  const int npanel = 1 + (int) (fabs(span) / 0.05);
+  const int npanel = 1 + (int)(fabs(span) / 0.05);
   double integral = 0.0;
   for (int p = 0; p < npanel; p++) {
     // panel in ln s: s = exp(u), ds = s du
@@ -330,8 +330,7 @@ void BondPlantCellWall::coeff(int narg, char **arg)
   require_non_negative(FLERR, error, STYLE, "a", a_one);
   require_positive(FLERR, error, STYLE, "b", b_one);
   if (a_one > b_one)
-    error->all(FLERR, "{}: a must not exceed b (the target width would turn negative), got a = {}, b = {}",
-               STYLE, a_one, b_one);
+    error->all(FLERR, "{}: a must not exceed b, got a = {}, b = {}", STYLE, a_one, b_one);
   if (!(x_one > 0.0 && x_one <= 1.0))
     error->all(FLERR, "{}: moisture X/X0 must be in (0, 1], got {}", STYLE, x_one);
 
@@ -356,15 +355,14 @@ void BondPlantCellWall::coeff(int narg, char **arg)
 
 void BondPlantCellWall::init_style()
 {
-  store->ensure_fix();    // e.g. after read_restart, which restores the style but no fix
+  store->ensure_fix(); // e.g. after read_restart, which restores the style but no fix
   store->fetch();
 
   bool damped = false;
   for (int i = 1; i <= atom->nbondtypes; i++)
     if (setflag[i] && gamma[i] > 0.0) damped = true;
   if (damped && !comm->ghost_velocity)
-    error->all(FLERR, "{}: damping (gamma > 0) needs ghost velocities: use 'comm_modify vel yes'",
-               STYLE);
+    error->all(FLERR, "{}: damping needs 'comm_modify vel yes' (ghost velocities)", STYLE);
 
   // an upper bound of the bond length for the communication cutoff check: 1.5 x longest L0
   double lmax = 0.0, lmax_all = 0.0;
@@ -474,14 +472,14 @@ double BondPlantCellWall::single(int type, double rsq, int i, int j, double &ffo
 void *BondPlantCellWall::extract(const char *str, int &dim)
 {
   dim = 1;
-  if (strcmp(str, "G") == 0) return (void *) g_mod;
-  if (strcmp(str, "Z0") == 0) return (void *) z0;
-  if (strcmp(str, "T0") == 0) return (void *) t0;
-  if (strcmp(str, "gamma") == 0) return (void *) gamma;
-  if (strcmp(str, "k_wc") == 0) return (void *) k_wc;
-  if (strcmp(str, "beta") == 0) return (void *) beta;
-  if (strcmp(str, "a") == 0) return (void *) a_wc;
-  if (strcmp(str, "b") == 0) return (void *) b_wc;
-  if (strcmp(str, "moisture") == 0) return (void *) moisture;
+  if (strcmp(str, "G") == 0) return (void *)g_mod;
+  if (strcmp(str, "Z0") == 0) return (void *)z0;
+  if (strcmp(str, "T0") == 0) return (void *)t0;
+  if (strcmp(str, "gamma") == 0) return (void *)gamma;
+  if (strcmp(str, "k_wc") == 0) return (void *)k_wc;
+  if (strcmp(str, "beta") == 0) return (void *)beta;
+  if (strcmp(str, "a") == 0) return (void *)a_wc;
+  if (strcmp(str, "b") == 0) return (void *)b_wc;
+  if (strcmp(str, "moisture") == 0) return (void *)moisture;
   return nullptr;
 }

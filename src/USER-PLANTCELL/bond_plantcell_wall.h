@@ -43,7 +43,7 @@ class BondPlantCellWall : public Bond {
 
  protected:
   enum { DAMP_BOND, DAMP_FULL };
-  int damping;    // DAMP_BOND: dashpot along the bond (objective); DAMP_FULL: eqn (4) as printed
+  int damping; // DAMP_BOND: dashpot along the bond (objective); DAMP_FULL: eqn (4) as printed
 
   // per bond type
   double *g_mod;       // shear modulus G (pressure)
@@ -55,13 +55,13 @@ class BondPlantCellWall : public Bond {
   double *moisture;    // normalized moisture content X/X0 of eqn (8)
   double *r_max;       // upper bound of the bond length, for the communication cutoff check
 
-  class PlantCellBondStore *store;    // per bond: L0 (rest width) and Lt0 (turgid width L'0)
+  class PlantCellBondStore *store; // per bond: L0 (rest width) and Lt0 (turgid width L'0)
 
   void allocate();
   void bond_state(int i1, int i2, double r, int type, double &l0, double &lt0);
 };
 
-}    // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 #endif
 #endif

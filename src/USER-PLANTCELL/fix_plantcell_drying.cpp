@@ -43,9 +43,9 @@ enum { COMM_STATE };
 
 FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), ncell(0), wall_type(0), fluid_type(0), rhostar(nullptr),
-    drhostar(nullptr), visc_corr(nullptr), trace_m(nullptr), rho0(0.0), k_mod(0.0), z0(0.0), beta(0.5), area_total(1),
-    check_every(100), density_tol(0.05), dtf(0.0), leaks_last(0), max_deviation(0.0),
-    comm_mode(COMM_STATE), sph(nullptr)
+    drhostar(nullptr), visc_corr(nullptr), trace_m(nullptr), rho0(0.0), k_mod(0.0), z0(0.0),
+    beta(0.5), area_total(1), check_every(100), density_tol(0.05), dtf(0.0), leaks_last(0),
+    max_deviation(0.0), comm_mode(COMM_STATE), sph(nullptr)
 {
   using namespace PlantCellUtils;
   double turgor = NAN, osmotic = NAN, perm = NAN;
@@ -63,7 +63,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
       if (t != floor(t) || t < 1 || t > atom->ntypes)
         error->all(FLERR, "{}: {} type must be an atom type 1-{}, got '{}'", STYLE, key,
                    atom->ntypes, v);
-      (strcmp(key, "wall") == 0 ? wall_type : fluid_type) = (int) t;
+      (strcmp(key, "wall") == 0 ? wall_type : fluid_type) = (int)t;
     } else if (strcmp(key, "turgor") == 0) {
       turgor = numeric(FLERR, error, STYLE, "turgor", value(key));
       require_non_negative(FLERR, error, STYLE, "turgor P_T", turgor);
@@ -94,59 +94,35 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
       const double c = numeric(FLERR, error, STYLE, "check", value(key));
       if (c != floor(c) || c < 0)
         error->all(FLERR, "{}: check must be an integer >= 0 (steps), got {}", STYLE, c);
-      check_every = (int) c;
+      check_every = (int)c;
     } else if (strcmp(key, "density_tolerance") == 0) {
       density_tol = numeric(FLERR, error, STYLE, "density_tolerance", value(key));
       if (!(density_tol > 0.0 && density_tol < 1.0))
         error->all(FLERR, "{}: density_tolerance must be in (0, 1), got {}", STYLE, density_tol);
     } else
-      error->all(FLERR,
-                 "{}: unknown keyword '{}' (expected: wall, fluid, turgor, osmotic, "
-                 "permeability, height, beta, area, check, density_tolerance)",
-                 STYLE, key);
+      error->all(FLERR, "{}: unknown keyword '{}' (see doc/fix_plantcell_drying.rst)", STYLE, key);
     iarg += 2;
   }
-  if (fluid_type == 0) error->all(FLERR, "{}: keyword 'fluid' (fluid atom type) is required", STYLE);
+  if (fluid_type == 0)
+    error->all(FLERR, "{}: keyword 'fluid' (fluid atom type) is required", STYLE);
   if (wall_type == fluid_type)
     error->all(FLERR, "{}: wall and fluid must be different atom types, got {} for both", STYLE,
                wall_type);
   if (std::isnan(turgor)) error->all(FLERR, "{}: keyword 'turgor' (P_T) is required", STYLE);
   if (std::isnan(perm))
-    error->all(FLERR, "{}: keyword 'permeability' (L_p, 0 for no osmotic flux) is required",
-               STYLE);
+    error->all(FLERR, "{}: keyword 'permeability' (L_p, 0 for no osmotic flux) is required", STYLE);
   if (z0 <= 0.0) error->all(FLERR, "{}: keyword 'height' (Z0) is required", STYLE);
-  if (!have_osmotic) osmotic = -turgor;    // eqn (19) with Pi = -P_T (Table 1)
+  if (!have_osmotic) osmotic = -turgor; // eqn (19) with Pi = -P_T (Table 1)
   if (!atom->molecule_flag)
     error->all(FLERR, "{}: needs molecule IDs (cell = molecule): use atom_style angle or full",
                STYLE);
   if (domain->dimension != 2)
     error->all(FLERR, "{}: the cell model is 2-d: use 'dimension 2'", STYLE);
 
-  // number of cells = largest molecule ID
-  tagint mmax = 0, mmax_all = 0;
-  for (int i = 0; i < atom->nlocal; i++) mmax = MAX(mmax, atom->molecule[i]);
-  MPI_Allreduce(&mmax, &mmax_all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
-  if (mmax_all < 1) error->all(FLERR, "{}: no atom has a molecule (cell) ID >= 1", STYLE);
-  if (mmax_all > 10000000) error->all(FLERR, "{}: molecule IDs up to {} are too many cells", STYLE, mmax_all);
-  ncell = (int) mmax_all;
-  const int n1 = ncell + 1;
-  p_turgor.assign(n1, turgor);
-  p_osmotic.assign(n1, osmotic);
-  l_p.assign(n1, perm);
-  z_cell.assign(n1, z0);
-  d_ratio.assign(n1, 1.0);
-  area.assign(n1, 0.0);
-  perimeter.assign(n1, 0.0);
-  perimeter0.assign(n1, 0.0);
-  diameter0.assign(n1, 0.0);
-  area_c.assign(n1, 0.0);
-  nfluid.assign(n1, 0);
-  mfluid.assign(n1, 0.0);
-  mflux_total.assign(n1, 0.0);
-  flux_local.assign(n1, 0.0);
-  p_mean.assign(n1, 0.0);
-  p_sq.assign(n1, 0.0);
-  rho_mean.assign(n1, 0.0);
+  p_turgor0 = turgor;
+  p_osmotic0 = osmotic;
+  l_p0 = perm;
+  resize_cells(count_cells());
 
   restart_global = 1;
   restart_peratom = 1;
@@ -157,7 +133,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
   size_vector = 5;
   extvector = 0;
   array_flag = 1;
-  size_array_rows = ncell;
+  size_array_rows = ncell; // updated by resize_cells()
   size_array_cols = 10;
   extarray = 0;
   global_freq = 1;
@@ -183,6 +159,50 @@ FixPlantCellDrying::~FixPlantCellDrying()
   memory->destroy(trace_m);
 }
 
+/* ----------------------------------------------------------------------
+   number of cells = largest molecule ID; every atom of the group needs one >= 1
+------------------------------------------------------------------------- */
+
+int FixPlantCellDrying::count_cells()
+{
+  tagint mmax = 0, mmax_all = 0;
+  int bad = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    if (atom->molecule[i] < 1) bad = 1;
+    mmax = MAX(mmax, atom->molecule[i]);
+  }
+  int bad_all = 0;
+  MPI_Allreduce(&bad, &bad_all, 1, MPI_INT, MPI_MAX, world);
+  if (bad_all) error->all(FLERR, "{}: every atom needs a molecule (cell) ID >= 1", STYLE);
+  MPI_Allreduce(&mmax, &mmax_all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (mmax_all < 1) error->all(FLERR, "{}: no atom has a molecule (cell) ID >= 1", STYLE);
+  if (mmax_all > 10000000)
+    error->all(FLERR, "{}: molecule IDs up to {} are too many cells", STYLE, mmax_all);
+  return (int)mmax_all;
+}
+
+/* ----------------------------------------------------------------------
+   grow the registry to n cells; new cells get the fix's turgor, osmotic and L_p values
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::resize_cells(int n)
+{
+  if (n <= ncell) return;
+  const int n1 = n + 1;
+  p_turgor.resize(n1, p_turgor0);
+  p_osmotic.resize(n1, p_osmotic0);
+  l_p.resize(n1, l_p0);
+  z_cell.resize(n1, z0);
+  d_ratio.resize(n1, 1.0);
+  for (auto *v : {&area, &perimeter, &perimeter0, &diameter0, &area_c, &mfluid, &mflux_total,
+                  &flux_local, &p_mean, &p_sq, &rho_mean})
+    v->resize(n1, 0.0);
+  nfluid.resize(n1, 0);
+  ncell = n;
+  size_array_rows = ncell;
+}
+
 /* ---------------------------------------------------------------------- */
 
 int FixPlantCellDrying::setmask()
@@ -194,6 +214,7 @@ int FixPlantCellDrying::setmask()
 
 void FixPlantCellDrying::init()
 {
+  resize_cells(count_cells()); // cells may have been added since the fix was defined
   int count = 0;
   for (int i = 0; i < modify->nfix; i++)
     if (strcmp(modify->fix[i]->style, style) == 0) count++;
@@ -208,8 +229,8 @@ void FixPlantCellDrying::init()
     if (atom->type[i] == fluid_type) nf++;
   MPI_Allreduce(&nf, &nf_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (nf_all > 0 && !sph)
-    error->all(FLERR, "{}: fluid atoms of type {} need pair_style plantcell/sph (alone or in "
-               "hybrid/overlay)", STYLE, fluid_type);
+    error->all(FLERR, "{}: fluid atoms of type {} need pair_style plantcell/sph", STYLE,
+               fluid_type);
   if (sph) {
     int dim = 0;
     auto rho0_arr = static_cast<double **>(sph->extract("rho0", dim));
@@ -243,10 +264,9 @@ void FixPlantCellDrying::init()
   MPI_Allreduce(MPI_IN_PLACE, tag_max.data(), n1, MPI_LMP_TAGINT, MPI_MAX, world);
   MPI_Allreduce(nwall.data(), nwall_all.data(), n1, MPI_LMP_BIGINT, MPI_SUM, world);
   for (int c = 1; c <= ncell; c++)
-    if (nwall_all[c] > 0 && (bigint) (tag_max[c] - tag_min[c] + 1) != nwall_all[c])
-      error->all(FLERR, "{}: the {} wall particles of cell {} must have consecutive atom IDs "
-                 "(found {}-{}); the tissue builder numbers them so", STYLE, nwall_all[c], c,
-                 tag_min[c], tag_max[c]);
+    if (nwall_all[c] > 0 && (bigint)(tag_max[c] - tag_min[c] + 1) != nwall_all[c])
+      error->all(FLERR, "{}: cell {}: its {} wall particles need consecutive atom IDs, found {}-{}",
+                 STYLE, c, nwall_all[c], tag_min[c], tag_max[c]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -326,9 +346,9 @@ void FixPlantCellDrying::cell_geometry()
     int a = bondlist[n][0], b = bondlist[n][1];
     if (type[a] != wall_type || type[b] != wall_type) continue;
     const tagint c = molecule[a];
-    if (molecule[b] != c) continue;    // pectin bond between cells
+    if (molecule[b] != c) continue; // pectin bond between cells
     if (tag[b] < tag[a]) std::swap(a, b);
-    if (a >= nlocal) continue;          // newton_bond off: count each bond once
+    if (a >= nlocal) continue; // newton_bond off: count each bond once
     // orientation: counter-clockwise is increasing atom ID, closing from last to first
     const tagint ta = tag[a], tb = tag[b];
     int sign;
@@ -337,8 +357,10 @@ void FixPlantCellDrying::cell_geometry()
     else if (ta == tag_min[c] && tb == tag_max[c])
       sign = -1;
     else
-      error->one(FLERR, "{}: wall bond {}-{} of cell {} does not join consecutive wall "
-                 "particles", STYLE, ta, tb, c);
+      error->one(FLERR,
+                 "{}: wall bond {}-{} of cell {} does not join consecutive wall "
+                 "particles",
+                 STYLE, ta, tb, c);
     double pa[3];
     domain->unmap(x[a], image[a], pa);
     const double dx = x[b][0] - x[a][0], dy = x[b][1] - x[a][1];
@@ -364,7 +386,7 @@ void FixPlantCellDrying::cell_geometry()
       dev = 1e300;
     if (dev > dev_local) {
       dev_local = dev;
-      dev_tag = (int) tag[i];
+      dev_tag = (int)tag[i];
     }
   }
   // mass exchanged in the last final_integrate, reduced here with everything else
@@ -381,7 +403,7 @@ void FixPlantCellDrying::cell_geometry()
   for (int c = 1; c <= ncell; c++) {
     area[c] = sums[SUM_AREA * n1 + c];
     perimeter[c] = sums[SUM_PERIM * n1 + c];
-    nfluid[c] = (int) sums[SUM_NFLUID * n1 + c];
+    nfluid[c] = (int)sums[SUM_NFLUID * n1 + c];
     mfluid[c] = sums[SUM_MFLUID * n1 + c];
     const double nf = MAX(1.0, sums[SUM_NFLUID * n1 + c]);
     p_mean[c] = sums[SUM_P * n1 + c] / nf;
@@ -391,9 +413,9 @@ void FixPlantCellDrying::cell_geometry()
     flux_local[c] = 0.0;
     if (perimeter[c] > 0.0) {
       if (area[c] <= 0.0)
-        error->all(FLERR, "{}: cell {} has wall polygon area {} <= 0: its wall particles must "
-                   "run counter-clockwise with increasing atom ID", STYLE, c, area[c]);
-      if (perimeter0[c] <= 0.0) {    // the fresh geometry, first step
+        error->all(FLERR, "{}: cell {} wall area {} <= 0: wall IDs must run counter-clockwise",
+                   STYLE, c, area[c]);
+      if (perimeter0[c] <= 0.0) { // the fresh geometry, first step
         perimeter0[c] = perimeter[c];
         diameter0[c] = sqrt(4.0 * area[c] / MY_PI);
       }
@@ -402,7 +424,7 @@ void FixPlantCellDrying::cell_geometry()
       const double l6 = pow(lambda, 6.0);
       const double alpha = sqrt(0.5 * (beta + sqrt(beta * beta - 4.0 * (beta - 1.0) / l6)));
       z_cell[c] = alpha * lambda * z0;
-      d_ratio[c] = sqrt(4.0 * area[c] / MY_PI) / diameter0[c];    // eqn (13): D/D0
+      d_ratio[c] = sqrt(4.0 * area[c] / MY_PI) / diameter0[c]; // eqn (13): D/D0
       area_c[c] = perimeter[c] * z_cell[c] + (area_total ? 2.0 * area[c] : 0.0);
     } else {
       z_cell[c] = z0;
@@ -413,13 +435,11 @@ void FixPlantCellDrying::cell_geometry()
 
   if (max_deviation > density_tol) {
     if (max_deviation >= 1e300)
-      error->all(FLERR, "{}: atom {} has a non-finite position, velocity or density at step {}: "
-                 "the run went unstable (time step too large?)", STYLE, out.tag,
-                 update->ntimestep);
-    error->all(FLERR, "{}: density of fluid atom {} deviates by {:.3g} % from rho0 at step {} "
-               "(limit {:.3g} %): the fluid is compressed or torn apart, usually a time step "
-               "above the CFL limit or a leaking wall", STYLE, out.tag, 100.0 * max_deviation,
-               update->ntimestep, 100.0 * density_tol);
+      error->all(FLERR, "{}: non-finite value at atom {} step {}: unstable, reduce the time step",
+                 STYLE, out.tag, update->ntimestep);
+    error->all(FLERR,
+               "{}: density off by {:.3g} % at atom {} step {} (limit {:.3g} %): dt > CFL or leak",
+               STYLE, 100.0 * max_deviation, out.tag, update->ntimestep, 100.0 * density_tol);
   }
 }
 
@@ -447,7 +467,7 @@ void FixPlantCellDrying::exchange_mass()
     const double mnew = rmass[i] + dm;
     rhostar[i] *= mnew / rmass[i];
     rmass[i] = mnew;
-    flux_local[c] += dm;    // reduced at the next cell_geometry()
+    flux_local[c] += dm; // reduced at the next cell_geometry()
   }
 }
 
@@ -468,8 +488,7 @@ void FixPlantCellDrying::end_of_step()
   if (check_every > 0 && update->ntimestep % check_every == 0) {
     leaks_last = count_leaks();
     if (leaks_last > 0)
-      error->all(FLERR, "{}: {} fluid particle(s) outside their cell's wall at step {} (leak): "
-                 "the wall-fluid repulsion is too weak or the time step too large", STYLE,
+      error->all(FLERR, "{}: leak: {} fluid particle(s) outside their cell wall at step {}", STYLE,
                  leaks_last, update->ntimestep);
   }
 }
@@ -498,10 +517,10 @@ int FixPlantCellDrying::count_leaks()
     if (a >= nlocal) continue;
     double pa[3];
     domain->unmap(x[a], image[a], pa);
-    edges.insert(edges.end(), {(double) molecule[a], pa[0], pa[1], pa[0] + x[b][0] - x[a][0],
+    edges.insert(edges.end(), {(double)molecule[a], pa[0], pa[1], pa[0] + x[b][0] - x[a][0],
                                pa[1] + x[b][1] - x[a][1]});
   }
-  int nmine = (int) edges.size(), nprocs = comm->nprocs;
+  int nmine = (int)edges.size(), nprocs = comm->nprocs;
   std::vector<int> counts(nprocs), displs(nprocs, 0);
   MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
   for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
@@ -510,7 +529,7 @@ int FixPlantCellDrying::count_leaks()
                  MPI_DOUBLE, world);
   // edges by cell
   std::vector<std::vector<int>> by_cell(ncell + 1);
-  for (size_t e = 0; e < all.size(); e += 5) by_cell[(int) all[e]].push_back((int) e);
+  for (size_t e = 0; e < all.size(); e += 5) by_cell[(int)all[e]].push_back((int)e);
 
   int outside = 0;
   for (int i = 0; i < nlocal; i++) {
@@ -568,16 +587,26 @@ double FixPlantCellDrying::compute_array(int i, int j)
 {
   const int c = i + 1;
   switch (j) {
-    case 0: return area[c];
-    case 1: return perimeter[c];
-    case 2: return sqrt(4.0 * MAX(area[c], 0.0) / MY_PI);
-    case 3: return z_cell[c];
-    case 4: return d_ratio[c];
-    case 5: return area_c[c];
-    case 6: return nfluid[c];
-    case 7: return mfluid[c];
-    case 8: return p_mean[c];
-    default: return mflux_total[c];
+    case 0:
+      return area[c];
+    case 1:
+      return perimeter[c];
+    case 2:
+      return sqrt(4.0 * MAX(area[c], 0.0) / MY_PI);
+    case 3:
+      return z_cell[c];
+    case 4:
+      return d_ratio[c];
+    case 5:
+      return area_c[c];
+    case 6:
+      return nfluid[c];
+    case 7:
+      return mfluid[c];
+    case 8:
+      return p_mean[c];
+    default:
+      return mflux_total[c];
   }
 }
 
@@ -616,7 +645,7 @@ int FixPlantCellDrying::unpack_exchange(int nlocal, double *buf)
 
 int FixPlantCellDrying::pack_restart(int i, double *buf)
 {
-  buf[0] = 4;    // LAMMPS convention: first value = count including itself
+  buf[0] = 4; // LAMMPS convention: first value = count including itself
   buf[1] = rhostar[i];
   buf[2] = drhostar[i];
   buf[3] = visc_corr[i];
@@ -657,7 +686,7 @@ void FixPlantCellDrying::write_restart(FILE *fp)
     buf.push_back(diameter0[c]);
     buf.push_back(mflux_total[c]);
   }
-  int size = (int) (buf.size() * sizeof(double));
+  int size = (int)(buf.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(buf.data(), sizeof(double), buf.size(), fp);
 }
@@ -665,7 +694,7 @@ void FixPlantCellDrying::write_restart(FILE *fp)
 void FixPlantCellDrying::restart(char *buf)
 {
   auto *list = reinterpret_cast<double *>(buf);
-  const int n = (int) list[0];
+  const int n = (int)list[0];
   if (n != ncell)
     error->all(FLERR, "{}: restart file has {} cells, this system {}", STYLE, n, ncell);
   for (int c = 1; c <= ncell; c++) {

@@ -55,11 +55,11 @@ class FixPlantCellDrying : public Fix {
   // --- the registry, indexed by cell = molecule ID (1..ncell) ---
   int ncell;
   int wall_type, fluid_type;
-  std::vector<double> p_turgor;    // P_T, eqn (14)
-  std::vector<double> p_osmotic;   // Pi, eqn (19)
-  std::vector<double> l_p;         // wall permeability L_p, eqn (19)
-  std::vector<double> z_cell;      // cell height Z, eqn (18)
-  std::vector<double> d_ratio;     // D / D0, eqn (13)
+  std::vector<double> p_turgor;  // P_T, eqn (14)
+  std::vector<double> p_osmotic; // Pi, eqn (19)
+  std::vector<double> l_p;       // wall permeability L_p, eqn (19)
+  std::vector<double> z_cell;    // cell height Z, eqn (18)
+  std::vector<double> d_ratio;   // D / D0, eqn (13)
   std::vector<double> area, perimeter, perimeter0, diameter0, area_c;
   std::vector<int> nfluid;
   std::vector<double> mfluid, mflux_total, p_mean, p_sq, rho_mean;
@@ -68,8 +68,8 @@ class FixPlantCellDrying : public Fix {
   // the viscous Laplacian correction c = -2 / tr(M) of the last step and its accumulator tr(M)
   double *rhostar, *drhostar, *visc_corr, *trace_m;
 
-  double rho_of(int i) const;    // 3-d density rho = rho*/Z of atom i (local or ghost)
-  double rho0, k_mod;            // EOS constants of the fluid, from pair plantcell/sph
+  double rho_of(int i) const; // 3-d density rho = rho*/Z of atom i (local or ghost)
+  double rho0, k_mod;         // EOS constants of the fluid, from pair plantcell/sph
 
  protected:
   double z0, beta;
@@ -82,8 +82,12 @@ class FixPlantCellDrying : public Fix {
   int comm_mode;
   class Pair *sph;
   std::vector<tagint> tag_min, tag_max;
-  std::vector<double> flux_local;       // mass exchanged on this rank since the last reduction
+  std::vector<double> flux_local; // mass exchanged on this rank since the last reduction
 
+  double p_turgor0, p_osmotic0, l_p0; // values for cells without their own
+
+  int count_cells();
+  void resize_cells(int);
   void cell_geometry();
   void fluid_statistics();
   void check_health(bool leaks);
@@ -91,7 +95,7 @@ class FixPlantCellDrying : public Fix {
   void exchange_mass();
 };
 
-}    // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 #endif
 #endif

@@ -138,7 +138,8 @@ void PairPlantCellLJ::compute(int eflag, int vflag)
         f[j][1] -= dely * fpair;
         f[j][2] -= delz * fpair;
       }
-      if (evflag) ev_tally(i, j, nlocal, newton_pair, factor_lj * evdwl, 0.0, fpair, delx, dely, delz);
+      if (evflag)
+        ev_tally(i, j, nlocal, newton_pair, factor_lj * evdwl, 0.0, fpair, delx, dely, delz);
     }
   }
 
@@ -181,8 +182,9 @@ void PairPlantCellLJ::settings(int narg, char **arg)
 void PairPlantCellLJ::coeff(int narg, char **arg)
 {
   if (narg < 3)
-    error->all(FLERR, "{}: expected I J followed by 'none' or terms (repulsive f0 r0 | attractive "
-               "f0 r0 rc), got {} values", STYLE, narg);
+    error->all(FLERR,
+               "{}: expected I J 'none' or terms (repulsive ..., attractive ...), got {} values",
+               STYLE, narg);
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;
@@ -269,8 +271,7 @@ void PairPlantCellLJ::init_style()
         for (int k = 0; k < nterm[i][j]; k++)
           if (term[i][j][k].cells != CELLS_ANY) by_cell = true;
   if (by_cell && !atom->molecule_flag)
-    error->all(FLERR, "{}: 'cells same/other' needs molecule IDs (cell = molecule): use an atom "
-               "style with molecules, e.g. angle or full", STYLE);
+    error->all(FLERR, "{}: 'cells same/other' needs molecule IDs (e.g. atom_style angle)", STYLE);
   Pair::init_style();
 
   if (comm->me == 0)
@@ -291,8 +292,8 @@ void PairPlantCellLJ::init_style()
 double PairPlantCellLJ::init_one(int i, int j)
 {
   if (setflag[i][j] == 0)
-    error->all(FLERR, "{}: coefficients for types {} {} are not set (there is no mixing; use "
-               "'pair_coeff {} {} none' for no interaction)", STYLE, i, j, i, j);
+    error->all(FLERR, "{}: types {} {} not set (no mixing; 'none' for no interaction)", STYLE, i,
+               j);
   nterm[j][i] = nterm[i][j];
   for (int k = 0; k < nterm[i][j]; k++) term[j][i][k] = term[i][j][k];
   cut[j][i] = cut[i][j];
@@ -378,9 +379,7 @@ void PairPlantCellLJ::write_data(FILE *fp)
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i + 1; j <= atom->ntypes; j++)
       if (nterm[i][j] > 0) cross = true;
-  if (cross)
-    error->warning(FLERR, "{}: the data file keeps only I I coefficients; use 'write_data ... "
-                   "pair ij' to keep the I J terms", STYLE);
+  if (cross) error->warning(FLERR, "{}: use 'write_data ... pair ij' to keep the I J terms", STYLE);
   for (int i = 1; i <= atom->ntypes; i++) write_terms(fp, i, i);
 }
 

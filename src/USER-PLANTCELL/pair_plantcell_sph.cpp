@@ -42,7 +42,7 @@ PairPlantCellSPH::PairPlantCellSPH(LAMMPS *_lmp) :
   single_enable = 1;
   restartinfo = 1;
   comm_reverse = 2;
-  no_virial_fdotr_compute = 1;    // the viscous force is not central
+  no_virial_fdotr_compute = 1; // the viscous force is not central
 }
 
 /* ---------------------------------------------------------------------- */
@@ -132,7 +132,7 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
       const double rsq = delx * delx + dely * dely + delz * delz;
       if (rsq >= cutsq_cell) continue;
       const double r = sqrt(rsq);
-      const double wr = PlantCellSPH::kernel_derivative(r, h) / r;    // (1/r) dW/dr
+      const double wr = PlantCellSPH::kernel_derivative(r, h) / r; // (1/r) dW/dr
       const double mj = rmass[j];
       const double dvx = v[i][0] - v[j][0];
       const double dvy = v[i][1] - v[j][1];
@@ -207,6 +207,16 @@ void PairPlantCellSPH::allocate()
 void PairPlantCellSPH::settings(int narg, char **arg)
 {
   if (narg != 0) error->all(FLERR, "{}: takes no arguments, got '{}'", STYLE, arg[0]);
+  ensure_masses();
+}
+
+/* ----------------------------------------------------------------------
+   per-atom masses: from the atom style, or a fix property/atom created here (also after
+   read_restart, which restores the style but not the fix; re-creating it restores the values)
+------------------------------------------------------------------------- */
+
+void PairPlantCellSPH::ensure_masses()
+{
   if (!atom->rmass_flag && modify->find_fix(MASS_FIX_ID) < 0)
     modify->add_fix(std::string(MASS_FIX_ID) + " all property/atom rmass ghost yes");
 }
@@ -264,15 +274,15 @@ void PairPlantCellSPH::coeff(int narg, char **arg)
   for (int i = ilo; i <= ihi; i++)
     for (int j = MAX(jlo, i); j <= jhi; j++) {
       if (!none && i != j)
-        error->all(FLERR, "{}: SPH coefficients are for the fluid type with itself (I = J), got "
-                   "{} {}; use 'none' for other pairs", STYLE, i, j);
+        error->all(FLERR, "{}: SPH coefficients need I = J (the fluid type), got {} {}", STYLE, i,
+                   j);
       rho0[i][j] = r0;
       k_mod[i][j] = k;
       mu[i][j] = m;
       h0[i][j] = h;
       hmax[i][j] = hm;
       visc_corrected[i][j] = corrected;
-      cut[i][j] = none ? 0.0 : 2.0 * h * hm;    // kernel support 2h, h up to hmax h0
+      cut[i][j] = none ? 0.0 : 2.0 * h * hm; // kernel support 2h, h up to hmax h0
       setflag[i][j] = 1;
       count++;
     }
@@ -284,20 +294,14 @@ void PairPlantCellSPH::coeff(int narg, char **arg)
 void PairPlantCellSPH::init_style()
 {
   if (domain->dimension != 2)
-    error->all(FLERR, "{}: the cell fluid is 2-d (the cell height Z is a parameter): use "
-               "'dimension 2'", STYLE);
+    error->all(FLERR, "{}: needs 'dimension 2' (the cell height Z is a parameter)", STYLE);
   if (!atom->molecule_flag)
     error->all(FLERR, "{}: needs molecule IDs (cell = molecule) to keep cells apart", STYLE);
-  if (!atom->rmass_flag)
-    error->all(FLERR, "{}: needs per-atom masses (rmass), created by 'pair_style plantcell/sph'",
-               STYLE);
+  ensure_masses();
   if (!comm->ghost_velocity)
-    error->all(FLERR, "{}: viscosity and continuity need ghost velocities: use 'comm_modify vel "
-               "yes'", STYLE);
+    error->all(FLERR, "{}: needs 'comm_modify vel yes' (ghost velocities)", STYLE);
   int ifix = modify->find_fix_by_style("^plantcell/drying$");
-  if (ifix < 0)
-    error->all(FLERR, "{}: needs fix plantcell/drying, the per-cell registry (turgor, cell "
-               "height, smoothing length)", STYLE);
+  if (ifix < 0) error->all(FLERR, "{}: needs fix plantcell/drying (the per-cell registry)", STYLE);
   cells = dynamic_cast<FixPlantCellDrying *>(modify->fix[ifix]);
   const int ft = cells->fluid_type;
   if (!setflag[ft][ft] || h0[ft][ft] <= 0.0)
@@ -305,10 +309,12 @@ void PairPlantCellSPH::init_style()
                ft);
   Pair::init_style();
   if (comm->me == 0)
-    utils::logmesg(lmp, "{}: fluid type {}: rho0 = {:.6g}, K = {:.6g}, mu = {:.6g}, h0 = {:.6g}, "
+    utils::logmesg(lmp,
+                   "{}: fluid type {}: rho0 = {:.6g}, K = {:.6g}, mu = {:.6g}, h0 = {:.6g}, "
                    "cutoff 2 h0 hmax = {:.6g}, c0 = sqrt(7K/rho0) = {:.6g}, CFL dt <= 0.25 h0/c0 "
-                   "= {:.4g}\n", STYLE, ft, rho0[ft][ft], k_mod[ft][ft], mu[ft][ft], h0[ft][ft],
-                   cut[ft][ft], sqrt(7.0 * k_mod[ft][ft] / rho0[ft][ft]),
+                   "= {:.4g}\n",
+                   STYLE, ft, rho0[ft][ft], k_mod[ft][ft], mu[ft][ft], h0[ft][ft], cut[ft][ft],
+                   sqrt(7.0 * k_mod[ft][ft] / rho0[ft][ft]),
                    0.25 * h0[ft][ft] / sqrt(7.0 * k_mod[ft][ft] / rho0[ft][ft]));
 }
 
@@ -336,8 +342,13 @@ void PairPlantCellSPH::write_restart(FILE *fp)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
       if (setflag[i][j]) {
-        const double v[7] = {rho0[i][j], k_mod[i][j], mu[i][j], h0[i][j], hmax[i][j], cut[i][j],
-                             (double) visc_corrected[i][j]};
+        const double v[7] = {rho0[i][j],
+                             k_mod[i][j],
+                             mu[i][j],
+                             h0[i][j],
+                             hmax[i][j],
+                             cut[i][j],
+                             (double)visc_corrected[i][j]};
         fwrite(v, sizeof(double), 7, fp);
       }
     }
@@ -360,7 +371,7 @@ void PairPlantCellSPH::read_restart(FILE *fp)
       h0[i][j] = v[3];
       hmax[i][j] = v[4];
       cut[i][j] = v[5];
-      visc_corrected[i][j] = (int) v[6];
+      visc_corrected[i][j] = (int)v[6];
     }
 }
 
@@ -407,9 +418,9 @@ double PairPlantCellSPH::single(int i, int j, int itype, int jtype, double rsq,
   const double ri = cells->rho_of(i), rj = cells->rho_of(j);
   const double r0 = rho0[itype][itype], kk = k_mod[itype][itype], p = cells->p_turgor[c];
   const double pf = PlantCellSPH::pressure(ri, r0, kk, p) / (ri * ri) +
-      PlantCellSPH::pressure(rj, r0, kk, p) / (rj * rj);
+                    PlantCellSPH::pressure(rj, r0, kk, p) / (rj * rj);
   fforce = -atom->rmass[i] * atom->rmass[j] * pf / cells->z_cell[c] *
-      PlantCellSPH::kernel_derivative(r, h) / r;
+           PlantCellSPH::kernel_derivative(r, h) / r;
   return 0.0;
 }
 
@@ -418,10 +429,10 @@ double PairPlantCellSPH::single(int i, int j, int itype, int jtype, double rsq,
 void *PairPlantCellSPH::extract(const char *str, int &dim)
 {
   dim = 2;
-  if (strcmp(str, "rho0") == 0) return (void *) rho0;
-  if (strcmp(str, "K") == 0) return (void *) k_mod;
-  if (strcmp(str, "mu") == 0) return (void *) mu;
-  if (strcmp(str, "h0") == 0) return (void *) h0;
+  if (strcmp(str, "rho0") == 0) return (void *)rho0;
+  if (strcmp(str, "K") == 0) return (void *)k_mod;
+  if (strcmp(str, "mu") == 0) return (void *)mu;
+  if (strcmp(str, "h0") == 0) return (void *)h0;
   return nullptr;
 }
 

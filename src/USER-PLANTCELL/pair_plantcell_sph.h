@@ -38,18 +38,19 @@ class PairPlantCellSPH : public Pair {
   double memory_usage() override;
 
  protected:
-  double **rho0, **k_mod, **mu, **h0, **hmax;    // per type pair (fluid-fluid)
-  int **visc_corrected;                          // Laplacian renormalization on/off
+  double **rho0, **k_mod, **mu, **h0, **hmax; // per type pair (fluid-fluid)
+  int **visc_corrected;                       // Laplacian renormalization on/off
   double **cut;
-  class FixPlantCellDrying *cells;               // the per-cell registry
-  double *pfac;                                  // per atom: P / rho^2
-  double *rho;                                   // per atom: rho = rho* / Z
+  class FixPlantCellDrying *cells; // the per-cell registry
+  double *pfac;                    // per atom: P / rho^2
+  double *rho;                     // per atom: rho = rho* / Z
   int nmax;
 
   void allocate();
+  void ensure_masses();
 };
 
-}    // namespace LAMMPS_NS
+} // namespace LAMMPS_NS
 
 #endif
 #endif

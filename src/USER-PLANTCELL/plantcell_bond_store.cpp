@@ -17,8 +17,7 @@ PlantCellBondStore::PlantCellBondStore(LAMMPS *_lmp, const std::string &_style,
                                        const std::string &_id, const std::string &_prefix,
                                        const std::vector<std::string> &_values, int _nslot) :
     Pointers(_lmp),
-    style(_style), id(_id), prefix(_prefix), names(_values), nslot(_nslot), ikey(-1),
-    keys(nullptr)
+    style(_style), id(_id), prefix(_prefix), names(_values), nslot(_nslot), ikey(-1), keys(nullptr)
 {
 }
 
@@ -40,10 +39,8 @@ void PlantCellBondStore::fetch()
   int flag, cols;
   ikey = atom->find_custom((prefix + "_key").c_str(), flag, cols);
   if (ikey < 0 || flag != 0 || cols != nslot)
-    error->all(FLERR,
-               "{}: per-bond state array i2_{}_key ({} columns) is missing; it is created by the "
-               "style (fix ID {}): do not unfix or redefine it",
-               style, prefix, nslot, id);
+    error->all(FLERR, "{}: per-bond state i2_{}_key missing (fix {}: do not unfix it)", style,
+               prefix, id);
   keys = atom->iarray[ikey];
   ivals.resize(names.size());
   vals.resize(names.size());
@@ -68,7 +65,7 @@ int PlantCellBondStore::claim(int i, tagint key)
       for (auto &v : vals) v[i][s] = 0.0;
       return s;
     }
-  error->one(FLERR, "{}: atom {} takes part in more than {} such bonds/angles", style,
-             atom->tag[i], nslot);
+  error->one(FLERR, "{}: atom {} takes part in more than {} such bonds/angles", style, atom->tag[i],
+             nslot);
   return -1;
 }

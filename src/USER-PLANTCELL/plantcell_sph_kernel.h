@@ -20,7 +20,8 @@ namespace PlantCellSPH {
     const double s = r / h;
     if (s >= 2.0) return 0.0;
     const double norm = 15.0 / (7.0 * M_PI * h * h);
-    return norm * (2.0 / 3.0 - 9.0 / 8.0 * s * s + 19.0 / 24.0 * s * s * s - 5.0 / 32.0 * s * s * s * s);
+    return norm *
+           (2.0 / 3.0 - 9.0 / 8.0 * s * s + 19.0 / 24.0 * s * s * s - 5.0 / 32.0 * s * s * s * s);
   }
 
   // dW/dr of eqn (12); the gradient is grad_i W_ij = dW/dr (x_i - x_j) / r
@@ -46,7 +47,7 @@ namespace PlantCellSPH {
     return 7.0 * k_mod / rho0 * q2 * q2 * q2;
   }
 
-}    // namespace PlantCellSPH
-}    // namespace LAMMPS_NS
+} // namespace PlantCellSPH
+} // namespace LAMMPS_NS
 
 #endif

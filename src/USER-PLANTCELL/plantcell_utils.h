@@ -26,7 +26,7 @@ namespace PlantCellUtils {
   void require_non_negative(const char *file, int line, Error *error, const std::string &style,
                             const std::string &name, double value);
 
-}    // namespace PlantCellUtils
-}    // namespace LAMMPS_NS
+} // namespace PlantCellUtils
+} // namespace LAMMPS_NS
 
 #endif

@@ -178,7 +178,7 @@ def test_same_in_si_and_micro(lmp):
 
 def test_folded_wall_stops_with_message(lmp):
     three_atoms(lmp, phi=math.radians(179.9), ref="straight")
-    with pytest.raises(Exception, match="wall folded back on itself at atom 2"):
+    with pytest.raises(Exception, match="wall folded at atom 2"):
         lmp.command("run 0 post no")
 
 
@@ -237,4 +237,4 @@ mass 1 1e-12
 angle_style plantcell/bend
 angle_coeff 1 1e-12
 """
-    pt.assert_fails("run 0", "needs a 2-d simulation (dimension 2)", setup=setup)
+    pt.assert_fails("run 0", "needs 'dimension 2'", setup=setup)

@@ -301,4 +301,4 @@ bond_style plantcell/wall
 bond_coeff 1 18e6 1e-4 6e-6 5e-6 4e4
 create_bonds single/bond 1 1 2
 """
-    pt.assert_fails("run 0", "use 'comm_modify vel yes'", setup=setup)
+    pt.assert_fails("run 0", "needs 'comm_modify vel yes'", setup=setup)

@@ -250,7 +250,7 @@ write_dump all custom final.dump id x y z fx fy fz modify sort id format float %
 
 
 BAD = [
-    ("pair_coeff 1 1", "expected I J followed by 'none' or terms"),
+    ("pair_coeff 1 1", "expected I J 'none' or terms"),
     ("pair_coeff 1 1 repulsive 1e-10", "term 'repulsive' needs f0 r0"),
     ("pair_coeff 1 1 attractive 1e-10 5e-6", "term 'attractive' needs f0 r0 rc"),
     ("pair_coeff 1 1 sticky 1e-10 5e-6", "unknown term 'sticky'"),
@@ -279,7 +279,7 @@ pair_style plantcell/lj
 pair_coeff 1 1 repulsive 1e-10 5e-6
 pair_coeff 2 2 none
 """
-    pt.assert_fails("run 0", "coefficients for types 1 2 are not set", setup=setup)
+    pt.assert_fails("run 0", "types 1 2 not set", setup=setup)
     setup = """
 units si
 atom_style atomic

@@ -1,0 +1,66 @@
+"""Single-cell scenes for the fluid/wall tests: the tissue builder's data + the example deck."""
+
+import math
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+
+import plantcell_testing as pt
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+DECK = ROOT / "examples" / "single-cell" / "in.single-cell"
+sys.path.insert(0, str(ROOT / "tools"))
+
+from plantcell import tissue  # noqa: E402
+
+
+def make_cell(tmp_path, n_wall=48, rings=0):
+    """Build a data file (+ .coeffs) for a tissue; returns its path."""
+    t = tissue.build(rings=rings, n_wall=n_wall)
+    data = pathlib.Path(tmp_path) / f"cell{n_wall}.data"
+    tissue.write_data(t, data)
+    tissue.write_coefficients(t, str(data) + ".coeffs")
+    return data, t
+
+
+def run_cell(lmp, data, steps, dt, extra_vars=None):
+    """Run the single-cell example deck in an instance (variables passed as index values)."""
+    vars_ = dict(data=str(data), steps=str(steps), dt=repr(dt))
+    vars_.update(extra_vars or {})
+    for k, v in vars_.items():
+        lmp.command(f"variable {k} index {v}")
+    lmp.file(str(DECK))
+
+
+def registry(lmp, column, cell=1):
+    """fix plantcell/drying per-cell value (column as in its doc), 1-based cell."""
+    return lmp.extract_fix("drying", 0, 2, cell - 1, column)
+
+
+def hoop_prediction(n_wall, p, z0=100e-6, g=18e6, t0=6e-6, d0=150e-6, beta=0.5):
+    """Equivalent diameter sqrt(4A/pi) of a regular n-gon wall whose tension balances the
+    pressure p: F^e(lambda) = p Z(lambda) R cos(pi/N), with Z = alpha lambda Z0 (eqn 18),
+    R = lambda L0 / (2 sin(pi/N)) and L0 the builder's hexagon spacing."""
+    side = tissue.hexagon_side(d0)
+    l0 = 6 * side / n_wall
+
+    def alpha(lam):
+        return math.sqrt(0.5 * (beta + math.sqrt(beta * beta - 4 * (beta - 1) / lam ** 6)))
+
+    def residual(lam):
+        fe = g * z0 * t0 * (lam - 1 / (alpha(lam) ** 2 * lam ** 5))
+        r = lam * l0 / (2 * math.sin(math.pi / n_wall))
+        return fe - p * alpha(lam) * lam * z0 * r * math.cos(math.pi / n_wall)
+    lo, hi = 1.0, 1.5
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if residual(mid) > 0:
+            hi = mid
+        else:
+            lo = mid
+    lam = 0.5 * (lo + hi)
+    r = lam * l0 / (2 * math.sin(math.pi / n_wall))
+    area = 0.5 * n_wall * r * r * math.sin(2 * math.pi / n_wall)
+    return math.sqrt(4 * area / math.pi), lam
