@@ -36,7 +36,7 @@ using namespace FixConst;
 using MathConst::MY_PI;
 
 static const char STYLE[] = "Fix plantcell/drying";
-enum { SUM_AREA, SUM_PERIM, SUM_NFLUID, SUM_MFLUID, SUM_P, SUM_P2, SUM_RHO, SUM_FLUX, NSUM };
+enum { SUM_AREA, SUM_PERIM, SUM_NFLUID, SUM_MFLUID, SUM_FLUX, NSUM };
 enum { COMM_STATE };
 
 /* ---------------------------------------------------------------------- */
@@ -138,6 +138,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
   extarray = 0;
   global_freq = 1;
 
+  fill_masses(false);
   grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
   atom->add_callback(Atom::RESTART);
@@ -282,18 +283,32 @@ void FixPlantCellDrying::setup(int /*vflag*/)
 
 void FixPlantCellDrying::setup_pre_force(int vflag)
 {
+  fill_masses(true);
+  int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (type[i] == fluid_type && rhostar[i] <= 0.0) rhostar[i] = z0 * rho0;
+  pre_force(vflag);
+}
+
+/* ----------------------------------------------------------------------
+   per-atom masses still 0 (atoms read or created after pair_style plantcell/sph made them)
+   take the per-type mass; done when the fix is defined (so that e.g. 'velocity create'
+   after it sees real masses) and again at setup, where a missing mass is an error
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::fill_masses(bool required)
+{
+  if (!atom->rmass_flag) return;
   double *rmass = atom->rmass;
   int *type = atom->type;
   for (int i = 0; i < atom->nlocal; i++) {
-    if (rmass[i] <= 0.0) {
-      if (!atom->mass || !atom->mass_setflag[type[i]] || atom->mass[type[i]] <= 0.0)
-        error->one(FLERR, "{}: atom {} has no mass: set it per type ('mass') or per atom", STYLE,
-                   atom->tag[i]);
+    if (rmass[i] > 0.0) continue;
+    if (atom->mass && atom->mass_setflag[type[i]] && atom->mass[type[i]] > 0.0)
       rmass[i] = atom->mass[type[i]];
-    }
-    if (type[i] == fluid_type && rhostar[i] <= 0.0) rhostar[i] = z0 * rho0;
+    else if (required)
+      error->one(FLERR, "{}: atom {} has no mass: set it per type ('mass') or per atom", STYLE,
+                 atom->tag[i]);
   }
-  pre_force(vflag);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -371,17 +386,14 @@ void FixPlantCellDrying::cell_geometry()
 
   double dev_local = 0.0;
   int dev_tag = 0;
+  std::vector<double> inv_zrho0(n1);
+  for (int c = 1; c <= ncell; c++) inv_zrho0[c] = 1.0 / (z_cell[c] * rho0);
   for (int i = 0; i < nlocal; i++) {
     if (type[i] != fluid_type) continue;
     const tagint c = molecule[i];
-    const double rho = rho_of(i);
-    const double p = PlantCellSPH::pressure(rho, rho0, k_mod, p_turgor[c]);
     sums[SUM_NFLUID * n1 + c] += 1.0;
     sums[SUM_MFLUID * n1 + c] += atom->rmass[i];
-    sums[SUM_P * n1 + c] += p;
-    sums[SUM_P2 * n1 + c] += p * p;
-    sums[SUM_RHO * n1 + c] += rho;
-    double dev = fabs(rho / rho0 - 1.0);
+    double dev = fabs(rhostar[i] * inv_zrho0[c] - 1.0);    // |rho/rho0 - 1|
     if (!std::isfinite(dev) || !std::isfinite(x[i][0]) || !std::isfinite(atom->v[i][0]))
       dev = 1e300;
     if (dev > dev_local) {
@@ -405,10 +417,6 @@ void FixPlantCellDrying::cell_geometry()
     perimeter[c] = sums[SUM_PERIM * n1 + c];
     nfluid[c] = (int)sums[SUM_NFLUID * n1 + c];
     mfluid[c] = sums[SUM_MFLUID * n1 + c];
-    const double nf = MAX(1.0, sums[SUM_NFLUID * n1 + c]);
-    p_mean[c] = sums[SUM_P * n1 + c] / nf;
-    p_sq[c] = sums[SUM_P2 * n1 + c] / nf;
-    rho_mean[c] = sums[SUM_RHO * n1 + c] / nf;
     mflux_total[c] += sums[SUM_FLUX * n1 + c];
     flux_local[c] = 0.0;
     if (perimeter[c] > 0.0) {
@@ -550,6 +558,35 @@ int FixPlantCellDrying::count_leaks()
   return total;
 }
 
+/* ----------------------------------------------------------------------
+   per-cell mean pressure, mean square pressure and mean density of the fluid: only when an
+   output asks (thermo, fix ave/time, Python all call this on every rank), once per step
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::fluid_statistics()
+{
+  if (stats_step == update->ntimestep) return;
+  stats_step = update->ntimestep;
+  const int n1 = ncell + 1;
+  std::vector<double> sums(3 * n1, 0.0);
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (atom->type[i] != fluid_type) continue;
+    const tagint c = atom->molecule[i];
+    const double rho = rho_of(i);
+    const double p = PlantCellSPH::pressure(rho, rho0, k_mod, p_turgor[c]);
+    sums[c] += p;
+    sums[n1 + c] += p * p;
+    sums[2 * n1 + c] += rho;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, sums.data(), 3 * n1, MPI_DOUBLE, MPI_SUM, world);
+  for (int c = 1; c <= ncell; c++) {
+    const double nf = MAX(1, nfluid[c]);
+    p_mean[c] = sums[c] / nf;
+    p_sq[c] = sums[n1 + c] / nf;
+    rho_mean[c] = sums[2 * n1 + c] / nf;
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 double FixPlantCellDrying::compute_scalar()
@@ -566,6 +603,7 @@ double FixPlantCellDrying::compute_vector(int n)
 {
   if (n == 0) return max_deviation;
   if (n == 1) return leaks_last;
+  fluid_statistics();
   double psum = 0.0, msum = 0.0, flux = 0.0, nf = 0.0;
   for (int c = 1; c <= ncell; c++) {
     psum += p_mean[c] * nfluid[c];
@@ -586,6 +624,7 @@ double FixPlantCellDrying::compute_vector(int n)
 double FixPlantCellDrying::compute_array(int i, int j)
 {
   const int c = i + 1;
+  if (j == 8) fluid_statistics();
   switch (j) {
     case 0:
       return area[c];

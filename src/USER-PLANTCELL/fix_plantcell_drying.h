@@ -81,12 +81,14 @@ class FixPlantCellDrying : public Fix {
   double max_deviation;
   int comm_mode;
   class Pair *sph;
+  bigint stats_step;    // step of the last fluid_statistics()
   std::vector<tagint> tag_min, tag_max;
   std::vector<double> flux_local; // mass exchanged on this rank since the last reduction
 
   double p_turgor0, p_osmotic0, l_p0; // values for cells without their own
 
   int count_cells();
+  void fill_masses(bool required);
   void resize_cells(int);
   void cell_geometry();
   void fluid_statistics();

@@ -36,7 +36,8 @@ static const char MASS_FIX_ID[] = "PLANTCELL_MASS";
 
 PairPlantCellSPH::PairPlantCellSPH(LAMMPS *_lmp) :
     Pair(_lmp), rho0(nullptr), k_mod(nullptr), mu(nullptr), h0(nullptr), hmax(nullptr),
-    visc_corrected(nullptr), cut(nullptr), cells(nullptr), pfac(nullptr), rho(nullptr), nmax(0)
+    visc_corrected(nullptr), cut(nullptr), cells(nullptr), pfac(nullptr), rho(nullptr),
+    vol(nullptr), nmax(0)
 {
   writedata = 1;
   single_enable = 1;
@@ -51,6 +52,7 @@ PairPlantCellSPH::~PairPlantCellSPH()
 {
   memory->destroy(pfac);
   memory->destroy(rho);
+  memory->destroy(vol);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -92,6 +94,7 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
     nmax = atom->nmax;
     memory->grow(pfac, nmax, "pair:pfac");
     memory->grow(rho, nmax, "pair:rho");
+    memory->grow(vol, nmax, "pair:vol");
   }
   // per atom once: rho = rho*/Z (eqn 15) and P/rho^2 with P from eqn (14)
   const double r0 = rho0[ftype][ftype], kk = k_mod[ftype][ftype];
@@ -101,6 +104,7 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
     if (type[i] != ftype) continue;
     rho[i] = rhostar[i] / zc[molecule[i]];
     pfac[i] = PlantCellSPH::pressure(rho[i], r0, kk, pt[molecule[i]]) / (rho[i] * rho[i]);
+    vol[i] = rmass[i] / rhostar[i];
   }
 
   const int inum = list->inum;
@@ -114,11 +118,16 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
     if (itype != ftype) continue;
     const tagint cell = molecule[i];
     const double h = h0[itype][itype] * dr[cell];
+    const double inv_h = 1.0 / h;
+    const double norm4 = PlantCellSPH::kernel_norm4(h);
     const double cutsq_cell = 4.0 * h * h;
     const double zinv = 1.0 / zc[cell];
-    const double two_mu = 2.0 * mu[itype][itype];
+    // m_i m_j / (rho_i rho_j Z) = Z V_i V_j with V = m / rho* (rho* = Z rho)
+    const double visc_i = 2.0 * mu[itype][itype] * zc[cell] * vol[i];
     const double xi = x[i][0], yi = x[i][1], zi = x[i][2];
-    const double mi = rmass[i];
+    const double vxi = v[i][0], vyi = v[i][1], vzi = v[i][2];
+    const double mi = rmass[i], pfi = pfac[i], voli = vol[i], corri = corr[i];
+    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, trmi = 0.0;
     int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
 
@@ -131,41 +140,45 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
       const double delz = zi - x[j][2];
       const double rsq = delx * delx + dely * dely + delz * delz;
       if (rsq >= cutsq_cell) continue;
-      const double r = sqrt(rsq);
-      const double wr = PlantCellSPH::kernel_derivative(r, h) / r; // (1/r) dW/dr
+      const double wr = PlantCellSPH::kernel_derivative_over_r(sqrt(rsq) * inv_h, norm4);
       const double mj = rmass[j];
-      const double dvx = v[i][0] - v[j][0];
-      const double dvy = v[i][1] - v[j][1];
-      const double dvz = v[i][2] - v[j][2];
+      const double dvx = vxi - v[j][0];
+      const double dvy = vyi - v[j][1];
+      const double dvz = vzi - v[j][2];
 
       // eqn (10): F_i = -m_i m_j (P_i/rho_i^2 + P_j/rho_j^2) (1/Z) grad_i W
-      const double fp = -mi * mj * (pfac[i] + pfac[j]) * zinv * wr;
+      const double fp = -mi * mj * (pfi + pfac[j]) * zinv * wr;
       // eqn (11): F_i = m_i m_j (mu_i + mu_j) v_ij / (rho_i rho_j) (1/Z) (1/r) dW/dr,
       // optionally renormalized by c_ij = (c_i + c_j)/2 with c = -2/tr(M) (see doc)
-      double fv = mi * mj * two_mu / (rho[i] * rho[j]) * zinv * wr;
-      if (corrected) fv *= 0.5 * (corr[i] + corr[j]);
+      double fv = visc_i * vol[j] * wr;
+      if (corrected) fv *= 0.5 * (corri + corr[j]);
       const double fx = fp * delx + fv * dvx;
       const double fy = fp * dely + fv * dvy;
       const double fz = fp * delz + fv * dvz;
-      f[i][0] += fx;
-      f[i][1] += fy;
-      f[i][2] += fz;
+      fxi += fx;
+      fyi += fy;
+      fzi += fz;
 
       // eqn (16) with the neighbour's mass (README erratum 8): d rho*_i/dt = sum m_j v_ij.grad_i W
       const double vdotgrad = (dvx * delx + dvy * dely + dvz * delz) * wr;
-      drho[i] += mj * vdotgrad;
-      // tr(M_i) = sum_j V_j r dW/dr, V_j = m_j / rho*_j: -2 for an exact Laplacian in 2-d
+      drhoi += mj * vdotgrad;
+      // tr(M_i) = sum_j V_j r dW/dr: -2 for an exact Laplacian in 2-d
       const double rw = rsq * wr;
-      trm[i] += mj / rhostar[j] * rw;
+      trmi += vol[j] * rw;
       if (newton_pair || j < nlocal) {
         f[j][0] -= fx;
         f[j][1] -= fy;
         f[j][2] -= fz;
         drho[j] += mi * vdotgrad;
-        trm[j] += mi / rhostar[i] * rw;
+        trm[j] += voli * rw;
       }
       if (evflag) ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fx, fy, fz, delx, dely, delz);
     }
+    f[i][0] += fxi;
+    f[i][1] += fyi;
+    f[i][2] += fzi;
+    drho[i] += drhoi;
+    trm[i] += trmi;
   }
   if (newton_pair) PlantCellCompat::reverse_comm(comm, this);
 

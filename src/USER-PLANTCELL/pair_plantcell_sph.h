@@ -44,6 +44,7 @@ class PairPlantCellSPH : public Pair {
   class FixPlantCellDrying *cells; // the per-cell registry
   double *pfac;                    // per atom: P / rho^2
   double *rho;                     // per atom: rho = rho* / Z
+  double *vol;                     // per atom: 2-d volume m / rho*
   int nmax;
 
   void allocate();

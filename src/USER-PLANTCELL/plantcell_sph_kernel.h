@@ -14,6 +14,17 @@
 namespace LAMMPS_NS {
 namespace PlantCellSPH {
 
+  // (1/r) dW/dr of eqn (12) from S = r/h, without a division by r: the pair loop's form
+  // (1/r) dW/dr = 15/(7 pi h^4) (-9/4 + 19/8 S - 5/8 S^2), S < 2
+  inline double kernel_derivative_over_r(double s, double norm4)
+  {
+    return (s >= 2.0) ? 0.0 : norm4 * (-9.0 / 4.0 + s * (19.0 / 8.0 - 5.0 / 8.0 * s));
+  }
+  inline double kernel_norm4(double h)
+  {
+    return 15.0 / (7.0 * M_PI * h * h * h * h);
+  }
+
   // eqn (12): W = 15/(7 pi h^2) (2/3 - 9/8 S^2 + 19/24 S^3 - 5/32 S^4), S = r/h <= 2 (2-d)
   inline double kernel(double r, double h)
   {
