@@ -89,11 +89,28 @@ def run(deck, nprocs, workdir):
                 neighbours=float(nb.group(1)) if nb else float("nan"), **{f"pct_{k}": v for k, v in parts.items()})
 
 
+def instructions(deck, workdir):
+    """Instructions of the timed run (excluding set-up) under callgrind: repeatable, unlike
+    seconds on a shared 2-core machine. Single rank."""
+    (workdir / "in.bench").write_text(deck)
+    env = dict(os.environ)
+    out = workdir / "callgrind.out"
+    subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={out}",
+                    "--toggle-collect=LAMMPS_NS::Verlet::run(int)", "lmp", "-in", "in.bench",
+                    "-log", "none", "-screen", "none", "-nocite"],
+                   cwd=workdir, env=env, check=True, capture_output=True)
+    text = out.read_text(errors="replace")
+    m = re.search(r"^summary:\s+(\d+)", text, re.M) or re.search(r"^totals:\s+(\d+)", text, re.M)
+    return int(m.group(1))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=120)
     ap.add_argument("--steps", type=int, default=2000)
     ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--callgrind-steps", type=int, default=0,
+                    help="also count instructions of this many steps under callgrind (1 rank)")
     ap.add_argument("--out", type=pathlib.Path, default=HERE / "results" / "sph_fluid.csv")
     args = ap.parse_args()
     rows = []
@@ -114,8 +131,23 @@ def main():
             ratio = res["plantcell/sph"]["ns_per_particle_step"] / res["sph/taitwater/morris"]["ns_per_particle_step"]
             rows[-2]["ratio_to_stock"] = rows[-1]["ratio_to_stock"] = round(ratio, 3)
             print(f"ranks {nprocs}: plantcell/sph / stock = {ratio:.3f}", flush=True)
+        if args.callgrind_steps:
+            counts = {}
+            for name, deck in (("plantcell/sph", OURS), ("sph/taitwater/morris", STOCK)):
+                wd = pathlib.Path(tmp) / f"cg_{name.replace('/', '_')}"
+                wd.mkdir()
+                # both runs (warm-up and timed) are counted: subtract a 0-step run
+                full = instructions(deck.format(n=args.n, steps=args.callgrind_steps), wd)
+                base = instructions(deck.format(n=args.n, steps=0), wd)
+                counts[name] = (full - base) / (args.callgrind_steps * args.n * args.n)
+            ratio = counts["plantcell/sph"] / counts["sph/taitwater/morris"]
+            for name, c in counts.items():
+                rows.append(dict(style=name, ranks=1, repeats="callgrind",
+                                 instructions_per_particle_step=round(c, 1),
+                                 ratio_to_stock=round(ratio, 3)))
+                print(rows[-1], flush=True)
     args.out.parent.mkdir(parents=True, exist_ok=True)
-    keys = list(rows[0].keys()) + ["ratio_to_stock"]
+    keys = [k for r in rows for k in r]
     with args.out.open("w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(dict.fromkeys(keys)))
         w.writeheader()
