@@ -14,9 +14,11 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_plantcell_drying.h"
 #include "force.h"
 #include "math_const.h"
 #include "memory.h"
+#include "modify.h"
 #include "neighbor.h"
 #include "plantcell_bond_store.h"
 #include "plantcell_utils.h"
@@ -35,7 +37,7 @@ static constexpr double FOLD_LIMIT = 0.999; // |dphi| / pi beyond which the wall
 /* ---------------------------------------------------------------------- */
 
 AnglePlantCellBend::AnglePlantCellBend(LAMMPS *_lmp) :
-    Angle(_lmp), k_b(nullptr), ref_mode(nullptr), phi_ref(nullptr), store(nullptr)
+    Angle(_lmp), k_b(nullptr), ref_mode(nullptr), phi_ref(nullptr), cells(nullptr), store(nullptr)
 {
   writedata = 1;
   store = new PlantCellBondStore(lmp, STYLE, FIX_ID, "pcbend", {"phi0"}, 3);
@@ -104,6 +106,7 @@ bool AnglePlantCellBend::reference(int i1, int i2, int i3, int type, double phi,
 void AnglePlantCellBend::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  if (cells && !cells->bending_on) return; // settling phase: no force, no capture
   store->fetch();
 
   double **x = atom->x;
@@ -238,6 +241,8 @@ void AnglePlantCellBend::init_style()
     error->all(FLERR, "{}: needs 'dimension 2' (the wall angle is signed in the x-y plane)", STYLE);
   store->ensure_fix();
   store->fetch();
+  const int ifix = modify->find_fix_by_style("^plantcell/drying$");
+  cells = (ifix >= 0) ? dynamic_cast<FixPlantCellDrying *>(modify->fix[ifix]) : nullptr;
   if (comm->me == 0)
     for (int i = 1; i <= atom->nangletypes; i++)
       if (setflag[i]) {

@@ -43,6 +43,7 @@ class AnglePlantCellBend : public Angle {
   int *ref_mode;   // reference external angle: captured per angle, or fixed per type
   double *phi_ref; // the fixed reference external angle (radians), REF_FIXED only
 
+  class FixPlantCellDrying *cells; // the registry: bending off while settling (optional)
   class PlantCellBondStore *store; // per angle, on the owning atom(s): captured reference
 
   void allocate();

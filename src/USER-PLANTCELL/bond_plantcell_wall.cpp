@@ -13,8 +13,10 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
+#include "fix_plantcell_drying.h"
 #include "force.h"
 #include "memory.h"
+#include "modify.h"
 #include "neighbor.h"
 #include "plantcell_bond_store.h"
 #include "plantcell_utils.h"
@@ -117,9 +119,18 @@ double BondPlantCellWall::stiff_energy(int type, double lambda, double l0) const
    eqn (8): contraction target width L'0 [1 - (a/b)(1 - X/X0)]
 ------------------------------------------------------------------------- */
 
-double BondPlantCellWall::contraction_target(int type, double lt0) const
+double BondPlantCellWall::contraction_target(int type, double lt0, double x) const
 {
-  return lt0 * (1.0 - a_wc[type] / b_wc[type] * (1.0 - moisture[type]));
+  return lt0 * (1.0 - a_wc[type] / b_wc[type] * (1.0 - x));
+}
+
+/* ----------------------------------------------------------------------
+   X/X0 of a bond: the cell's value from fix plantcell/drying, else the type's coefficient
+------------------------------------------------------------------------- */
+
+double BondPlantCellWall::moisture_of(int i1, int type) const
+{
+  return cells ? cells->moisture[atom->molecule[i1]] : moisture[type];
 }
 
 /* ----------------------------------------------------------------------
@@ -128,14 +139,15 @@ double BondPlantCellWall::contraction_target(int type, double lt0) const
    with X/X0 < 1 (the end of the fresh, fully turgid state). lt0 = 0: not captured yet.
 ------------------------------------------------------------------------- */
 
-void BondPlantCellWall::bond_state(int i1, int i2, double r, int type, double &l0, double &lt0)
+void BondPlantCellWall::bond_state(int i1, int i2, double r, int type, double x, double &l0,
+                                   double &lt0)
 {
   tagint *tag = atom->tag;
   const int slot = store->claim(i1, tag[i2]);
   double &rest = store->value(i1, slot, L0);
   double &turgid = store->value(i1, slot, LT0);
   const bool set_rest = (rest == 0.0);
-  const bool set_turgid = (turgid == 0.0 && moisture[type] < 1.0);
+  const bool set_turgid = (turgid == 0.0 && x < 1.0);
   if (set_rest) rest = r;
   if (set_turgid) turgid = r;
   // newton_bond off: the partner keeps its own copy; set it here if it is local too
@@ -178,15 +190,18 @@ void BondPlantCellWall::compute(int eflag, int vflag)
                  atom->tag[i1], atom->tag[i2], update->ntimestep);
 
     double l0, lt0;
-    bond_state(i1, i2, r, type, l0, lt0);
+    const double x_moist = moisture_of(i1, type);
+    bond_state(i1, i2, r, type, x_moist, l0, lt0);
     const double lambda = r / l0;
 
     // eqns (2)-(3): neo-Hookean stiff force; eqn (8): contraction (once L'0 is known)
     double tension = stiff_force(type, lambda);
     double target = 0.0;
-    if (lt0 > 0.0) {
-      target = contraction_target(type, lt0);
-      tension += k_wc[type] * (r - target);
+    const bool contract = lt0 > 0.0 && (!cells || cells->contraction_on);
+    const double kwc = k_wc[type] * (cells ? cells->contraction_scale : 1.0);
+    if (contract) {
+      target = contraction_target(type, lt0, x_moist);
+      tension += kwc * (r - target);
     }
     double fbond = -tension / r;
 
@@ -206,7 +221,7 @@ void BondPlantCellWall::compute(int eflag, int vflag)
     double ebond = 0.0;
     if (eflag) {
       ebond = stiff_energy(type, lambda, l0);
-      if (lt0 > 0.0) ebond += 0.5 * k_wc[type] * (r - target) * (r - target);
+      if (contract) ebond += 0.5 * kwc * (r - target) * (r - target);
     }
 
     if (newton_bond || i1 < nlocal) {
@@ -355,6 +370,8 @@ void BondPlantCellWall::coeff(int narg, char **arg)
 
 void BondPlantCellWall::init_style()
 {
+  const int ifix = modify->find_fix_by_style("^plantcell/drying$");
+  cells = (ifix >= 0) ? dynamic_cast<FixPlantCellDrying *>(modify->fix[ifix]) : nullptr;
   store->ensure_fix(); // e.g. after read_restart, which restores the style but no fix
   store->fetch();
 
@@ -458,10 +475,11 @@ double BondPlantCellWall::single(int type, double rsq, int i, int j, double &ffo
   const double lambda = r / l0;
   double tension = stiff_force(type, lambda);
   double energy = stiff_energy(type, lambda, l0);
-  if (lt0 > 0.0) {
-    const double dl = r - contraction_target(type, lt0);
-    tension += k_wc[type] * dl;
-    energy += 0.5 * k_wc[type] * dl * dl;
+  if (lt0 > 0.0 && (!cells || cells->contraction_on)) {
+    const double dl = r - contraction_target(type, lt0, moisture_of(owner, type));
+    const double kwc = k_wc[type] * (cells ? cells->contraction_scale : 1.0);
+    tension += kwc * dl;
+    energy += 0.5 * kwc * dl * dl;
   }
   fforce = (r > 0.0) ? -tension / r : 0.0;
   return energy;

@@ -39,7 +39,6 @@ class BondPlantCellWall : public Bond {
   static double alpha(double lambda, double beta);
   double stiff_force(int type, double lambda) const;
   double stiff_energy(int type, double lambda, double l0) const;
-  double contraction_target(int type, double lt0) const;
 
  protected:
   enum { DAMP_BOND, DAMP_FULL };
@@ -55,10 +54,13 @@ class BondPlantCellWall : public Bond {
   double *moisture;    // normalized moisture content X/X0 of eqn (8)
   double *r_max;       // upper bound of the bond length, for the communication cutoff check
 
+  class FixPlantCellDrying *cells; // the registry: X/X0 per cell, settling (optional)
   class PlantCellBondStore *store; // per bond: L0 (rest width) and Lt0 (turgid width L'0)
 
   void allocate();
-  void bond_state(int i1, int i2, double r, int type, double &l0, double &lt0);
+  void bond_state(int i1, int i2, double r, int type, double x, double &l0, double &lt0);
+  double moisture_of(int i1, int type) const;
+  double contraction_target(int type, double lt0, double x) const;
 };
 
 } // namespace LAMMPS_NS

@@ -17,6 +17,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "math_const.h"
 #include "memory.h"
 #include "modify.h"
@@ -28,6 +29,7 @@
 #include "update.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 
@@ -36,7 +38,19 @@ using namespace FixConst;
 using MathConst::MY_PI;
 
 static const char STYLE[] = "Fix plantcell/drying";
-enum { SUM_AREA, SUM_PERIM, SUM_NFLUID, SUM_MFLUID, SUM_FLUX, NSUM };
+enum {
+  SUM_AREA,
+  SUM_PERIM,
+  SUM_CX,
+  SUM_CY,
+  SUM_IXX,
+  SUM_IYY,
+  SUM_IXY,
+  SUM_NFLUID,
+  SUM_MFLUID,
+  SUM_FLUX,
+  NSUM
+};
 enum { COMM_STATE };
 
 /* ---------------------------------------------------------------------- */
@@ -45,7 +59,10 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), ncell(0), wall_type(0), fluid_type(0), rhostar(nullptr),
     drhostar(nullptr), visc_corr(nullptr), trace_m(nullptr), rho0(0.0), k_mod(0.0), z0(0.0),
     beta(0.5), area_total(1), check_every(100), density_tol(0.05), dtf(0.0), leaks_last(0),
-    max_deviation(0.0), comm_mode(COMM_STATE), sph(nullptr)
+    max_deviation(0.0), comm_mode(COMM_STATE), sph(nullptr), stats_step(-1), bending_on(1), contraction_scale(1.0),
+    contraction_on(1), steps_per_state(0), settle_fraction(0.25), hardening(0.0),
+    scale_wall_mass(1), state(-1), state_start(0), internal_group(-1), csv(nullptr), csv_cells(nullptr),
+    intrusions_last(0)
 {
   using namespace PlantCellUtils;
   double turgor = NAN, osmotic = NAN, perm = NAN;
@@ -75,6 +92,51 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
     } else if (strcmp(key, "permeability") == 0) {
       perm = numeric(FLERR, error, STYLE, "permeability", value(key));
       require_non_negative(FLERR, error, STYLE, "permeability L_p", perm);
+    } else if (strcmp(key, "states") == 0) {
+      // a list of moisture states X/X0, each in (0, 1]
+      states.clear();
+      int k = iarg + 1;
+      while (k < narg && (isdigit(arg[k][0]) || arg[k][0] == '.' || arg[k][0] == '-')) {
+        const double x = numeric(FLERR, error, STYLE, "states", arg[k]);
+        if (!(x > 0.0 && x <= 1.0))
+          error->all(FLERR, "{}: moisture state X/X0 must be in (0, 1], got {}", STYLE, x);
+        states.push_back(x);
+        k++;
+      }
+      if (states.empty())
+        error->all(FLERR, "{}: keyword 'states' needs a list of X/X0 values, got '{}'", STYLE,
+                   k < narg ? arg[k] : "nothing");
+      iarg = k;
+      continue;
+    } else if (strcmp(key, "steps") == 0) {
+      const double n = numeric(FLERR, error, STYLE, "steps", value(key));
+      if (n != floor(n) || n < 1)
+        error->all(FLERR, "{}: steps (per state) must be an integer >= 1, got {}", STYLE, n);
+      steps_per_state = (bigint)n;
+    } else if (strcmp(key, "settle") == 0) {
+      settle_fraction = numeric(FLERR, error, STYLE, "settle", value(key));
+      if (!(settle_fraction >= 0.0 && settle_fraction < 1.0))
+        error->all(FLERR, "{}: settle (fraction of a state) must be in [0, 1), got {}", STYLE,
+                   settle_fraction);
+    } else if (strcmp(key, "hardening") == 0) {
+      hardening = numeric(FLERR, error, STYLE, "hardening", value(key));
+      if (!(hardening >= 0.0 && hardening <= 1.0))
+        error->all(FLERR, "{}: hardening must be in [0, 1], got {}", STYLE, hardening);
+    } else if (strcmp(key, "wall_mass") == 0) {
+      const char *v = value(key);
+      if (strcmp(v, "scale") == 0)
+        scale_wall_mass = 1;
+      else if (strcmp(v, "fixed") == 0)
+        scale_wall_mass = 0;
+      else
+        error->all(FLERR, "{}: wall_mass must be scale or fixed, got '{}'", STYLE, v);
+    } else if (strcmp(key, "internal") == 0) {
+      const char *v = value(key);
+      internal_group = group->find(v);
+      if (internal_group < 0)
+        error->all(FLERR, "{}: internal: group '{}' does not exist", STYLE, v);
+    } else if (strcmp(key, "output") == 0) {
+      csv_path = value(key);
     } else if (strcmp(key, "height") == 0) {
       z0 = numeric(FLERR, error, STYLE, "height", value(key));
       require_positive(FLERR, error, STYLE, "height Z0", z0);
@@ -158,6 +220,8 @@ FixPlantCellDrying::~FixPlantCellDrying()
   memory->destroy(drhostar);
   memory->destroy(visc_corr);
   memory->destroy(trace_m);
+  if (csv) fclose(csv);
+  if (csv_cells) fclose(csv_cells);
 }
 
 /* ----------------------------------------------------------------------
@@ -199,6 +263,8 @@ void FixPlantCellDrying::resize_cells(int n)
   for (auto *v : {&area, &perimeter, &perimeter0, &diameter0, &area_c, &mfluid, &mflux_total,
                   &flux_local, &p_mean, &p_sq, &rho_mean})
     v->resize(n1, 0.0);
+  for (auto *v : {&cx, &cy, &major, &minor, &ref_x, &ref_y, &radial}) v->resize(n1, 0.0);
+  moisture.resize(n1, 1.0);
   nfluid.resize(n1, 0);
   ncell = n;
   size_array_rows = ncell;
@@ -215,7 +281,15 @@ int FixPlantCellDrying::setmask()
 
 void FixPlantCellDrying::init()
 {
-  resize_cells(count_cells()); // cells may have been added since the fix was defined
+  resize_cells(count_cells());    // cells may have been added since the fix was defined
+  // internal cells: any atom in the 'internal' group (all cells without the keyword)
+  is_internal.assign(ncell + 1, internal_group < 0 ? 1 : 0);
+  if (internal_group >= 0) {
+    const int bit = group->bitmask[internal_group];
+    for (int i = 0; i < atom->nlocal; i++)
+      if (atom->mask[i] & bit) is_internal[atom->molecule[i]] = 1;
+    MPI_Allreduce(MPI_IN_PLACE, is_internal.data(), ncell + 1, MPI_INT, MPI_MAX, world);
+  }
   int count = 0;
   for (int i = 0; i < modify->nfix; i++)
     if (strcmp(modify->fix[i]->style, style) == 0) count++;
@@ -274,7 +348,170 @@ void FixPlantCellDrying::init()
 
 void FixPlantCellDrying::setup(int /*vflag*/)
 {
+  if (schedule() && state < 0) {
+    // radial position of each cell in the tissue (0 centre .. 1 outermost), for hardening
+    double sx = 0.0, sy = 0.0, n = 0.0, rmax = 0.0;
+    for (int c = 1; c <= ncell; c++)
+      if (area[c] > 0.0) {
+        sx += cx[c];
+        sy += cy[c];
+        n += 1.0;
+      }
+    if (n > 0.0) {
+      sx /= n;
+      sy /= n;
+    }
+    for (int c = 1; c <= ncell; c++) {
+      radial[c] = (area[c] > 0.0) ? sqrt((cx[c] - sx) * (cx[c] - sx) + (cy[c] - sy) * (cy[c] - sy))
+                                  : 0.0;
+      rmax = MAX(rmax, radial[c]);
+    }
+    for (int c = 1; c <= ncell; c++) radial[c] = (rmax > 0.0) ? radial[c] / rmax : 0.0;
+    if (csv_path.size() && comm->me == 0) {
+      csv = fopen(csv_path.c_str(), "w");
+      if (!csv) error->one(FLERR, "{}: cannot open output file '{}'", STYLE, csv_path);
+      fmt::print(csv, "state,X_nominal,time,P_T,P_mean,moisture,A,A_sd,D,D_sd,P,P_sd,R,R_sd,"
+                      "EL,EL_sd,C,C_sd,area_change_last10pct,leaks,intrusions,density_deviation\n");
+      fflush(csv);
+    }
+    start_state(0);
+  }
   end_of_step();
+}
+
+/* ----------------------------------------------------------------------
+   state i of the schedule: per cell X/X0 (drier outside with hardening > 0), turgor
+   P_T = X/X0 P_T0, osmotic potential -P_T (section 2.5), wall mass scaled with X/X0;
+   bending and contraction off for the settling phase
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::start_state(int i)
+{
+  state = i;
+  state_start = update->ntimestep;
+  const double x = states[i];
+  for (int c = 1; c <= ncell; c++) {
+    const double xc = x * (1.0 - hardening * radial[c] * (1.0 - x));
+    moisture[c] = xc;
+    p_turgor[c] = xc * p_turgor0;
+    p_osmotic[c] = (p_turgor0 > 0.0) ? p_osmotic0 / p_turgor0 * p_turgor[c] : p_osmotic0;
+  }
+  if (scale_wall_mass && atom->mass && atom->mass_setflag[wall_type]) {
+    for (int k = 0; k < atom->nlocal; k++)
+      if (atom->type[k] == wall_type)
+        atom->rmass[k] = atom->mass[wall_type] * moisture[atom->molecule[k]];
+  }
+  const bool settle = settle_fraction > 0.0;
+  bending_on = contraction_on = settle ? 0 : 1;
+  contraction_scale = settle ? 0.0 : 1.0;
+  if (comm->me == 0)
+    utils::logmesg(lmp, "{}: state {} of {}: X/X0 = {:.4g}, P_T = {:.6g}, {} steps{}\n", STYLE,
+                   i + 1, states.size(), x, x * p_turgor0, steps_per_state,
+                   settle ? fmt::format(" (first {} settling: bending and contraction off)",
+                                        (bigint)llround(settle_fraction * steps_per_state))
+                          : "");
+}
+
+/* ----------------------------------------------------------------------
+   per-cell shape quantities: A, D = sqrt(4A/pi), P, R = 4 pi A / P^2,
+   EL = major/minor axis, C = D / major axis, fluid mass
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::cell_quantities(int c, double *q) const
+{
+  const double a = MAX(area[c], 0.0);
+  q[0] = a;
+  q[1] = sqrt(4.0 * a / MY_PI);
+  q[2] = perimeter[c];
+  q[3] = (perimeter[c] > 0.0) ? 4.0 * MY_PI * a / (perimeter[c] * perimeter[c]) : 0.0;
+  q[4] = (minor[c] > 0.0) ? major[c] / minor[c] : 0.0;
+  q[5] = (major[c] > 0.0) ? q[1] / major[c] : 0.0;
+  q[6] = mfluid[c];
+}
+
+/* ----------------------------------------------------------------------
+   mean and standard deviation over the internal cells (all cells without 'internal') of
+   each quantity divided by its reference value (ref: per cell x NQ, empty: none)
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::internal_means(const std::vector<double> &ref, double *mean,
+                                        double *sd) const
+{
+  double sum[NQ] = {0}, sq[NQ] = {0};
+  int n = 0;
+  double q[NQ];
+  for (int c = 1; c <= ncell; c++) {
+    if (!is_internal[c] || perimeter[c] <= 0.0) continue;
+    cell_quantities(c, q);
+    for (int k = 0; k < NQ; k++) {
+      const double r = ref.empty() ? 1.0 : ref[NQ * c + k];
+      const double v = (r != 0.0) ? q[k] / r : 0.0;
+      sum[k] += v;
+      sq[k] += v * v;
+    }
+    n++;
+  }
+  for (int k = 0; k < NQ; k++) {
+    mean[k] = n ? sum[k] / n : 0.0;
+    sd[k] = (n > 1) ? sqrt(MAX(0.0, (sq[k] - n * mean[k] * mean[k]) / (n - 1))) : 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   end of a state: record (the first state is the fresh reference), check, report
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::end_state()
+{
+  fluid_statistics();
+  leaks_last = count_leaks();
+  intrusions_last = count_intrusions();
+  const int n1 = ncell + 1;
+  if (state == 0) {
+    fresh.assign(NQ * n1, 0.0);
+    for (int c = 1; c <= ncell; c++) cell_quantities(c, &fresh[NQ * c]);
+  }
+  double mean[NQ], sd[NQ], absolute[NQ], dummy[NQ];
+  internal_means(fresh, mean, sd);
+  internal_means(std::vector<double>(), absolute, dummy);
+  const double change = (area_at_90 > 0.0) ? (absolute[0] - area_at_90) / area_at_90 : 0.0;
+  double psum = 0.0, np = 0.0;
+  for (int c = 1; c <= ncell; c++)
+    if (is_internal[c] && nfluid[c] > 0) {
+      psum += p_mean[c];
+      np += 1.0;
+    }
+  const double pm = np > 0 ? psum / np : 0.0;
+  if (comm->me == 0) {
+    utils::logmesg(lmp,
+                   "{}: end of state {} (X/X0 = {:.4g}): A/A0 = {:.4f} +- {:.4f}, D/D0 = {:.4f}, "
+                   "P/P0 = {:.4f}, R/R0 = {:.4f}, EL/EL0 = {:.4f}, C/C0 = {:.4f}, moisture "
+                   "(fluid mass) {:.4f}, mean P = {:.6g}, area change over the last 10 % {:.2e}, "
+                   "leaks {}, intrusions {}\n",
+                   STYLE, state + 1, states[state], mean[0], sd[0], mean[1], mean[2], mean[3],
+                   mean[4], mean[5], mean[6], pm, change, leaks_last, intrusions_last);
+    if (csv) {
+      fmt::print(csv, "{},{},{},{},{},{}", state + 1, states[state], update->ntimestep * update->dt,
+                 states[state] * p_turgor0, pm, mean[6]);
+      for (int k = 0; k < 6; k++) fmt::print(csv, ",{},{}", mean[k], sd[k]);
+      fmt::print(csv, ",{},{},{},{}\n", change, leaks_last, intrusions_last, max_deviation);
+      fflush(csv);
+    }
+    if (csv_cells) {
+      double q[NQ];
+      for (int c = 1; c <= ncell; c++) {
+        cell_quantities(c, q);
+        fmt::print(csv_cells, "{},{},{},{},{},{},{}", state + 1, states[state], c, is_internal[c],
+                   radial[c], cx[c], cy[c]);
+        for (int k = 0; k < NQ; k++) fmt::print(csv_cells, ",{}", q[k]);
+        fmt::print(csv_cells, ",{},{}\n", moisture[c], p_mean[c]);
+      }
+      fflush(csv_cells);
+    }
+  }
+  if (leaks_last > 0 || intrusions_last > 0)
+    error->all(FLERR, "{}: state {}: {} fluid leak(s), {} wall particle(s) inside other cells",
+               STYLE, state + 1, leaks_last, intrusions_last);
 }
 
 /* ----------------------------------------------------------------------
@@ -379,9 +616,21 @@ void FixPlantCellDrying::cell_geometry()
     double pa[3];
     domain->unmap(x[a], image[a], pa);
     const double dx = x[b][0] - x[a][0], dy = x[b][1] - x[a][1];
-    const double pbx = pa[0] + dx, pby = pa[1] + dy;
-    sums[SUM_AREA * n1 + c] += 0.5 * sign * (pa[0] * pby - pbx * pa[1]);
     sums[SUM_PERIM * n1 + c] += sqrt(dx * dx + dy * dy);
+    // directed edge p -> q of the counter-clockwise polygon, relative to the cell's
+    // reference point (last step's centroid): shoelace area, centroid, second moments
+    double px = pa[0] - ref_x[c], py = pa[1] - ref_y[c], qx = px + dx, qy = py + dy;
+    if (sign < 0) {
+      std::swap(px, qx);
+      std::swap(py, qy);
+    }
+    const double cr = px * qy - qx * py;
+    sums[SUM_AREA * n1 + c] += 0.5 * cr;
+    sums[SUM_CX * n1 + c] += (px + qx) * cr / 6.0;
+    sums[SUM_CY * n1 + c] += (py + qy) * cr / 6.0;
+    sums[SUM_IXX * n1 + c] += (py * py + py * qy + qy * qy) * cr / 12.0;
+    sums[SUM_IYY * n1 + c] += (px * px + px * qx + qx * qx) * cr / 12.0;
+    sums[SUM_IXY * n1 + c] += (px * qy + 2.0 * px * py + 2.0 * qx * qy + qx * py) * cr / 24.0;
   }
 
   double dev_local = 0.0;
@@ -393,7 +642,7 @@ void FixPlantCellDrying::cell_geometry()
     const tagint c = molecule[i];
     sums[SUM_NFLUID * n1 + c] += 1.0;
     sums[SUM_MFLUID * n1 + c] += atom->rmass[i];
-    double dev = fabs(rhostar[i] * inv_zrho0[c] - 1.0);    // |rho/rho0 - 1|
+    double dev = fabs(rhostar[i] * inv_zrho0[c] - 1.0); // |rho/rho0 - 1|
     if (!std::isfinite(dev) || !std::isfinite(x[i][0]) || !std::isfinite(atom->v[i][0]))
       dev = 1e300;
     if (dev > dev_local) {
@@ -415,6 +664,21 @@ void FixPlantCellDrying::cell_geometry()
   for (int c = 1; c <= ncell; c++) {
     area[c] = sums[SUM_AREA * n1 + c];
     perimeter[c] = sums[SUM_PERIM * n1 + c];
+    if (area[c] > 0.0) {
+      // centroid and the ellipse of equal second moments (semi-axes 2 sqrt(lambda/A))
+      const double mx = sums[SUM_CX * n1 + c] / area[c], my = sums[SUM_CY * n1 + c] / area[c];
+      const double ixx = sums[SUM_IXX * n1 + c] / area[c] - my * my; // <y^2>
+      const double iyy = sums[SUM_IYY * n1 + c] / area[c] - mx * mx; // <x^2>
+      const double ixy = sums[SUM_IXY * n1 + c] / area[c] - mx * my;
+      const double tr = 0.5 * (ixx + iyy);
+      const double disc = sqrt(MAX(0.0, 0.25 * (iyy - ixx) * (iyy - ixx) + ixy * ixy));
+      major[c] = 4.0 * sqrt(MAX(0.0, tr + disc)); // full axis lengths
+      minor[c] = 4.0 * sqrt(MAX(0.0, tr - disc));
+      cx[c] = ref_x[c] + mx;
+      cy[c] = ref_y[c] + my;
+      ref_x[c] = cx[c];
+      ref_y[c] = cy[c];
+    }
     nfluid[c] = (int)sums[SUM_NFLUID * n1 + c];
     mfluid[c] = sums[SUM_MFLUID * n1 + c];
     mflux_total[c] += sums[SUM_FLUX * n1 + c];
@@ -493,12 +757,71 @@ void FixPlantCellDrying::final_integrate()
 
 void FixPlantCellDrying::end_of_step()
 {
+  if (schedule() && state >= 0) {
+    const bigint k = update->ntimestep - state_start;
+    const bigint settle = llround(settle_fraction * steps_per_state);
+    if (k == settle && settle > 0) {
+      bending_on = contraction_on = 1;
+      if (comm->me == 0)
+        utils::logmesg(lmp, "{}: state {}: settling done, bending on, contraction ramped in "
+                       "over {} steps\n", STYLE, state + 1, settle);
+    }
+    // switching the contraction on at once shocks the fluid: ramp it over one settling length
+    if (settle > 0 && k >= settle) contraction_scale = MIN(1.0, (double) (k - settle) / settle);
+    if (k == llround(0.9 * steps_per_state)) {
+      double absolute[NQ], dummy[NQ];
+      internal_means(std::vector<double>(), absolute, dummy);
+      area_at_90 = absolute[0];
+    }
+    if (k == steps_per_state) {
+      end_state();
+      if (state + 1 < (int)states.size())
+        start_state(state + 1);
+      else {
+        state = (int)states.size(); // done: keep the last state's values
+        if (comm->me == 0) utils::logmesg(lmp, "{}: moisture schedule complete\n", STYLE);
+      }
+    }
+  }
   if (check_every > 0 && update->ntimestep % check_every == 0) {
     leaks_last = count_leaks();
     if (leaks_last > 0)
       error->all(FLERR, "{}: leak: {} fluid particle(s) outside their cell wall at step {}", STYLE,
                  leaks_last, update->ntimestep);
   }
+}
+
+/* ----------------------------------------------------------------------
+   every rank gets all wall edges (cell, x1, y1, x2, y2), unwrapped, each bond once
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::gather_wall_edges(std::vector<double> &all)
+{
+  double **x = atom->x;
+  imageint *image = atom->image;
+  tagint *tag = atom->tag;
+  tagint *molecule = atom->molecule;
+  int *type = atom->type;
+  std::vector<double> edges;
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = force->bond ? neighbor->nbondlist : 0;
+  for (int n = 0; n < nbondlist; n++) {
+    int a = bondlist[n][0], b = bondlist[n][1];
+    if (type[a] != wall_type || type[b] != wall_type || molecule[a] != molecule[b]) continue;
+    if (tag[b] < tag[a]) std::swap(a, b);
+    if (a >= atom->nlocal) continue;
+    double pa[3];
+    domain->unmap(x[a], image[a], pa);
+    edges.insert(edges.end(), {(double)molecule[a], pa[0], pa[1], pa[0] + x[b][0] - x[a][0],
+                               pa[1] + x[b][1] - x[a][1]});
+  }
+  int nmine = (int)edges.size(), nprocs = comm->nprocs;
+  std::vector<int> counts(nprocs), displs(nprocs, 0);
+  MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+  all.assign(displs[nprocs - 1] + counts[nprocs - 1], 0.0);
+  MPI_Allgatherv(edges.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                 MPI_DOUBLE, world);
 }
 
 /* ----------------------------------------------------------------------
@@ -514,27 +837,8 @@ int FixPlantCellDrying::count_leaks()
   tagint *molecule = atom->molecule;
   int *type = atom->type;
   const int nlocal = atom->nlocal;
-  std::vector<double> edges;
-  // Neighbor keeps no bond list (and an undefined count) without a bond style
-  int **bondlist = neighbor->bondlist;
-  const int nbondlist = force->bond ? neighbor->nbondlist : 0;
-  for (int n = 0; n < nbondlist; n++) {
-    int a = bondlist[n][0], b = bondlist[n][1];
-    if (type[a] != wall_type || type[b] != wall_type || molecule[a] != molecule[b]) continue;
-    if (tag[b] < tag[a]) std::swap(a, b);
-    if (a >= nlocal) continue;
-    double pa[3];
-    domain->unmap(x[a], image[a], pa);
-    edges.insert(edges.end(), {(double)molecule[a], pa[0], pa[1], pa[0] + x[b][0] - x[a][0],
-                               pa[1] + x[b][1] - x[a][1]});
-  }
-  int nmine = (int)edges.size(), nprocs = comm->nprocs;
-  std::vector<int> counts(nprocs), displs(nprocs, 0);
-  MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-  for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
-  std::vector<double> all(displs[nprocs - 1] + counts[nprocs - 1]);
-  MPI_Allgatherv(edges.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
-                 MPI_DOUBLE, world);
+  std::vector<double> all;
+  gather_wall_edges(all);
   // edges by cell
   std::vector<std::vector<int>> by_cell(ncell + 1);
   for (size_t e = 0; e < all.size(); e += 5) by_cell[(int)all[e]].push_back((int)e);
@@ -585,6 +889,62 @@ void FixPlantCellDrying::fluid_statistics()
     p_sq[c] = sums[n1 + c] / nf;
     rho_mean[c] = sums[2 * n1 + c] / nf;
   }
+}
+
+/* ----------------------------------------------------------------------
+   cell-cell interpenetrations: wall particles inside another cell's wall polygon
+------------------------------------------------------------------------- */
+
+int FixPlantCellDrying::count_intrusions()
+{
+  double **x = atom->x;
+  imageint *image = atom->image;
+  tagint *molecule = atom->molecule;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  std::vector<double> all;
+  gather_wall_edges(all);
+  // bounding box per cell
+  std::vector<double> box(4 * (ncell + 1), 0.0);
+  std::vector<int> has(ncell + 1, 0);
+  std::vector<std::vector<int>> by_cell(ncell + 1);
+  for (size_t e = 0; e < all.size(); e += 5) {
+    const int c = (int)all[e];
+    by_cell[c].push_back((int)e);
+    double *b = &box[4 * c];
+    for (int k = 0; k < 2; k++) {
+      const double ex = all[e + 1 + 2 * k], ey = all[e + 2 + 2 * k];
+      if (!has[c]) {
+        b[0] = b[1] = ex;
+        b[2] = b[3] = ey;
+        has[c] = 1;
+      }
+      b[0] = MIN(b[0], ex);
+      b[1] = MAX(b[1], ex);
+      b[2] = MIN(b[2], ey);
+      b[3] = MAX(b[3], ey);
+    }
+  }
+  int inside = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (type[i] != wall_type) continue;
+    double p[3];
+    domain->unmap(x[i], image[i], p);
+    for (int c = 1; c <= ncell; c++) {
+      if (c == molecule[i] || !has[c]) continue;
+      const double *b = &box[4 * c];
+      if (p[0] < b[0] || p[0] > b[1] || p[1] < b[2] || p[1] > b[3]) continue;
+      bool in = false;
+      for (int e : by_cell[c]) {
+        const double x1 = all[e + 1], y1 = all[e + 2], x2 = all[e + 3], y2 = all[e + 4];
+        if ((y1 > p[1]) != (y2 > p[1]) && p[0] < x1 + (p[1] - y1) * (x2 - x1) / (y2 - y1)) in = !in;
+      }
+      if (in) inside++;
+    }
+  }
+  int total = 0;
+  MPI_Allreduce(&inside, &total, 1, MPI_INT, MPI_SUM, world);
+  return total;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -725,6 +1085,14 @@ void FixPlantCellDrying::write_restart(FILE *fp)
     buf.push_back(diameter0[c]);
     buf.push_back(mflux_total[c]);
   }
+  // the schedule: state, its start, per cell radial position and the fresh reference
+  buf.push_back(state);
+  buf.push_back((double)state_start);
+  buf.push_back(fresh.empty() ? 0.0 : 1.0);
+  for (int c = 1; c <= ncell; c++) {
+    buf.push_back(radial[c]);
+    for (int k = 0; k < NQ; k++) buf.push_back(fresh.empty() ? 0.0 : fresh[NQ * c + k]);
+  }
   int size = (int)(buf.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(buf.data(), sizeof(double), buf.size(), fp);
@@ -740,6 +1108,22 @@ void FixPlantCellDrying::restart(char *buf)
     perimeter0[c] = list[3 * c - 2];
     diameter0[c] = list[3 * c - 1];
     mflux_total[c] = list[3 * c];
+  }
+  int m = 3 * ncell + 1;
+  const int saved_state = (int)list[m++];
+  const bigint saved_start = (bigint)list[m++];
+  const bool have_fresh = list[m++] > 0.0;
+  if (have_fresh) fresh.assign(NQ * (ncell + 1), 0.0);
+  for (int c = 1; c <= ncell; c++) {
+    radial[c] = list[m++];
+    for (int k = 0; k < NQ; k++) {
+      const double v = list[m++];
+      if (have_fresh) fresh[NQ * c + k] = v;
+    }
+  }
+  if (schedule() && saved_state >= 0 && saved_state < (int)states.size()) {
+    start_state(saved_state);
+    state_start = saved_start;
   }
 }
 

@@ -16,6 +16,7 @@ FixStyle(plantcell/drying,FixPlantCellDrying);
 
 #include "fix.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -24,7 +25,13 @@ namespace LAMMPS_NS {
 // One instance per simulation; pair plantcell/sph reads it, nothing keeps a private copy.
 class FixPlantCellDrying : public Fix {
  public:
+  static constexpr int NQ = 7; // per-cell quantities: A, D, P, R, EL, C, fluid mass
   FixPlantCellDrying(class LAMMPS *, int, char **);
+  void cell_quantities(int c, double *q) const;
+  const std::vector<double> &fresh_reference() const { return fresh; }
+  double fresh_fluid_mass(int c) const { return fresh.empty() ? 0.0 : fresh[NQ * c + 6]; }
+  int internal(int c) const { return is_internal.empty() ? 1 : is_internal[c]; }
+  void internal_means(const std::vector<double> &ref, double *mean, double *sd) const;
   ~FixPlantCellDrying() override;
   int setmask() override;
   void init() override;
@@ -61,6 +68,8 @@ class FixPlantCellDrying : public Fix {
   std::vector<double> z_cell;    // cell height Z, eqn (18)
   std::vector<double> d_ratio;   // D / D0, eqn (13)
   std::vector<double> area, perimeter, perimeter0, diameter0, area_c;
+  std::vector<double> cx, cy, major, minor; // centroid, second-moment ellipse axes
+  std::vector<double> moisture;             // X/X0 per cell, eqn (8) (read by the wall bond)
   std::vector<int> nfluid;
   std::vector<double> mfluid, mflux_total, p_mean, p_sq, rho_mean;
 
@@ -68,8 +77,11 @@ class FixPlantCellDrying : public Fix {
   // the viscous Laplacian correction c = -2 / tr(M) of the last step and its accumulator tr(M)
   double *rhostar, *drhostar, *visc_corr, *trace_m;
 
-  double rho_of(int i) const; // 3-d density rho = rho*/Z of atom i (local or ghost)
-  double rho0, k_mod;         // EOS constants of the fluid, from pair plantcell/sph
+  double rho_of(int i) const;     // 3-d density rho = rho*/Z of atom i (local or ghost)
+  double rho0, k_mod;             // EOS constants of the fluid, from pair plantcell/sph
+  int bending_on, contraction_on; // off during a state's settling phase (section 2.5)
+  double contraction_scale;    // 0 -> 1: contraction ramped in after settling
+  bool schedule() const { return !states.empty(); }
 
  protected:
   double z0, beta;
@@ -81,7 +93,29 @@ class FixPlantCellDrying : public Fix {
   double max_deviation;
   int comm_mode;
   class Pair *sph;
-  bigint stats_step;    // step of the last fluid_statistics()
+  bigint stats_step; // step of the last fluid_statistics()
+
+  // moisture schedule (section 2.5)
+  std::vector<double> states; // X/X0 of each state
+  bigint steps_per_state;
+  double settle_fraction, hardening;
+  int scale_wall_mass;
+  int state;          // index of the current state, -1 before the schedule starts
+  bigint state_start; // step at which it started
+  int internal_group;
+  std::string csv_path;
+  FILE *csv, *csv_cells;    // per-state means; per-state per-cell values
+  int intrusions_last;
+  std::vector<double> ref_x, ref_y, radial; // per cell: reference point, radial position
+  std::vector<double> fresh;                // per cell x 7: values at the end of state 0
+  double area_at_90;                        // mean internal area at 90 % of the state
+
+  std::vector<int> is_internal;
+  void gather_wall_edges(std::vector<double> &);
+  void start_state(int);
+  void end_state();
+  int count_intrusions();
+
   std::vector<tagint> tag_min, tag_max;
   std::vector<double> flux_local; // mass exchanged on this rank since the last reduction
 

@@ -46,10 +46,17 @@ class Tissue:
     side: float                    # hexagon side
     centres: np.ndarray            # (ncell, 2)
     rings: dict = field(default_factory=dict)   # cell ID -> ring index (0 = centre)
+    pectin_gap: float = 8e-6       # T_p
 
     @property
     def ncell(self):
         return len(self.centres)
+
+    def internal_cells(self):
+        """Cell IDs without the outermost ring (all cells of a single-ring-free tissue)."""
+        outer = max(self.rings.values()) if self.rings else 0
+        cells = [c for c, k in sorted(self.rings.items()) if k < outer]
+        return cells or sorted(self.rings)
 
     def count(self, atom_type, cell=None):
         sel = self.types == atom_type
@@ -222,7 +229,7 @@ def build(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, 
     m_fluid_table = rho0 * math.pi * diameter ** 2 / 4.0 * height
     masses = {1: wall_mass_fraction * m_fluid_table / n_wall, 2: rho0 * spacing ** 2 * height}
     return Tissue(np.array(pos), np.array(typ), np.array(mol), bonds, angles, masses, spacing,
-                  side, centres, ring_of)
+                  side, centres, ring_of, pectin_gap)
 
 
 def write_data(tissue, path, title="PLANTCELL tissue", margin=None):
@@ -259,7 +266,8 @@ def write_coefficients(tissue, path):
     LJ strengths of the parameter file are calibrated at the default wall spacing L0_ref; the
     turgor load per wall element and the LJ range both grow with the spacing L0, so the
     wall-fluid and wall-wall strengths scale with (L0/L0_ref)^2 and the cell-cell strength
-    (range T_p/2, fixed) with L0/L0_ref.
+    (range T_p/2, fixed) with L0/L0_ref. The cell-cell range is T_p/2 but at least 0.65 L0,
+    so that no wall particle fits through the gap between two particles of the other wall.
     """
     s = tissue.spacing
     text = f"""# PLANTCELL coefficients for {tissue.ncell} cell(s), written by plantcell.tissue
@@ -275,16 +283,23 @@ variable pc_f0_rf_L equal v_pc_f0_rf*v_pc_scale^2
 variable pc_f0_rw_L equal v_pc_f0_rw*v_pc_scale^2
 variable pc_f0_a_L  equal v_pc_f0_a*v_pc_scale^2
 variable pc_f0_c_L  equal v_pc_f0_c*v_pc_scale
-variable pc_r0_c    equal v_pc_T_p*v_pc_r0_c_ratio
+# cell-cell r0 = T_p/2 (eqn 23), but never below 0.65 L0: a wall particle must not fit through
+# the gap between two particles of the other wall (coarse walls, L0 > T_p/1.3)
+variable pc_r0_c    equal {max(0.5 * tissue.pectin_gap, 0.65 * s)!r}
 variable pc_rc_a    equal v_pc_spacing*v_pc_rc_a_ratio
+# wall-wall within a cell (folds): 0.8 L0, so that wall neighbours (L0 apart, bonded) are not
+# pushed unless compressed by 20 %; no special-bond exclusion is needed then, and the pectin
+# partners feel the cell-cell repulsion below T_p/2 as the paper describes (section 2.4)
+variable pc_r0_w    equal 0.8*v_pc_spacing
 
 pair_coeff 2 2 plantcell/sph ${{pc_rho0}} ${{pc_K}} ${{pc_mu}} ${{pc_h0}}
-pair_coeff 1 1 plantcell/lj repulsive ${{pc_f0_rw_L}} ${{pc_spacing}} cells same repulsive ${{pc_f0_c_L}} ${{pc_r0_c}} cells other
+pair_coeff 1 1 plantcell/lj repulsive ${{pc_f0_rw_L}} ${{pc_r0_w}} cells same repulsive ${{pc_f0_c_L}} ${{pc_r0_c}} cells other
 pair_coeff 1 2 plantcell/lj repulsive ${{pc_f0_rf_L}} ${{pc_spacing}} cells same attractive ${{pc_f0_a_L}} ${{pc_spacing}} ${{pc_rc_a}} cells same
 bond_coeff 1 plantcell/wall ${{pc_G}} ${{pc_Z0}} ${{pc_T0}} ${{pc_gamma}} ${{pc_k_wc}}
 bond_coeff 2 plantcell/pectin ${{pc_k_pectin}} ${{pc_T_p}}
 angle_coeff 1 ${{pc_k_b}}
-special_bonds lj 0.0 1.0 1.0
+special_bonds lj 1.0 1.0 1.0
+group pc_internal molecule {" ".join(str(c) for c in tissue.internal_cells())}
 """
     path = pathlib.Path(path)
     path.write_text(text)
