@@ -1,13 +1,33 @@
 #!/usr/bin/env bash
-# The README's main job. Expects build/env.sh to be sourced (tools/run demo does that).
+# The README's main job: the 19-cell tissue dried from X/X0 = 1.0 to 0.3.
+# Expects build/env.sh to be sourced (tools/run demo does that).
+#   examples/demo.sh          full resolution (96 wall particles per cell), 2 MPI ranks
+#   examples/demo.sh quick    reduced resolution (48 per cell), for a quick look
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+mode=${1:-full}
 out=${PLANTCELL_DEMO_OUT:-$PLANTCELL_BUILD/demo}
-mkdir -p "$out"
-
-echo "plantcell demo: the 19-cell tissue drying demo comes with the tissue issue (not built yet);"
-echo "plantcell demo: running the pectin-layer example examples/pectin-strips instead."
-cd "$out"
-lmp -in "$here/pectin-strips/in.pectin-strips" -log "$out/log.pectin-strips" -nocite \
-  | grep -E '^ +[0-9]+ +[-0-9.e+]+ +[-0-9.e+]+ |pectin-strips:|Loop time'
-echo "plantcell demo: log in $out/log.pectin-strips"
+ranks=$(( $(nproc) >= 2 ? 2 : 1 ))
+case "$mode" in
+  full)  vars=(-var nwall 96 -var dt 2e-9 -var steps 40000) ;;
+  quick) vars=(-var nwall 48 -var dt 4e-9 -var steps 20000) ;;
+  *) echo "usage: $0 [full|quick]" >&2; exit 2 ;;
+esac
+run=$out/tissue19-$mode
+rm -rf "$run" && mkdir -p "$run/common" "$run/tissue19"
+cp "$here/common/drying.in" "$run/common/"
+cp "$here/tissue19/tissue19.in" "$run/tissue19/"
+cd "$run/tissue19"
+echo "plantcell demo: 19-cell tissue, $mode resolution, dried through X/X0 = 1.0 0.8 0.6 0.4 0.3 on $ranks MPI rank(s)"
+echo "plantcell demo: working in $run/tissue19"
+t0=$SECONDS
+# line-buffered, so progress shows as it happens (and errors are not lost in a pipe)
+mpirun -np "$ranks" stdbuf -oL lmp -in tissue19.in "${vars[@]}" -log log.lammps -nocite \
+  | grep --line-buffered -E "plantcell/drying: (state|end)|ERROR|tissue19.data:" \
+  | sed -u 's/^Fix plantcell\/drying: /  /'
+echo "plantcell demo: simulation took $((SECONDS - t0)) s"
+/usr/bin/python3 -m plantcell.plot tissue19.csv --out fig13.png \
+  --title "19-cell tissue drying ($mode resolution)"
+echo "plantcell demo: results in $run/tissue19:"
+echo "  tissue19.csv (per state), tissue19.csv.cells (per cell), fig13.png (curves),"
+echo "  tissue19.<step>.png (a picture per state), tissue19.dump (OVITO), log.lammps"

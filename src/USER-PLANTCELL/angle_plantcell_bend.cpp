@@ -334,6 +334,6 @@ double AnglePlantCellBend::single(int type, int i1, int i2, int i3)
 void *AnglePlantCellBend::extract(const char *str, int &dim)
 {
   dim = 1;
-  if (strcmp(str, "k_b") == 0) return (void *)k_b;
+  if (strcmp(str, "k_b") == 0) return (void *) k_b;
   return nullptr;
 }

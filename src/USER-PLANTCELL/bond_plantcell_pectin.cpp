@@ -190,7 +190,7 @@ double BondPlantCellPectin::single(int type, double rsq, int /*i*/, int /*j*/, d
 void *BondPlantCellPectin::extract(const char *str, int &dim)
 {
   dim = 1;
-  if (strcmp(str, "k_pectin") == 0) return (void *)k_pectin;
-  if (strcmp(str, "T_p") == 0) return (void *)t_p;
+  if (strcmp(str, "k_pectin") == 0) return (void *) k_pectin;
+  if (strcmp(str, "T_p") == 0) return (void *) t_p;
   return nullptr;
 }

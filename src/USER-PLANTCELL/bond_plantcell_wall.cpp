@@ -99,7 +99,7 @@ double BondPlantCellWall::stiff_energy(int type, double lambda, double l0) const
                                0.1012285362903763};
   const double b = beta[type];
   const double span = log(lambda);
-  const int npanel = 1 + (int)(fabs(span) / 0.05);
+  const int npanel = 1 + (int) (fabs(span) / 0.05);
   double integral = 0.0;
   for (int p = 0; p < npanel; p++) {
     // panel in ln s: s = exp(u), ds = s du
@@ -490,14 +490,14 @@ double BondPlantCellWall::single(int type, double rsq, int i, int j, double &ffo
 void *BondPlantCellWall::extract(const char *str, int &dim)
 {
   dim = 1;
-  if (strcmp(str, "G") == 0) return (void *)g_mod;
-  if (strcmp(str, "Z0") == 0) return (void *)z0;
-  if (strcmp(str, "T0") == 0) return (void *)t0;
-  if (strcmp(str, "gamma") == 0) return (void *)gamma;
-  if (strcmp(str, "k_wc") == 0) return (void *)k_wc;
-  if (strcmp(str, "beta") == 0) return (void *)beta;
-  if (strcmp(str, "a") == 0) return (void *)a_wc;
-  if (strcmp(str, "b") == 0) return (void *)b_wc;
-  if (strcmp(str, "moisture") == 0) return (void *)moisture;
+  if (strcmp(str, "G") == 0) return (void *) g_mod;
+  if (strcmp(str, "Z0") == 0) return (void *) z0;
+  if (strcmp(str, "T0") == 0) return (void *) t0;
+  if (strcmp(str, "gamma") == 0) return (void *) gamma;
+  if (strcmp(str, "k_wc") == 0) return (void *) k_wc;
+  if (strcmp(str, "beta") == 0) return (void *) beta;
+  if (strcmp(str, "a") == 0) return (void *) a_wc;
+  if (strcmp(str, "b") == 0) return (void *) b_wc;
+  if (strcmp(str, "moisture") == 0) return (void *) moisture;
   return nullptr;
 }

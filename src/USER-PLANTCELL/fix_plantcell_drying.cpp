@@ -59,10 +59,10 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), ncell(0), wall_type(0), fluid_type(0), rhostar(nullptr),
     drhostar(nullptr), visc_corr(nullptr), trace_m(nullptr), rho0(0.0), k_mod(0.0), z0(0.0),
     beta(0.5), area_total(1), check_every(100), density_tol(0.05), dtf(0.0), leaks_last(0),
-    max_deviation(0.0), comm_mode(COMM_STATE), sph(nullptr), stats_step(-1), bending_on(1), contraction_scale(1.0),
-    contraction_on(1), steps_per_state(0), settle_fraction(0.25), hardening(0.0),
-    scale_wall_mass(1), state(-1), state_start(0), internal_group(-1), csv(nullptr), csv_cells(nullptr),
-    intrusions_last(0)
+    max_deviation(0.0), comm_mode(COMM_STATE), sph(nullptr), stats_step(-1), bending_on(1),
+    contraction_scale(1.0), contraction_on(1), steps_per_state(0), settle_fraction(0.25),
+    hardening(0.0), scale_wall_mass(1), state(-1), state_start(0), internal_group(-1), csv(nullptr),
+    csv_cells(nullptr), intrusions_last(0)
 {
   using namespace PlantCellUtils;
   double turgor = NAN, osmotic = NAN, perm = NAN;
@@ -80,7 +80,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
       if (t != floor(t) || t < 1 || t > atom->ntypes)
         error->all(FLERR, "{}: {} type must be an atom type 1-{}, got '{}'", STYLE, key,
                    atom->ntypes, v);
-      (strcmp(key, "wall") == 0 ? wall_type : fluid_type) = (int)t;
+      (strcmp(key, "wall") == 0 ? wall_type : fluid_type) = (int) t;
     } else if (strcmp(key, "turgor") == 0) {
       turgor = numeric(FLERR, error, STYLE, "turgor", value(key));
       require_non_negative(FLERR, error, STYLE, "turgor P_T", turgor);
@@ -112,7 +112,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
       const double n = numeric(FLERR, error, STYLE, "steps", value(key));
       if (n != floor(n) || n < 1)
         error->all(FLERR, "{}: steps (per state) must be an integer >= 1, got {}", STYLE, n);
-      steps_per_state = (bigint)n;
+      steps_per_state = (bigint) n;
     } else if (strcmp(key, "settle") == 0) {
       settle_fraction = numeric(FLERR, error, STYLE, "settle", value(key));
       if (!(settle_fraction >= 0.0 && settle_fraction < 1.0))
@@ -156,7 +156,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
       const double c = numeric(FLERR, error, STYLE, "check", value(key));
       if (c != floor(c) || c < 0)
         error->all(FLERR, "{}: check must be an integer >= 0 (steps), got {}", STYLE, c);
-      check_every = (int)c;
+      check_every = (int) c;
     } else if (strcmp(key, "density_tolerance") == 0) {
       density_tol = numeric(FLERR, error, STYLE, "density_tolerance", value(key));
       if (!(density_tol > 0.0 && density_tol < 1.0))
@@ -174,7 +174,16 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
   if (std::isnan(perm))
     error->all(FLERR, "{}: keyword 'permeability' (L_p, 0 for no osmotic flux) is required", STYLE);
   if (z0 <= 0.0) error->all(FLERR, "{}: keyword 'height' (Z0) is required", STYLE);
-  if (!have_osmotic) osmotic = -turgor; // eqn (19) with Pi = -P_T (Table 1)
+  if (!have_osmotic) osmotic = -turgor;    // eqn (19) with Pi = -P_T (Table 1)
+  if (!states.empty() && steps_per_state == 0)
+    error->all(FLERR, "{}: keyword 'states' needs 'steps' (steps per state)", STYLE);
+  if (states.empty() && (steps_per_state > 0 || hardening > 0.0))
+    error->all(FLERR, "{}: 'steps' and 'hardening' need a 'states' list", STYLE);
+  if (states.empty() && !csv_path.empty())
+    error->all(FLERR, "{}: 'output' writes one row per state and needs a 'states' list", STYLE);
+  if (!states.empty() && wall_type == 0)
+    error->all(FLERR, "{}: a moisture schedule ('states') needs 'wall' (the wall atom type)",
+               STYLE);
   if (!atom->molecule_flag)
     error->all(FLERR, "{}: needs molecule IDs (cell = molecule): use atom_style angle or full",
                STYLE);
@@ -244,7 +253,7 @@ int FixPlantCellDrying::count_cells()
   if (mmax_all < 1) error->all(FLERR, "{}: no atom has a molecule (cell) ID >= 1", STYLE);
   if (mmax_all > 10000000)
     error->all(FLERR, "{}: molecule IDs up to {} are too many cells", STYLE, mmax_all);
-  return (int)mmax_all;
+  return (int) mmax_all;
 }
 
 /* ----------------------------------------------------------------------
@@ -281,7 +290,7 @@ int FixPlantCellDrying::setmask()
 
 void FixPlantCellDrying::init()
 {
-  resize_cells(count_cells());    // cells may have been added since the fix was defined
+  resize_cells(count_cells()); // cells may have been added since the fix was defined
   // internal cells: any atom in the 'internal' group (all cells without the keyword)
   is_internal.assign(ncell + 1, internal_group < 0 ? 1 : 0);
   if (internal_group >= 0) {
@@ -294,15 +303,18 @@ void FixPlantCellDrying::init()
   for (int i = 0; i < modify->nfix; i++)
     if (strcmp(modify->fix[i]->style, style) == 0) count++;
   if (count > 1) error->all(FLERR, "{}: only one instance is allowed, found {}", STYLE, count);
-  if (!atom->rmass_flag)
-    error->all(FLERR, "{}: needs per-atom masses (rmass); pair_style plantcell/sph creates them",
-               STYLE);
+  if (!atom->rmass_flag && schedule() && scale_wall_mass)
+    error->all(FLERR, "{}: scaling the wall mass needs per-atom masses: define pair_style "
+               "plantcell/sph first, or 'wall_mass fixed'", STYLE);
 
   sph = force->pair_match("plantcell/sph", 1, 0);
   bigint nf = 0, nf_all = 0;
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->type[i] == fluid_type) nf++;
   MPI_Allreduce(&nf, &nf_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nf_all > 0 && !atom->rmass_flag)
+    error->all(FLERR, "{}: fluid needs per-atom masses (rmass); pair_style plantcell/sph "
+               "creates them", STYLE);
   if (nf_all > 0 && !sph)
     error->all(FLERR, "{}: fluid atoms of type {} need pair_style plantcell/sph", STYLE,
                fluid_type);
@@ -339,7 +351,7 @@ void FixPlantCellDrying::init()
   MPI_Allreduce(MPI_IN_PLACE, tag_max.data(), n1, MPI_LMP_TAGINT, MPI_MAX, world);
   MPI_Allreduce(nwall.data(), nwall_all.data(), n1, MPI_LMP_BIGINT, MPI_SUM, world);
   for (int c = 1; c <= ncell; c++)
-    if (nwall_all[c] > 0 && (bigint)(tag_max[c] - tag_min[c] + 1) != nwall_all[c])
+    if (nwall_all[c] > 0 && (bigint) (tag_max[c] - tag_min[c] + 1) != nwall_all[c])
       error->all(FLERR, "{}: cell {}: its {} wall particles need consecutive atom IDs, found {}-{}",
                  STYLE, c, nwall_all[c], tag_min[c], tag_max[c]);
 }
@@ -373,6 +385,11 @@ void FixPlantCellDrying::setup(int /*vflag*/)
       fmt::print(csv, "state,X_nominal,time,P_T,P_mean,moisture,A,A_sd,D,D_sd,P,P_sd,R,R_sd,"
                       "EL,EL_sd,C,C_sd,area_change_last10pct,leaks,intrusions,density_deviation\n");
       fflush(csv);
+      const std::string cells_path = csv_path + ".cells";
+      csv_cells = fopen(cells_path.c_str(), "w");
+      if (!csv_cells) error->one(FLERR, "{}: cannot open output file '{}'", STYLE, cells_path);
+      fmt::print(csv_cells, "state,X_nominal,cell,internal,radial,cx,cy,A,D,P,R,EL,C,fluid_mass,"
+                            "X,P_mean\n");
     }
     start_state(0);
   }
@@ -396,7 +413,7 @@ void FixPlantCellDrying::start_state(int i)
     p_turgor[c] = xc * p_turgor0;
     p_osmotic[c] = (p_turgor0 > 0.0) ? p_osmotic0 / p_turgor0 * p_turgor[c] : p_osmotic0;
   }
-  if (scale_wall_mass && atom->mass && atom->mass_setflag[wall_type]) {
+  if (scale_wall_mass && atom->rmass_flag && atom->mass && atom->mass_setflag[wall_type]) {
     for (int k = 0; k < atom->nlocal; k++)
       if (atom->type[k] == wall_type)
         atom->rmass[k] = atom->mass[wall_type] * moisture[atom->molecule[k]];
@@ -408,7 +425,7 @@ void FixPlantCellDrying::start_state(int i)
     utils::logmesg(lmp, "{}: state {} of {}: X/X0 = {:.4g}, P_T = {:.6g}, {} steps{}\n", STYLE,
                    i + 1, states.size(), x, x * p_turgor0, steps_per_state,
                    settle ? fmt::format(" (first {} settling: bending and contraction off)",
-                                        (bigint)llround(settle_fraction * steps_per_state))
+                                        (bigint) llround(settle_fraction * steps_per_state))
                           : "");
 }
 
@@ -575,6 +592,47 @@ double FixPlantCellDrying::rho_of(int i) const
 }
 
 /* ----------------------------------------------------------------------
+   entry n of the bond list as a directed wall edge p -> q of the counter-clockwise polygon
+   of cell c (unwrapped coordinates, anchored at the local atom of the entry); false if it
+   is no wall bond or (newton_bond off) the other rank counts it. Counter-clockwise is
+   increasing atom ID, closing from the last to the first.
+------------------------------------------------------------------------- */
+
+bool FixPlantCellDrying::wall_edge(int n, tagint &c, double *pq) const
+{
+  int **bondlist = neighbor->bondlist;
+  const int i0 = bondlist[n][0], i1 = bondlist[n][1];    // i0 is local
+  int *type = atom->type;
+  tagint *tag = atom->tag;
+  tagint *molecule = atom->molecule;
+  if (type[i0] != wall_type || type[i1] != wall_type) return false;
+  c = molecule[i0];
+  if (molecule[i1] != c) return false;    // a pectin bond between cells
+  const int lo = (tag[i0] < tag[i1]) ? i0 : i1, hi = (lo == i0) ? i1 : i0;
+  // newton_bond on: each bond is listed once; off: on both ranks, count it where lo is local
+  if (!force->newton_bond && lo >= atom->nlocal) return false;
+  const tagint ta = tag[lo], tb = tag[hi];
+  bool forward = true;
+  if (tb == ta + 1)
+    forward = true;
+  else if (ta == tag_min[c] && tb == tag_max[c])
+    forward = false;
+  else
+    error->one(FLERR, "{}: wall bond {}-{} of cell {} does not join consecutive wall particles",
+               STYLE, ta, tb, c);
+  double u0[3];
+  domain->unmap(atom->x[i0], atom->image[i0], u0);
+  double **x = atom->x;
+  const double u1x = u0[0] + x[i1][0] - x[i0][0], u1y = u0[1] + x[i1][1] - x[i0][1];
+  const bool i0_is_p = (forward == (i0 == lo));
+  pq[0] = i0_is_p ? u0[0] : u1x;
+  pq[1] = i0_is_p ? u0[1] : u1y;
+  pq[2] = i0_is_p ? u1x : u0[0];
+  pq[3] = i0_is_p ? u1y : u0[1];
+  return true;
+}
+
+/* ----------------------------------------------------------------------
    one reduction per step: wall polygon area and perimeter (shoelace over the wall bonds,
    oriented by consecutive atom IDs), fluid counts, mass, pressure, density; mass flux of the
    last step. Then Z (eqn 18), D/D0 (eqn 13) and A_c (eqn 19) per cell.
@@ -585,45 +643,23 @@ void FixPlantCellDrying::cell_geometry()
   const int n1 = ncell + 1;
   std::vector<double> sums(NSUM * n1, 0.0);
   double **x = atom->x;
-  imageint *image = atom->image;
   tagint *tag = atom->tag;
   tagint *molecule = atom->molecule;
   int *type = atom->type;
   const int nlocal = atom->nlocal;
 
   // Neighbor keeps no bond list (and an undefined count) without a bond style
-  int **bondlist = neighbor->bondlist;
   const int nbondlist = force->bond ? neighbor->nbondlist : 0;
+  double pq[4];
+  tagint c;
   for (int n = 0; n < nbondlist; n++) {
-    int a = bondlist[n][0], b = bondlist[n][1];
-    if (type[a] != wall_type || type[b] != wall_type) continue;
-    const tagint c = molecule[a];
-    if (molecule[b] != c) continue; // pectin bond between cells
-    if (tag[b] < tag[a]) std::swap(a, b);
-    if (a >= nlocal) continue; // newton_bond off: count each bond once
-    // orientation: counter-clockwise is increasing atom ID, closing from last to first
-    const tagint ta = tag[a], tb = tag[b];
-    int sign;
-    if (tb == ta + 1)
-      sign = 1;
-    else if (ta == tag_min[c] && tb == tag_max[c])
-      sign = -1;
-    else
-      error->one(FLERR,
-                 "{}: wall bond {}-{} of cell {} does not join consecutive wall "
-                 "particles",
-                 STYLE, ta, tb, c);
-    double pa[3];
-    domain->unmap(x[a], image[a], pa);
-    const double dx = x[b][0] - x[a][0], dy = x[b][1] - x[a][1];
+    if (!wall_edge(n, c, pq)) continue;
+    const double dx = pq[2] - pq[0], dy = pq[3] - pq[1];
     sums[SUM_PERIM * n1 + c] += sqrt(dx * dx + dy * dy);
     // directed edge p -> q of the counter-clockwise polygon, relative to the cell's
     // reference point (last step's centroid): shoelace area, centroid, second moments
-    double px = pa[0] - ref_x[c], py = pa[1] - ref_y[c], qx = px + dx, qy = py + dy;
-    if (sign < 0) {
-      std::swap(px, qx);
-      std::swap(py, qy);
-    }
+    const double px = pq[0] - ref_x[c], py = pq[1] - ref_y[c];
+    const double qx = pq[2] - ref_x[c], qy = pq[3] - ref_y[c];
     const double cr = px * qy - qx * py;
     sums[SUM_AREA * n1 + c] += 0.5 * cr;
     sums[SUM_CX * n1 + c] += (px + qx) * cr / 6.0;
@@ -647,7 +683,7 @@ void FixPlantCellDrying::cell_geometry()
       dev = 1e300;
     if (dev > dev_local) {
       dev_local = dev;
-      dev_tag = (int)tag[i];
+      dev_tag = (int) tag[i];
     }
   }
   // mass exchanged in the last final_integrate, reduced here with everything else
@@ -679,7 +715,7 @@ void FixPlantCellDrying::cell_geometry()
       ref_x[c] = cx[c];
       ref_y[c] = cy[c];
     }
-    nfluid[c] = (int)sums[SUM_NFLUID * n1 + c];
+    nfluid[c] = (int) sums[SUM_NFLUID * n1 + c];
     mfluid[c] = sums[SUM_MFLUID * n1 + c];
     mflux_total[c] += sums[SUM_FLUX * n1 + c];
     flux_local[c] = 0.0;
@@ -763,8 +799,10 @@ void FixPlantCellDrying::end_of_step()
     if (k == settle && settle > 0) {
       bending_on = contraction_on = 1;
       if (comm->me == 0)
-        utils::logmesg(lmp, "{}: state {}: settling done, bending on, contraction ramped in "
-                       "over {} steps\n", STYLE, state + 1, settle);
+        utils::logmesg(lmp,
+                       "{}: state {}: settling done, bending on, contraction ramped in "
+                       "over {} steps\n",
+                       STYLE, state + 1, settle);
     }
     // switching the contraction on at once shocks the fluid: ramp it over one settling length
     if (settle > 0 && k >= settle) contraction_scale = MIN(1.0, (double) (k - settle) / settle);
@@ -775,10 +813,10 @@ void FixPlantCellDrying::end_of_step()
     }
     if (k == steps_per_state) {
       end_state();
-      if (state + 1 < (int)states.size())
+      if (state + 1 < (int) states.size())
         start_state(state + 1);
       else {
-        state = (int)states.size(); // done: keep the last state's values
+        state = (int) states.size(); // done: keep the last state's values
         if (comm->me == 0) utils::logmesg(lmp, "{}: moisture schedule complete\n", STYLE);
       }
     }
@@ -797,25 +835,13 @@ void FixPlantCellDrying::end_of_step()
 
 void FixPlantCellDrying::gather_wall_edges(std::vector<double> &all)
 {
-  double **x = atom->x;
-  imageint *image = atom->image;
-  tagint *tag = atom->tag;
-  tagint *molecule = atom->molecule;
-  int *type = atom->type;
   std::vector<double> edges;
-  int **bondlist = neighbor->bondlist;
   const int nbondlist = force->bond ? neighbor->nbondlist : 0;
-  for (int n = 0; n < nbondlist; n++) {
-    int a = bondlist[n][0], b = bondlist[n][1];
-    if (type[a] != wall_type || type[b] != wall_type || molecule[a] != molecule[b]) continue;
-    if (tag[b] < tag[a]) std::swap(a, b);
-    if (a >= atom->nlocal) continue;
-    double pa[3];
-    domain->unmap(x[a], image[a], pa);
-    edges.insert(edges.end(), {(double)molecule[a], pa[0], pa[1], pa[0] + x[b][0] - x[a][0],
-                               pa[1] + x[b][1] - x[a][1]});
-  }
-  int nmine = (int)edges.size(), nprocs = comm->nprocs;
+  double pq[4];
+  tagint c;
+  for (int n = 0; n < nbondlist; n++)
+    if (wall_edge(n, c, pq)) edges.insert(edges.end(), {(double) c, pq[0], pq[1], pq[2], pq[3]});
+  int nmine = (int) edges.size(), nprocs = comm->nprocs;
   std::vector<int> counts(nprocs), displs(nprocs, 0);
   MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
   for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
@@ -833,7 +859,6 @@ int FixPlantCellDrying::count_leaks()
 {
   double **x = atom->x;
   imageint *image = atom->image;
-  tagint *tag = atom->tag;
   tagint *molecule = atom->molecule;
   int *type = atom->type;
   const int nlocal = atom->nlocal;
@@ -841,7 +866,7 @@ int FixPlantCellDrying::count_leaks()
   gather_wall_edges(all);
   // edges by cell
   std::vector<std::vector<int>> by_cell(ncell + 1);
-  for (size_t e = 0; e < all.size(); e += 5) by_cell[(int)all[e]].push_back((int)e);
+  for (size_t e = 0; e < all.size(); e += 5) by_cell[(int) all[e]].push_back((int) e);
 
   int outside = 0;
   for (int i = 0; i < nlocal; i++) {
@@ -909,8 +934,8 @@ int FixPlantCellDrying::count_intrusions()
   std::vector<int> has(ncell + 1, 0);
   std::vector<std::vector<int>> by_cell(ncell + 1);
   for (size_t e = 0; e < all.size(); e += 5) {
-    const int c = (int)all[e];
-    by_cell[c].push_back((int)e);
+    const int c = (int) all[e];
+    by_cell[c].push_back((int) e);
     double *b = &box[4 * c];
     for (int k = 0; k < 2; k++) {
       const double ex = all[e + 1 + 2 * k], ey = all[e + 2 + 2 * k];
@@ -1087,13 +1112,13 @@ void FixPlantCellDrying::write_restart(FILE *fp)
   }
   // the schedule: state, its start, per cell radial position and the fresh reference
   buf.push_back(state);
-  buf.push_back((double)state_start);
+  buf.push_back((double) state_start);
   buf.push_back(fresh.empty() ? 0.0 : 1.0);
   for (int c = 1; c <= ncell; c++) {
     buf.push_back(radial[c]);
     for (int k = 0; k < NQ; k++) buf.push_back(fresh.empty() ? 0.0 : fresh[NQ * c + k]);
   }
-  int size = (int)(buf.size() * sizeof(double));
+  int size = (int) (buf.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(buf.data(), sizeof(double), buf.size(), fp);
 }
@@ -1101,7 +1126,7 @@ void FixPlantCellDrying::write_restart(FILE *fp)
 void FixPlantCellDrying::restart(char *buf)
 {
   auto *list = reinterpret_cast<double *>(buf);
-  const int n = (int)list[0];
+  const int n = (int) list[0];
   if (n != ncell)
     error->all(FLERR, "{}: restart file has {} cells, this system {}", STYLE, n, ncell);
   for (int c = 1; c <= ncell; c++) {
@@ -1110,8 +1135,8 @@ void FixPlantCellDrying::restart(char *buf)
     mflux_total[c] = list[3 * c];
   }
   int m = 3 * ncell + 1;
-  const int saved_state = (int)list[m++];
-  const bigint saved_start = (bigint)list[m++];
+  const int saved_state = (int) list[m++];
+  const bigint saved_start = (bigint) list[m++];
   const bool have_fresh = list[m++] > 0.0;
   if (have_fresh) fresh.assign(NQ * (ncell + 1), 0.0);
   for (int c = 1; c <= ncell; c++) {
@@ -1121,7 +1146,7 @@ void FixPlantCellDrying::restart(char *buf)
       if (have_fresh) fresh[NQ * c + k] = v;
     }
   }
-  if (schedule() && saved_state >= 0 && saved_state < (int)states.size()) {
+  if (schedule() && saved_state >= 0 && saved_state < (int) states.size()) {
     start_state(saved_state);
     state_start = saved_start;
   }

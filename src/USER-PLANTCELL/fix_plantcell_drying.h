@@ -80,7 +80,7 @@ class FixPlantCellDrying : public Fix {
   double rho_of(int i) const;     // 3-d density rho = rho*/Z of atom i (local or ghost)
   double rho0, k_mod;             // EOS constants of the fluid, from pair plantcell/sph
   int bending_on, contraction_on; // off during a state's settling phase (section 2.5)
-  double contraction_scale;    // 0 -> 1: contraction ramped in after settling
+  double contraction_scale;       // 0 -> 1: contraction ramped in after settling
   bool schedule() const { return !states.empty(); }
 
  protected:
@@ -104,13 +104,14 @@ class FixPlantCellDrying : public Fix {
   bigint state_start; // step at which it started
   int internal_group;
   std::string csv_path;
-  FILE *csv, *csv_cells;    // per-state means; per-state per-cell values
+  FILE *csv, *csv_cells; // per-state means; per-state per-cell values
   int intrusions_last;
   std::vector<double> ref_x, ref_y, radial; // per cell: reference point, radial position
   std::vector<double> fresh;                // per cell x 7: values at the end of state 0
   double area_at_90;                        // mean internal area at 90 % of the state
 
   std::vector<int> is_internal;
+  bool wall_edge(int n, tagint &c, double *pq) const;
   void gather_wall_edges(std::vector<double> &);
   void start_state(int);
   void end_state();

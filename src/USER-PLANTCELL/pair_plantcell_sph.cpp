@@ -361,7 +361,7 @@ void PairPlantCellSPH::write_restart(FILE *fp)
                              h0[i][j],
                              hmax[i][j],
                              cut[i][j],
-                             (double)visc_corrected[i][j]};
+                             (double) visc_corrected[i][j]};
         fwrite(v, sizeof(double), 7, fp);
       }
     }
@@ -384,7 +384,7 @@ void PairPlantCellSPH::read_restart(FILE *fp)
       h0[i][j] = v[3];
       hmax[i][j] = v[4];
       cut[i][j] = v[5];
-      visc_corrected[i][j] = (int)v[6];
+      visc_corrected[i][j] = (int) v[6];
     }
 }
 
@@ -442,10 +442,10 @@ double PairPlantCellSPH::single(int i, int j, int itype, int jtype, double rsq,
 void *PairPlantCellSPH::extract(const char *str, int &dim)
 {
   dim = 2;
-  if (strcmp(str, "rho0") == 0) return (void *)rho0;
-  if (strcmp(str, "K") == 0) return (void *)k_mod;
-  if (strcmp(str, "mu") == 0) return (void *)mu;
-  if (strcmp(str, "h0") == 0) return (void *)h0;
+  if (strcmp(str, "rho0") == 0) return (void *) rho0;
+  if (strcmp(str, "K") == 0) return (void *) k_mod;
+  if (strcmp(str, "mu") == 0) return (void *) mu;
+  if (strcmp(str, "h0") == 0) return (void *) h0;
   return nullptr;
 }
 

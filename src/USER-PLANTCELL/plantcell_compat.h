@@ -33,7 +33,7 @@ namespace PlantCellCompat {
   inline void request_full_list(Neighbor *neighbor, class Pair *pair, int instance)
   {
 #if PLANTCELL_NEW_NEIGH_COMM_API
-    (void)instance;
+    (void) instance;
     neighbor->add_request(pair, NeighConst::REQ_FULL);
 #else
     int irequest = neighbor->request(pair, instance);
@@ -46,7 +46,7 @@ namespace PlantCellCompat {
   inline void request_occasional_list(Neighbor *neighbor, class Fix *fix, int instance)
   {
 #if PLANTCELL_NEW_NEIGH_COMM_API
-    (void)instance;
+    (void) instance;
     neighbor->add_request(fix, NeighConst::REQ_OCCASIONAL);
 #else
     int irequest = neighbor->request(fix, instance);

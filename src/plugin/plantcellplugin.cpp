@@ -48,21 +48,21 @@ void register_v1(lammpsplugin_regfunc reg, void *lmp, void *handle, const char *
 extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *lmp, void *handle,
                                                                          void *regfunc)
 {
-  lammpsplugin_regfunc reg = (lammpsplugin_regfunc)regfunc;
+  lammpsplugin_regfunc reg = (lammpsplugin_regfunc) regfunc;
   register_v1(reg, lmp, handle, "bond", "plantcell/pectin",
               "PLANTCELL pectin-layer spring, eqn (22)",
-              (lammpsplugin_factory1 *)&create_style<BondPlantCellPectin, Bond>);
+              (lammpsplugin_factory1 *) &create_style<BondPlantCellPectin, Bond>);
   register_v1(reg, lmp, handle, "bond", "plantcell/wall",
               "PLANTCELL neo-Hookean cell wall element, eqns (2)-(4), (8)",
-              (lammpsplugin_factory1 *)&create_style<BondPlantCellWall, Bond>);
+              (lammpsplugin_factory1 *) &create_style<BondPlantCellWall, Bond>);
   register_v1(reg, lmp, handle, "angle", "plantcell/bend",
               "PLANTCELL cell wall bending stiffness, eqn (7)",
-              (lammpsplugin_factory1 *)&create_style<AnglePlantCellBend, Angle>);
+              (lammpsplugin_factory1 *) &create_style<AnglePlantCellBend, Angle>);
   register_v1(reg, lmp, handle, "pair", "plantcell/lj",
               "PLANTCELL LJ-type wall contacts, eqns (5)-(6), (23)",
-              (lammpsplugin_factory1 *)&create_style<PairPlantCellLJ, Pair>);
+              (lammpsplugin_factory1 *) &create_style<PairPlantCellLJ, Pair>);
   register_v1(reg, lmp, handle, "pair", "plantcell/sph", "PLANTCELL cell fluid SPH, eqns (10)-(16)",
-              (lammpsplugin_factory1 *)&create_style<PairPlantCellSPH, Pair>);
+              (lammpsplugin_factory1 *) &create_style<PairPlantCellSPH, Pair>);
 
   lammpsplugin_t fix;
   fix.version = LAMMPS_VERSION;
@@ -70,7 +70,7 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
   fix.name = "plantcell/drying";
   fix.info = "PLANTCELL per-cell registry, fluid density/mass integration, moisture schedule";
   fix.author = "PLANTCELL developers";
-  fix.creator.v2 = (lammpsplugin_factory2 *)&create_fix<FixPlantCellDrying, Fix>;
+  fix.creator.v2 = (lammpsplugin_factory2 *) &create_fix<FixPlantCellDrying, Fix>;
   fix.handle = handle;
   (*reg)(&fix, lmp);
 
@@ -78,6 +78,6 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
   compute.style = "compute";
   compute.name = "plantcell/cell";
   compute.info = "PLANTCELL per-cell geometry: area, diameter, perimeter, roundness, elongation";
-  compute.creator.v2 = (lammpsplugin_factory2 *)&create_fix<ComputePlantCellCell, Compute>;
+  compute.creator.v2 = (lammpsplugin_factory2 *) &create_fix<ComputePlantCellCell, Compute>;
   (*reg)(&compute, lmp);
 }

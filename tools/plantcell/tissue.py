@@ -196,6 +196,8 @@ def build(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, 
 
     pos, typ, mol, bonds, angles = [], [], [], [], []
     wall_ids = {}
+    # every cell is the same hexagon: place its fluid once, then translate
+    fluid0 = fluid_points(side, spacing, (0.0, 0.0), clearance, wall_points(side, n_wall))
     for c, centre in enumerate(centres, start=1):
         w = wall_points(side, n_wall, centre)
         first = len(pos) + 1
@@ -207,24 +209,27 @@ def build(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, 
         for k in range(n_wall):
             bonds.append((1, ids[k], ids[(k + 1) % n_wall]))
             angles.append((1, ids[k - 1], ids[k], ids[(k + 1) % n_wall]))
-        f = fluid_points(side, spacing, centre, clearance, w)
+        f = fluid0 + np.asarray(centre)
         pos.extend(f)
         typ.extend([2] * len(f))
         mol.extend([c] * len(f))
 
-    # pectin: wall particles of different cells exactly T_p apart (facing edges)
-    all_w = np.vstack([wall_ids[c][1] for c in wall_ids])
-    all_id = np.concatenate([wall_ids[c][0] for c in wall_ids])
-    all_c = np.concatenate([[c] * n_wall for c in wall_ids])
+    # pectin: wall particles of neighbouring cells exactly T_p apart (facing edges)
     tol = 1e-6 * pectin_gap
     seen = set()
-    for a in range(len(all_w)):
-        d = np.linalg.norm(all_w - all_w[a], axis=1)
-        for b in np.nonzero((np.abs(d - pectin_gap) < tol) & (all_c != all_c[a]))[0]:
-            key = (min(all_id[a], all_id[b]), max(all_id[a], all_id[b]))
-            if key not in seen:
-                seen.add(key)
-                bonds.append((2, key[0], key[1]))
+    cells = sorted(wall_ids)
+    for ia, ca in enumerate(cells):
+        for cb in cells[ia + 1:]:
+            if np.linalg.norm(centres[ca - 1] - centres[cb - 1]) > 1.01 * pitch:
+                continue
+            ida, wa = wall_ids[ca]
+            idb, wb = wall_ids[cb]
+            d = np.linalg.norm(wa[:, None, :] - wb[None, :, :], axis=2)
+            for a, b in zip(*np.nonzero(np.abs(d - pectin_gap) < tol)):
+                key = (min(ida[a], idb[b]), max(ida[a], idb[b]))
+                if key not in seen:
+                    seen.add(key)
+                    bonds.append((2, key[0], key[1]))
 
     m_fluid_table = rho0 * math.pi * diameter ** 2 / 4.0 * height
     masses = {1: wall_mass_fraction * m_fluid_table / n_wall, 2: rho0 * spacing ** 2 * height}
