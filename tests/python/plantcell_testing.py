@@ -230,12 +230,13 @@ def run_deck_mpi(deck_text, workdir, nprocs, dump="final.dump"):
     (workdir / "in.deck").write_text(deck_text)
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
                OMPI_MCA_rmaps_base_oversubscribe="1")
-    cmd = ["mpirun", "-np", str(nprocs), lmp_executable(), "-in", "in.deck",
+    # stdbuf: line-buffered output, so an error message is not lost when MPI aborts
+    cmd = ["mpirun", "-np", str(nprocs), "stdbuf", "-oL", lmp_executable(), "-in", "in.deck",
            "-log", "log.lammps", "-nocite"]
     proc = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True, timeout=600)
     if proc.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
-    return read_dump(workdir / dump)
+    return read_dump(workdir / dump) if dump else None
 
 
 def read_dump(path):

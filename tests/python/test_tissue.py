@@ -289,3 +289,28 @@ bond_coeff 1
 fix drying all plantcell/drying wall 1 fluid 2 turgor 0 permeability 0 height 1e-4
 run 0 post no
 """)
+
+
+@pytest.mark.mpi
+def test_tissue_curves_one_vs_two_ranks(tmp_path):
+    """The 7-cell tissue (48 wall particles per cell) dried 1.0 -> 0.6 at 1 and 2 ranks: the
+    same curves within 0.5 % (summation order differs between decompositions, so the runs are
+    not bitwise equal; the steady states agree)."""
+    deck = (ROOT / "examples" / "common" / "drying.in").read_text()
+    res = {}
+    for n in (1, 2):
+        wd = tmp_path / f"np{n}" / "run"
+        wd.mkdir(parents=True)
+        text = ("variable name index t7\nvariable rings index 1\nvariable nwall index 48\n"
+                "variable dt index 4e-9\nvariable steps index 6000\n"
+                "variable states index \"1.0 0.6\"\nvariable nstates index 2\n"
+                "variable images index no\n" + deck)
+        pt.run_deck_mpi(text, wd, n, dump=None)
+        res[n] = list(csv.DictReader(open(wd / "t7.csv")))
+    assert len(res[1]) == len(res[2]) == 2
+    for r1, r2 in zip(res[1], res[2]):
+        for q in ("A", "D", "P", "R", "moisture"):
+            assert float(r2[q]) == pytest.approx(float(r1[q]), rel=5e-3), q
+        assert int(r1["leaks"]) == int(r2["leaks"]) == 0
+        assert int(r1["intrusions"]) == int(r2["intrusions"]) == 0
+    assert float(res[1][1]["A"]) < 0.97
