@@ -10,7 +10,7 @@ out=${PLANTCELL_DEMO_OUT:-$PLANTCELL_BUILD/demo}
 ranks=$(( $(nproc) >= 2 ? 2 : 1 ))
 case "$mode" in
   full)  vars=(-var nwall 96 -var dt 2e-9 -var steps 40000) ;;
-  quick) vars=(-var nwall 48 -var dt 4e-9 -var steps 20000) ;;
+  quick) vars=(-var nwall 48 -var dt 3e-9 -var steps 25000) ;;
   *) echo "usage: $0 [full|quick]" >&2; exit 2 ;;
 esac
 run=$out/tissue19-$mode

@@ -57,12 +57,12 @@ enum { COMM_STATE };
 
 FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), ncell(0), wall_type(0), fluid_type(0), rhostar(nullptr),
-    drhostar(nullptr), visc_corr(nullptr), trace_m(nullptr), rho0(0.0), k_mod(0.0), z0(0.0),
-    beta(0.5), area_total(1), check_every(100), density_tol(0.05), dtf(0.0), leaks_last(0),
-    max_deviation(0.0), comm_mode(COMM_STATE), sph(nullptr), stats_step(-1), bending_on(1),
-    contraction_scale(1.0), contraction_on(1), steps_per_state(0), settle_fraction(0.25),
-    hardening(0.0), scale_wall_mass(1), state(-1), state_start(0), internal_group(-1), csv(nullptr),
-    csv_cells(nullptr), intrusions_last(0)
+    drhostar(nullptr), visc_corr(nullptr), trace_m(nullptr), rho_pressure(nullptr), rho0(0.0),
+    k_mod(0.0), z0(0.0), beta(0.5), area_total(1), check_every(100), density_tol(0.05), dtf(0.0),
+    leaks_last(0), max_deviation(0.0), comm_mode(COMM_STATE), sph(nullptr), stats_step(-1),
+    density_rms(0.0), bending_on(1), contraction_scale(1.0), contraction_on(1), steps_per_state(0),
+    settle_fraction(0.25), hardening(0.0), scale_wall_mass(1), state(-1), state_start(0),
+    internal_group(-1), csv(nullptr), csv_cells(nullptr), intrusions_last(0)
 {
   using namespace PlantCellUtils;
   double turgor = NAN, osmotic = NAN, perm = NAN;
@@ -174,7 +174,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
   if (std::isnan(perm))
     error->all(FLERR, "{}: keyword 'permeability' (L_p, 0 for no osmotic flux) is required", STYLE);
   if (z0 <= 0.0) error->all(FLERR, "{}: keyword 'height' (Z0) is required", STYLE);
-  if (!have_osmotic) osmotic = -turgor;    // eqn (19) with Pi = -P_T (Table 1)
+  if (!have_osmotic) osmotic = -turgor; // eqn (19) with Pi = -P_T (Table 1)
   if (!states.empty() && steps_per_state == 0)
     error->all(FLERR, "{}: keyword 'states' needs 'steps' (steps per state)", STYLE);
   if (states.empty() && (steps_per_state > 0 || hardening > 0.0))
@@ -203,6 +203,9 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
   vector_flag = 1;
   size_vector = 5;
   extvector = 0;
+  peratom_flag = 1; // per atom: rho, P (fluid; 0 for other atoms), for dumps
+  size_peratom_cols = 2;
+  peratom_freq = 1;
   array_flag = 1;
   size_array_rows = ncell; // updated by resize_cells()
   size_array_cols = 10;
@@ -229,6 +232,7 @@ FixPlantCellDrying::~FixPlantCellDrying()
   memory->destroy(drhostar);
   memory->destroy(visc_corr);
   memory->destroy(trace_m);
+  memory->destroy(rho_pressure);
   if (csv) fclose(csv);
   if (csv_cells) fclose(csv_cells);
 }
@@ -304,8 +308,10 @@ void FixPlantCellDrying::init()
     if (strcmp(modify->fix[i]->style, style) == 0) count++;
   if (count > 1) error->all(FLERR, "{}: only one instance is allowed, found {}", STYLE, count);
   if (!atom->rmass_flag && schedule() && scale_wall_mass)
-    error->all(FLERR, "{}: scaling the wall mass needs per-atom masses: define pair_style "
-               "plantcell/sph first, or 'wall_mass fixed'", STYLE);
+    error->all(FLERR,
+               "{}: scaling the wall mass needs per-atom masses: define pair_style "
+               "plantcell/sph first, or 'wall_mass fixed'",
+               STYLE);
 
   sph = force->pair_match("plantcell/sph", 1, 0);
   bigint nf = 0, nf_all = 0;
@@ -313,8 +319,10 @@ void FixPlantCellDrying::init()
     if (atom->type[i] == fluid_type) nf++;
   MPI_Allreduce(&nf, &nf_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (nf_all > 0 && !atom->rmass_flag)
-    error->all(FLERR, "{}: fluid needs per-atom masses (rmass); pair_style plantcell/sph "
-               "creates them", STYLE);
+    error->all(FLERR,
+               "{}: fluid needs per-atom masses (rmass); pair_style plantcell/sph "
+               "creates them",
+               STYLE);
   if (nf_all > 0 && !sph)
     error->all(FLERR, "{}: fluid atoms of type {} need pair_style plantcell/sph", STYLE,
                fluid_type);
@@ -383,7 +391,8 @@ void FixPlantCellDrying::setup(int /*vflag*/)
       csv = fopen(csv_path.c_str(), "w");
       if (!csv) error->one(FLERR, "{}: cannot open output file '{}'", STYLE, csv_path);
       fmt::print(csv, "state,X_nominal,time,P_T,P_mean,moisture,A,A_sd,D,D_sd,P,P_sd,R,R_sd,"
-                      "EL,EL_sd,C,C_sd,area_change_last10pct,leaks,intrusions,density_deviation\n");
+                      "EL,EL_sd,C,C_sd,area_change_last10pct,leaks,intrusions,density_deviation,"
+                      "density_rms\n");
       fflush(csv);
       const std::string cells_path = csv_path + ".cells";
       csv_cells = fopen(cells_path.c_str(), "w");
@@ -511,7 +520,8 @@ void FixPlantCellDrying::end_state()
       fmt::print(csv, "{},{},{},{},{},{}", state + 1, states[state], update->ntimestep * update->dt,
                  states[state] * p_turgor0, pm, mean[6]);
       for (int k = 0; k < 6; k++) fmt::print(csv, ",{},{}", mean[k], sd[k]);
-      fmt::print(csv, ",{},{},{},{}\n", change, leaks_last, intrusions_last, max_deviation);
+      fmt::print(csv, ",{},{},{},{},{}\n", change, leaks_last, intrusions_last, max_deviation,
+                 density_rms);
       fflush(csv);
     }
     if (csv_cells) {
@@ -601,13 +611,13 @@ double FixPlantCellDrying::rho_of(int i) const
 bool FixPlantCellDrying::wall_edge(int n, tagint &c, double *pq) const
 {
   int **bondlist = neighbor->bondlist;
-  const int i0 = bondlist[n][0], i1 = bondlist[n][1];    // i0 is local
+  const int i0 = bondlist[n][0], i1 = bondlist[n][1]; // i0 is local
   int *type = atom->type;
   tagint *tag = atom->tag;
   tagint *molecule = atom->molecule;
   if (type[i0] != wall_type || type[i1] != wall_type) return false;
   c = molecule[i0];
-  if (molecule[i1] != c) return false;    // a pectin bond between cells
+  if (molecule[i1] != c) return false; // a pectin bond between cells
   const int lo = (tag[i0] < tag[i1]) ? i0 : i1, hi = (lo == i0) ? i1 : i0;
   // newton_bond on: each bond is listed once; off: on both ranks, count it where lo is local
   if (!force->newton_bond && lo >= atom->nlocal) return false;
@@ -793,6 +803,15 @@ void FixPlantCellDrying::final_integrate()
 
 void FixPlantCellDrying::end_of_step()
 {
+  // per-atom output: density and pressure of eqn (14)
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (atom->type[i] == fluid_type) {
+      const double rho = rho_of(i);
+      rho_pressure[i][0] = rho;
+      rho_pressure[i][1] = PlantCellSPH::pressure(rho, rho0, k_mod, p_turgor[atom->molecule[i]]);
+    } else
+      rho_pressure[i][0] = rho_pressure[i][1] = 0.0;
+  }
   if (schedule() && state >= 0) {
     const bigint k = update->ntimestep - state_start;
     const bigint settle = llround(settle_fraction * steps_per_state);
@@ -851,6 +870,21 @@ void FixPlantCellDrying::gather_wall_edges(std::vector<double> &all)
 }
 
 /* ----------------------------------------------------------------------
+   even-odd rule: is point p inside the polygon made of the given edges of `all`
+------------------------------------------------------------------------- */
+
+bool FixPlantCellDrying::inside_polygon(const double *p, const std::vector<double> &all,
+                                        const std::vector<int> &edges)
+{
+  bool in = false;
+  for (int e : edges) {
+    const double x1 = all[e + 1], y1 = all[e + 2], x2 = all[e + 3], y2 = all[e + 4];
+    if ((y1 > p[1]) != (y2 > p[1]) && p[0] < x1 + (p[1] - y1) * (x2 - x1) / (y2 - y1)) in = !in;
+  }
+  return in;
+}
+
+/* ----------------------------------------------------------------------
    fluid particles outside their own cell's wall polygon (even-odd rule); every rank gets
    all wall edges once (n_cells x N_w x 5 doubles)
 ------------------------------------------------------------------------- */
@@ -875,12 +909,7 @@ int FixPlantCellDrying::count_leaks()
     if (list.empty()) continue;
     double p[3];
     domain->unmap(x[i], image[i], p);
-    bool in = false;
-    for (int e : list) {
-      const double x1 = all[e + 1], y1 = all[e + 2], x2 = all[e + 3], y2 = all[e + 4];
-      if ((y1 > p[1]) != (y2 > p[1]) && p[0] < x1 + (p[1] - y1) * (x2 - x1) / (y2 - y1)) in = !in;
-    }
-    if (!in) outside++;
+    if (!inside_polygon(p, all, list)) outside++;
   }
   int total = 0;
   MPI_Allreduce(&outside, &total, 1, MPI_INT, MPI_SUM, world);
@@ -897,7 +926,7 @@ void FixPlantCellDrying::fluid_statistics()
   if (stats_step == update->ntimestep) return;
   stats_step = update->ntimestep;
   const int n1 = ncell + 1;
-  std::vector<double> sums(3 * n1, 0.0);
+  std::vector<double> sums(3 * n1 + 1, 0.0);
   for (int i = 0; i < atom->nlocal; i++) {
     if (atom->type[i] != fluid_type) continue;
     const tagint c = atom->molecule[i];
@@ -906,8 +935,12 @@ void FixPlantCellDrying::fluid_statistics()
     sums[c] += p;
     sums[n1 + c] += p * p;
     sums[2 * n1 + c] += rho;
+    sums[3 * n1] += (rho / rho0 - 1.0) * (rho / rho0 - 1.0);
   }
-  MPI_Allreduce(MPI_IN_PLACE, sums.data(), 3 * n1, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(MPI_IN_PLACE, sums.data(), 3 * n1 + 1, MPI_DOUBLE, MPI_SUM, world);
+  double nf_all = 0.0;
+  for (int c = 1; c <= ncell; c++) nf_all += nfluid[c];
+  density_rms = nf_all > 0 ? sqrt(sums[3 * n1] / nf_all) : 0.0;
   for (int c = 1; c <= ncell; c++) {
     const double nf = MAX(1, nfluid[c]);
     p_mean[c] = sums[c] / nf;
@@ -959,12 +992,7 @@ int FixPlantCellDrying::count_intrusions()
       if (c == molecule[i] || !has[c]) continue;
       const double *b = &box[4 * c];
       if (p[0] < b[0] || p[0] > b[1] || p[1] < b[2] || p[1] > b[3]) continue;
-      bool in = false;
-      for (int e : by_cell[c]) {
-        const double x1 = all[e + 1], y1 = all[e + 2], x2 = all[e + 3], y2 = all[e + 4];
-        if ((y1 > p[1]) != (y2 > p[1]) && p[0] < x1 + (p[1] - y1) * (x2 - x1) / (y2 - y1)) in = !in;
-      }
-      if (in) inside++;
+      if (inside_polygon(p, all, by_cell[c])) inside++;
     }
   }
   int total = 0;
@@ -1038,6 +1066,8 @@ double FixPlantCellDrying::compute_array(int i, int j)
 
 void FixPlantCellDrying::grow_arrays(int nmax)
 {
+  memory->grow(rho_pressure, nmax, 2, "plantcell/drying:rho_pressure");
+  array_atom = rho_pressure;
   memory->grow(rhostar, nmax, "plantcell/drying:rhostar");
   memory->grow(drhostar, nmax, "plantcell/drying:drhostar");
   memory->grow(visc_corr, nmax, "plantcell/drying:visc_corr");

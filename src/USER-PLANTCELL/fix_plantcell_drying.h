@@ -76,6 +76,7 @@ class FixPlantCellDrying : public Fix {
   // per atom: 2-d density rho* = Z rho (eqn 15) and its rate d rho*/dt (eqn 16);
   // the viscous Laplacian correction c = -2 / tr(M) of the last step and its accumulator tr(M)
   double *rhostar, *drhostar, *visc_corr, *trace_m;
+  double **rho_pressure; // per-atom output (f_ID[1] rho, f_ID[2] P)
 
   double rho_of(int i) const;     // 3-d density rho = rho*/Z of atom i (local or ghost)
   double rho0, k_mod;             // EOS constants of the fluid, from pair plantcell/sph
@@ -93,7 +94,9 @@ class FixPlantCellDrying : public Fix {
   double max_deviation;
   int comm_mode;
   class Pair *sph;
-  bigint stats_step; // step of the last fluid_statistics()
+  bigint stats_step;
+  double density_rms; // rms of rho/rho0 - 1 over all fluid, at the last statistics // step of the
+                      // last fluid_statistics()
 
   // moisture schedule (section 2.5)
   std::vector<double> states; // X/X0 of each state
@@ -113,6 +116,8 @@ class FixPlantCellDrying : public Fix {
   std::vector<int> is_internal;
   bool wall_edge(int n, tagint &c, double *pq) const;
   void gather_wall_edges(std::vector<double> &);
+  static bool inside_polygon(const double *p, const std::vector<double> &all,
+                             const std::vector<int> &edges);
   void start_state(int);
   void end_state();
   int count_intrusions();

@@ -17,6 +17,7 @@ assert_fails          a command sequence raises a LAMMPS error whose text contai
 
 import os
 import pathlib
+import re
 import shutil
 import subprocess
 
@@ -237,6 +238,20 @@ def run_deck_mpi(deck_text, workdir, nprocs, dump="final.dump"):
     if proc.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed:\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
     return read_dump(workdir / dump) if dump else None
+
+
+def assert_decomposed(workdir, nprocs=2):
+    """The run in ``workdir`` really used a ``nprocs``-rank domain decomposition."""
+    log = (pathlib.Path(workdir) / "log.lammps").read_text()
+    grids = {2: r"(2 by 1 by 1|1 by 2 by 1|1 by 1 by 2) MPI processor grid"}
+    assert re.search(grids[nprocs], log), "the run was not decomposed over two ranks"
+
+
+def assert_same_run(one, two, rtol_force=1e-9):
+    """Final positions (columns 0-2) equal to round-off, forces (3-5) to ``rtol_force``."""
+    np.testing.assert_allclose(two[:, :3], one[:, :3], rtol=0, atol=1e-12 * max(1e-300, np.abs(one[:, :3]).max()))
+    np.testing.assert_allclose(two[:, 3:], one[:, 3:], rtol=rtol_force,
+                               atol=1e-10 * np.abs(one[:, 3:]).max())
 
 
 def read_dump(path):

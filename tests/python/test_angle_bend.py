@@ -201,11 +201,8 @@ write_dump all custom final.dump id x y z fx fy fz modify sort id format float %
 """
     _, one = pt.run_deck_mpi(text, tmp_path / "np1", 1)
     _, two = pt.run_deck_mpi(text, tmp_path / "np2", 2)
-    assert re.search(r"(2 by 1 by 1|1 by 2 by 1) MPI processor grid",
-                     (tmp_path / "np2" / "log.lammps").read_text())
-    np.testing.assert_allclose(two[:, :3], one[:, :3], rtol=0, atol=1e-17)
-    np.testing.assert_allclose(two[:, 3:], one[:, 3:], rtol=1e-9,
-                               atol=1e-10 * np.abs(one[:, 3:]).max())
+    pt.assert_decomposed(tmp_path / "np2")
+    pt.assert_same_run(one, two)
 
 
 BAD = [

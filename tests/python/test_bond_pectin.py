@@ -257,7 +257,6 @@ write_dump all custom final.dump id x y z fx fy fz modify sort id format float %
 """
     _, one = pt.run_deck_mpi(deck, tmp_path / "np1", 1)
     _, two = pt.run_deck_mpi(deck, tmp_path / "np2", 2)
-    log = (tmp_path / "np2" / "log.lammps").read_text()
-    assert re.search(r"(2 by 1 by 1|1 by 2 by 1|1 by 1 by 2) MPI processor grid", log)
+    pt.assert_decomposed(tmp_path / "np2")
     np.testing.assert_allclose(two[:, :3], one[:, :3], rtol=1e-12, atol=1e-12)
     np.testing.assert_allclose(two[:, 3:], one[:, 3:], rtol=1e-9, atol=1e-10)

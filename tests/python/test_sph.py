@@ -144,8 +144,7 @@ def test_single_cell_one_vs_two_ranks(tmp_path):
         log = (tmp_path / f"np{n}" / "log.lammps").read_text()
         d, p = map(float, re.findall(r"^RESULT (\S+) (\S+)", log, re.M)[-1])
         res[n] = (d, p)
-        if n == 2:
-            assert re.search(r"(2 by 1 by 1|1 by 2 by 1) MPI processor grid", log)
+    pt.assert_decomposed(tmp_path / "np2")
     assert res[2][0] == pytest.approx(res[1][0], rel=1e-3)
     assert res[2][1] == pytest.approx(res[1][1], rel=5e-3)
 

@@ -314,3 +314,8 @@ def test_tissue_curves_one_vs_two_ranks(tmp_path):
         assert int(r1["leaks"]) == int(r2["leaks"]) == 0
         assert int(r1["intrusions"]) == int(r2["intrusions"]) == 0
     assert float(res[1][1]["A"]) < 0.97
+    # the perimeter the wall law implies (plantcell.predict), within 0.02
+    from plantcell import plot as pplot
+    d = pplot.read_run(tmp_path / "np1" / "run" / "t7.csv")
+    pplot.add_prediction(tmp_path / "np1" / "run" / "t7.csv", d, n_wall=48)
+    np.testing.assert_allclose(d["P"], d["P_predicted"], atol=0.02)

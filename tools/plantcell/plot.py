@@ -31,6 +31,23 @@ def read_run(path):
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
+def add_prediction(path, d, n_wall, d0=150e-6):
+    """Add 'P_predicted' (the wall law's P/P0, see plantcell.predict) to a run's data, from the
+    fresh internal-cell perimeters in the run's .cells file."""
+    from . import predict, tissue
+    cells_path = pathlib.Path(str(path) + ".cells")
+    if not cells_path.exists():
+        return None
+    with open(cells_path, newline="") as fh:
+        rows = [r for r in csv.DictReader(fh) if r["state"] == "1" and r["internal"] == "1"]
+    p0 = 6.0 * tissue.hexagon_side(d0)               # the builder's hexagon perimeter
+    lam_t = float(np.mean([float(r["P"]) for r in rows])) / p0
+    d["P_predicted"] = np.array([predict.perimeter_ratio(x, lam_t, n_wall=n_wall, d0=d0)
+                                 / predict.perimeter_ratio(1.0, lam_t, n_wall=n_wall, d0=d0)
+                                 for x in d["X_nominal"]])
+    return lam_t
+
+
 def plot(runs, out_png, title=None):
     """Draw the six panels for ``runs`` ({label: data}) into ``out_png``."""
     import matplotlib
@@ -41,6 +58,9 @@ def plot(runs, out_png, title=None):
     for ax, (q, label) in zip(axes.ravel(), QUANTITIES):
         for name, d in runs.items():
             ax.errorbar(d["X_nominal"], d[q], yerr=d[q + "_sd"], marker="o", capsize=3, label=name)
+            if q == "P" and "P_predicted" in d:
+                ax.plot(d["X_nominal"], d["P_predicted"], "k:", marker="x",
+                        label=f"{name}: wall law (plantcell.predict)")
         ax.axhline(EXPERIMENT_END[q], color="k", ls="--", lw=1, label="Gala apple, end of drying")
         ax.set_title(label, fontsize=10)
         ax.invert_xaxis()
@@ -54,6 +74,53 @@ def plot(runs, out_png, title=None):
     fig.savefig(out_png, dpi=110)
     plt.close(fig)
     return out_png
+
+
+def ring_curves(cells_csv):
+    """Per-ring means of A/A0, P/P0 and X/X0 by state from a .cells file: {ring: {q: array}}.
+    Rings are grouped by the cells' radial position (0 centre ... 1 outermost)."""
+    with open(cells_csv, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    fresh = {r["cell"]: r for r in rows if r["state"] == "1"}
+    rings = sorted({round(float(r["radial"]), 2) for r in rows})
+    states = sorted({int(r["state"]) for r in rows})
+    out = {}
+    for ring in rings:
+        d = {"X_nominal": [], "A": [], "P": [], "X_cell": []}
+        for s in states:
+            sel = [r for r in rows if int(r["state"]) == s and round(float(r["radial"]), 2) == ring]
+            d["X_nominal"].append(float(sel[0]["X_nominal"]))
+            d["A"].append(np.mean([float(r["A"]) / float(fresh[r["cell"]]["A"]) for r in sel]))
+            d["P"].append(np.mean([float(r["P"]) / float(fresh[r["cell"]]["P"]) for r in sel]))
+            d["X_cell"].append(np.mean([float(r["X"]) for r in sel]))
+        out[ring] = {k: np.array(v) for k, v in d.items()}
+    return out
+
+
+def plot_rings(cells_csv, out_png, title=None):
+    """Per-ring curves (A/A0, P/P0, the cells' X/X0) against the nominal X/X0."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    curves = ring_curves(cells_csv)
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), sharex=True)
+    for ring, d in curves.items():
+        lab = f"radial position {ring:g}"
+        axes[0].plot(d["X_nominal"], d["A"], "o-", label=lab)
+        axes[1].plot(d["X_nominal"], d["P"], "o-", label=lab)
+        axes[2].plot(d["X_nominal"], d["X_cell"], "o-", label=lab)
+    for ax, t in zip(axes, ("A/A$_0$", "P/P$_0$", "cell X/X$_0$")):
+        ax.set_title(t)
+        ax.invert_xaxis()
+        ax.grid(alpha=0.3)
+        ax.set_xlabel("nominal X/X$_0$")
+    axes[0].legend(fontsize=8)
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(out_png, dpi=110)
+    plt.close(fig)
+    return curves
 
 
 def write_combined(runs, out_csv):
@@ -76,14 +143,28 @@ def main(argv=None):
     ap.add_argument("csv", nargs="+", help="per-state CSV files of fix plantcell/drying")
     ap.add_argument("--out", default="fig13.png", help="PNG to write (a .csv beside it)")
     ap.add_argument("--title", default=None)
+    ap.add_argument("--rings", metavar="PNG", default=None,
+                    help="also draw per-ring curves of the first run's .cells file into PNG")
+    ap.add_argument("--n-wall", type=int, default=96,
+                    help="wall particles per cell of the runs (for the predicted perimeter)")
     args = ap.parse_args(argv)
     runs = {}
     for path in args.csv:
         try:
-            runs[pathlib.Path(path).stem] = read_run(path)
+            runs[pathlib.Path(path).stem] = d = read_run(path)
+            add_prediction(path, d, args.n_wall)
         except (OSError, ValueError, KeyError) as err:
             ap.error(f"cannot read {path}: {err}")
     plot(runs, args.out, args.title)
+    if args.rings:
+        curves = plot_rings(args.csv[0] + ".cells", args.rings, args.title)
+        for ring, d in curves.items():
+            print(f"ring at radial position {ring:g}: A/A0 " + ", ".join(f"{a:.3f}" for a in d["A"])
+                  + "; cell X/X0 " + ", ".join(f"{x:.3f}" for x in d["X_cell"]))
+    for name, d in runs.items():
+        if "P_predicted" in d:
+            print(f"{name}: P/P0 simulated vs wall law: " + ", ".join(
+                f"X/X0 {x:g}: {p:.4f} / {q:.4f}" for x, p, q in zip(d["X_nominal"], d["P"], d["P_predicted"])))
     write_combined(runs, str(pathlib.Path(args.out).with_suffix(".csv")))
     print(f"wrote {args.out} and {pathlib.Path(args.out).with_suffix('.csv')}")
     return 0

@@ -1,0 +1,53 @@
+"""What the wall law implies for a dried cell's perimeter (the check behind Fig. 13(c)).
+
+A wall element of a cell at moisture X/X0 carries, per eqns (2)-(3) and (8),
+
+    T(lambda) = G Z0 T0 (lambda - 1/(alpha^2 lambda^5)) + k_wc L0 (lambda - c lambda_t),
+    c = 1 - (a/b)(1 - X/X0),
+
+where lambda = L/L0 is its stretch against the builder's width L0 and lambda_t the stretch of
+the fresh (turgid) state, at which L'0 was captured. In equilibrium T balances the turgor load
+of the element, P_T Z R (hoop balance, R = the cell's radius). So the perimeter relative to
+the fresh state is P/P0 = lambda / lambda_t with lambda the root of T(lambda) = P_T Z R.
+"""
+
+import math
+
+from . import tissue as _tissue
+
+
+def alpha(lam, beta=0.5):
+    """Eqn (3)."""
+    return math.sqrt(0.5 * (beta + math.sqrt(beta * beta - 4.0 * (beta - 1.0) / lam ** 6)))
+
+
+def perimeter_ratio(x, lam_t, n_wall=96, d0=150e-6, p_t0=200e3, g=18e6, z0=100e-6, t0=6e-6,
+                    k_wc=4e4, a=0.2, b=0.9):
+    """Predicted P/P0 of a cell dried to X/X0 = x whose fresh wall stretch was lam_t.
+
+    Parameters
+    ----------
+    x : float
+        X/X0 (1); the turgor is x p_t0 (Pa).
+    lam_t : float
+        Fresh-state stretch of the wall elements, fresh perimeter / builder perimeter (1).
+    n_wall, d0 : int, float
+        Wall particles per cell and cell diameter (m): give the element width L0.
+    """
+    l0 = 6.0 * _tissue.hexagon_side(d0) / n_wall
+    c = 1.0 - a / b * (1.0 - x)
+    r_fresh = lam_t * n_wall * l0 / (2.0 * math.pi)
+
+    def residual(lam):
+        fe = g * z0 * t0 * (lam - 1.0 / (alpha(lam) ** 2 * lam ** 5))
+        fc = k_wc * l0 * (lam - c * lam_t) if x < 1.0 else 0.0
+        return fe + fc - x * p_t0 * z0 * r_fresh * lam / lam_t
+
+    lo, hi = 0.3, 2.0
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if residual(mid) > 0:
+            hi = mid
+        else:
+            lo = mid
+    return 0.5 * (lo + hi) / lam_t
