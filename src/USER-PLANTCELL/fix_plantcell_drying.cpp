@@ -51,7 +51,6 @@ enum {
   SUM_FLUX,
   NSUM
 };
-enum { COMM_STATE };
 
 /* ---------------------------------------------------------------------- */
 
@@ -59,8 +58,8 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), ncell(0), wall_type(0), fluid_type(0), rhostar(nullptr),
     drhostar(nullptr), visc_corr(nullptr), trace_m(nullptr), rho_pressure(nullptr), rho0(0.0),
     k_mod(0.0), z0(0.0), beta(0.5), area_total(1), check_every(100), density_tol(0.05), dtf(0.0),
-    leaks_last(0), max_deviation(0.0), comm_mode(COMM_STATE), sph(nullptr), stats_step(-1),
-    density_rms(0.0), bending_on(1), contraction_scale(1.0), contraction_on(1), steps_per_state(0),
+    leaks_last(0), max_deviation(0.0), sph(nullptr), stats_step(-1), density_rms(0.0),
+    bending_on(1), contraction_scale(1.0), contraction_on(1), steps_per_state(0),
     settle_fraction(0.25), hardening(0.0), scale_wall_mass(1), state(-1), state_start(0),
     internal_group(-1), csv(nullptr), csv_cells(nullptr), intrusions_last(0)
 {
@@ -589,7 +588,6 @@ void FixPlantCellDrying::initial_integrate(int /*vflag*/)
 
 void FixPlantCellDrying::pre_force(int /*vflag*/)
 {
-  comm_mode = COMM_STATE;
   PlantCellCompat::forward_comm(comm, this);
   cell_geometry();
 }

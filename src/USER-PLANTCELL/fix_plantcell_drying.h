@@ -92,7 +92,6 @@ class FixPlantCellDrying : public Fix {
   double dtf;
   int leaks_last;
   double max_deviation;
-  int comm_mode;
   class Pair *sph;
   bigint stats_step;
   double density_rms; // rms of rho/rho0 - 1 over all fluid, at the last statistics // step of the
