@@ -32,7 +32,7 @@ using MathConst::MY_PI;
 
 static const char STYLE[] = "Angle plantcell/bend";
 static const char FIX_ID[] = "PLANTCELL_BEND";
-static constexpr double FOLD_LIMIT = 0.999; // |dphi| / pi beyond which the wall has folded
+static constexpr double FOLD_LIMIT = 0.999;    // |dphi| / pi beyond which the wall has folded
 
 /* ---------------------------------------------------------------------- */
 
@@ -106,7 +106,7 @@ bool AnglePlantCellBend::reference(int i1, int i2, int i3, int type, double phi,
 void AnglePlantCellBend::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  if (cells && !cells->bending_on) return; // settling phase: no force, no capture
+  if (cells && !cells->bending_on) return;    // settling phase: no force, no capture
   store->fetch();
 
   double **x = atom->x;
@@ -127,7 +127,7 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
     double phi0;
     if (!reference(i1, i2, i3, type, phi, phi0) || k_b[type] == 0.0) continue;
 
-    double dphi = phi - phi0; // wrapped to (-pi, pi]
+    double dphi = phi - phi0;    // wrapped to (-pi, pi]
     if (dphi > MY_PI) dphi -= 2.0 * MY_PI;
     if (dphi <= -MY_PI) dphi += 2.0 * MY_PI;
     if (fabs(dphi) > FOLD_LIMIT * MY_PI)
@@ -241,8 +241,8 @@ void AnglePlantCellBend::init_style()
     error->all(FLERR, "{}: needs 'dimension 2' (the wall angle is signed in the x-y plane)", STYLE);
   store->ensure_fix();
   store->fetch();
-  const int ifix = modify->find_fix_by_style("^plantcell/drying$");
-  cells = (ifix >= 0) ? dynamic_cast<FixPlantCellDrying *>(modify->fix[ifix]) : nullptr;
+  cells = dynamic_cast<FixPlantCellDrying *>(
+      PlantCellUtils::find_fix_style(modify, "plantcell/drying"));
   if (comm->me == 0)
     for (int i = 1; i <= atom->nangletypes; i++)
       if (setflag[i]) {

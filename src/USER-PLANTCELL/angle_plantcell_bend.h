@@ -39,18 +39,18 @@ class AnglePlantCellBend : public Angle {
 
  protected:
   enum { REF_CAPTURE, REF_FIXED };
-  double *k_b;     // bending stiffness k_b (energy), eqn (7)
-  int *ref_mode;   // reference external angle: captured per angle, or fixed per type
-  double *phi_ref; // the fixed reference external angle (radians), REF_FIXED only
+  double *k_b;        // bending stiffness k_b (energy), eqn (7)
+  int *ref_mode;      // reference external angle: captured per angle, or fixed per type
+  double *phi_ref;    // the fixed reference external angle (radians), REF_FIXED only
 
-  class FixPlantCellDrying *cells; // the registry: bending off while settling (optional)
-  class PlantCellBondStore *store; // per angle, on the owning atom(s): captured reference
+  class FixPlantCellDrying *cells;    // the registry: bending off while settling (optional)
+  class PlantCellBondStore *store;    // per angle, on the owning atom(s): captured reference
 
   void allocate();
   bool reference(int i1, int i2, int i3, int type, double phi, double &phi0);
 };
 
-} // namespace LAMMPS_NS
+}    // namespace LAMMPS_NS
 
 #endif
 #endif

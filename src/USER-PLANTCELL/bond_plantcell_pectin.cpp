@@ -181,7 +181,7 @@ double BondPlantCellPectin::single(int type, double rsq, int /*i*/, int /*j*/, d
 {
   const double r = sqrt(rsq);
   const double dr = r - t_p[type];
-  fforce = (r > 0.0) ? -k_pectin[type] * dr / r : 0.0; // eqn (22)
+  fforce = (r > 0.0) ? -k_pectin[type] * dr / r : 0.0;    // eqn (22)
   return 0.5 * k_pectin[type] * dr * dr;
 }
 

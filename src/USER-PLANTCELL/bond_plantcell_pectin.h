@@ -33,13 +33,13 @@ class BondPlantCellPectin : public Bond {
   void *extract(const char *, int &) override;
 
  protected:
-  double *k_pectin; // pectin layer stiffness k_pectin (force/distance), per bond type
-  double *t_p;      // pectin layer thickness T_p = rest length (distance), per bond type
+  double *k_pectin;    // pectin layer stiffness k_pectin (force/distance), per bond type
+  double *t_p;         // pectin layer thickness T_p = rest length (distance), per bond type
 
   void allocate();
 };
 
-} // namespace LAMMPS_NS
+}    // namespace LAMMPS_NS
 
 #endif
 #endif

@@ -29,7 +29,7 @@ using namespace LAMMPS_NS;
 
 static const char STYLE[] = "Bond plantcell/wall";
 static const char FIX_ID[] = "PLANTCELL_WALL";
-enum { L0 = 0, LT0 = 1 }; // columns of the per-bond store
+enum { L0 = 0, LT0 = 1 };    // columns of the per-bond store
 
 /* ---------------------------------------------------------------------- */
 
@@ -370,9 +370,9 @@ void BondPlantCellWall::coeff(int narg, char **arg)
 
 void BondPlantCellWall::init_style()
 {
-  const int ifix = modify->find_fix_by_style("^plantcell/drying$");
-  cells = (ifix >= 0) ? dynamic_cast<FixPlantCellDrying *>(modify->fix[ifix]) : nullptr;
-  store->ensure_fix(); // e.g. after read_restart, which restores the style but no fix
+  cells = dynamic_cast<FixPlantCellDrying *>(
+      PlantCellUtils::find_fix_style(modify, "plantcell/drying"));
+  store->ensure_fix();    // e.g. after read_restart, which restores the style but no fix
   store->fetch();
 
   bool damped = false;

@@ -42,20 +42,20 @@ class BondPlantCellWall : public Bond {
 
  protected:
   enum { DAMP_BOND, DAMP_FULL };
-  int damping; // DAMP_BOND: dashpot along the bond (objective); DAMP_FULL: eqn (4) as printed
+  int damping;    // DAMP_BOND: dashpot along the bond (objective); DAMP_FULL: eqn (4) as printed
 
   // per bond type
-  double *g_mod;       // shear modulus G (pressure)
-  double *z0, *t0;     // initial cell height Z0 and wall thickness T0 (distance)
-  double *gamma;       // damping constant gamma (force*time/distance), eqn (4)
-  double *k_wc;        // contraction coefficient k_wc (force/distance), eqn (8)
-  double *beta;        // cylindrical-cell constant beta of eqn (3)
-  double *a_wc, *b_wc; // empirical factors a, b of eqn (8)
-  double *moisture;    // normalized moisture content X/X0 of eqn (8)
-  double *r_max;       // upper bound of the bond length, for the communication cutoff check
+  double *g_mod;          // shear modulus G (pressure)
+  double *z0, *t0;        // initial cell height Z0 and wall thickness T0 (distance)
+  double *gamma;          // damping constant gamma (force*time/distance), eqn (4)
+  double *k_wc;           // contraction coefficient k_wc (force/distance), eqn (8)
+  double *beta;           // cylindrical-cell constant beta of eqn (3)
+  double *a_wc, *b_wc;    // empirical factors a, b of eqn (8)
+  double *moisture;       // normalized moisture content X/X0 of eqn (8)
+  double *r_max;          // upper bound of the bond length, for the communication cutoff check
 
-  class FixPlantCellDrying *cells; // the registry: X/X0 per cell, settling (optional)
-  class PlantCellBondStore *store; // per bond: L0 (rest width) and Lt0 (turgid width L'0)
+  class FixPlantCellDrying *cells;    // the registry: X/X0 per cell, settling (optional)
+  class PlantCellBondStore *store;    // per bond: L0 (rest width) and Lt0 (turgid width L'0)
 
   void allocate();
   void bond_state(int i1, int i2, double r, int type, double x, double &l0, double &lt0);
@@ -63,7 +63,7 @@ class BondPlantCellWall : public Bond {
   double contraction_target(int type, double lt0, double x) const;
 };
 
-} // namespace LAMMPS_NS
+}    // namespace LAMMPS_NS
 
 #endif
 #endif

@@ -16,6 +16,7 @@
 #include "fix_plantcell_drying.h"
 #include "memory.h"
 #include "modify.h"
+#include "plantcell_utils.h"
 #include "update.h"
 
 #include <vector>
@@ -38,11 +39,11 @@ ComputePlantCellCell::ComputePlantCellCell(LAMMPS *_lmp, int narg, char **arg) :
   size_array_cols = NCOL;
   extarray = 0;
   vector = new double[NVEC];
-  const int ifix = modify->find_fix_by_style("^plantcell/drying$");
-  if (ifix < 0)
+  Fix *registry = PlantCellUtils::find_fix_style(modify, "plantcell/drying");
+  if (!registry)
     error->all(FLERR, "{}: needs fix plantcell/drying (the per-cell registry), defined first",
                STYLE);
-  cells = dynamic_cast<FixPlantCellDrying *>(modify->fix[ifix]);
+  cells = dynamic_cast<FixPlantCellDrying *>(registry);
   grow();
 }
 
@@ -69,9 +70,9 @@ void ComputePlantCellCell::grow()
 
 void ComputePlantCellCell::init()
 {
-  const int ifix = modify->find_fix_by_style("^plantcell/drying$");
-  if (ifix < 0) error->all(FLERR, "{}: fix plantcell/drying is gone", STYLE);
-  cells = dynamic_cast<FixPlantCellDrying *>(modify->fix[ifix]);
+  Fix *registry = PlantCellUtils::find_fix_style(modify, "plantcell/drying");
+  if (!registry) error->all(FLERR, "{}: fix plantcell/drying is gone", STYLE);
+  cells = dynamic_cast<FixPlantCellDrying *>(registry);
   grow();
 }
 

@@ -35,7 +35,7 @@ class ComputePlantCellCell : public Compute {
   void grow();
 };
 
-} // namespace LAMMPS_NS
+}    // namespace LAMMPS_NS
 
 #endif
 #endif

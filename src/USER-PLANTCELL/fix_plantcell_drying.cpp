@@ -173,7 +173,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
   if (std::isnan(perm))
     error->all(FLERR, "{}: keyword 'permeability' (L_p, 0 for no osmotic flux) is required", STYLE);
   if (z0 <= 0.0) error->all(FLERR, "{}: keyword 'height' (Z0) is required", STYLE);
-  if (!have_osmotic) osmotic = -turgor; // eqn (19) with Pi = -P_T (Table 1)
+  if (!have_osmotic) osmotic = -turgor;    // eqn (19) with Pi = -P_T (Table 1)
   if (!states.empty() && steps_per_state == 0)
     error->all(FLERR, "{}: keyword 'states' needs 'steps' (steps per state)", STYLE);
   if (states.empty() && (steps_per_state > 0 || hardening > 0.0))
@@ -202,11 +202,11 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
   vector_flag = 1;
   size_vector = 5;
   extvector = 0;
-  peratom_flag = 1; // per atom: rho, P (fluid; 0 for other atoms), for dumps
+  peratom_flag = 1;    // per atom: rho, P (fluid; 0 for other atoms), for dumps
   size_peratom_cols = 2;
   peratom_freq = 1;
   array_flag = 1;
-  size_array_rows = ncell; // updated by resize_cells()
+  size_array_rows = ncell;    // updated by resize_cells()
   size_array_cols = 10;
   extarray = 0;
   global_freq = 1;
@@ -293,7 +293,7 @@ int FixPlantCellDrying::setmask()
 
 void FixPlantCellDrying::init()
 {
-  resize_cells(count_cells()); // cells may have been added since the fix was defined
+  resize_cells(count_cells());    // cells may have been added since the fix was defined
   // internal cells: any atom in the 'internal' group (all cells without the keyword)
   is_internal.assign(ncell + 1, internal_group < 0 ? 1 : 0);
   if (internal_group >= 0) {
@@ -609,13 +609,13 @@ double FixPlantCellDrying::rho_of(int i) const
 bool FixPlantCellDrying::wall_edge(int n, tagint &c, double *pq) const
 {
   int **bondlist = neighbor->bondlist;
-  const int i0 = bondlist[n][0], i1 = bondlist[n][1]; // i0 is local
+  const int i0 = bondlist[n][0], i1 = bondlist[n][1];    // i0 is local
   int *type = atom->type;
   tagint *tag = atom->tag;
   tagint *molecule = atom->molecule;
   if (type[i0] != wall_type || type[i1] != wall_type) return false;
   c = molecule[i0];
-  if (molecule[i1] != c) return false; // a pectin bond between cells
+  if (molecule[i1] != c) return false;    // a pectin bond between cells
   const int lo = (tag[i0] < tag[i1]) ? i0 : i1, hi = (lo == i0) ? i1 : i0;
   // newton_bond on: each bond is listed once; off: on both ranks, count it where lo is local
   if (!force->newton_bond && lo >= atom->nlocal) return false;
@@ -686,7 +686,7 @@ void FixPlantCellDrying::cell_geometry()
     const tagint c = molecule[i];
     sums[SUM_NFLUID * n1 + c] += 1.0;
     sums[SUM_MFLUID * n1 + c] += atom->rmass[i];
-    double dev = fabs(rhostar[i] * inv_zrho0[c] - 1.0); // |rho/rho0 - 1|
+    double dev = fabs(rhostar[i] * inv_zrho0[c] - 1.0);    // |rho/rho0 - 1|
     if (!std::isfinite(dev) || !std::isfinite(x[i][0]) || !std::isfinite(atom->v[i][0]))
       dev = 1e300;
     if (dev > dev_local) {
@@ -711,12 +711,12 @@ void FixPlantCellDrying::cell_geometry()
     if (area[c] > 0.0) {
       // centroid and the ellipse of equal second moments (semi-axes 2 sqrt(lambda/A))
       const double mx = sums[SUM_CX * n1 + c] / area[c], my = sums[SUM_CY * n1 + c] / area[c];
-      const double ixx = sums[SUM_IXX * n1 + c] / area[c] - my * my; // <y^2>
-      const double iyy = sums[SUM_IYY * n1 + c] / area[c] - mx * mx; // <x^2>
+      const double ixx = sums[SUM_IXX * n1 + c] / area[c] - my * my;    // <y^2>
+      const double iyy = sums[SUM_IYY * n1 + c] / area[c] - mx * mx;    // <x^2>
       const double ixy = sums[SUM_IXY * n1 + c] / area[c] - mx * my;
       const double tr = 0.5 * (ixx + iyy);
       const double disc = sqrt(MAX(0.0, 0.25 * (iyy - ixx) * (iyy - ixx) + ixy * ixy));
-      major[c] = 4.0 * sqrt(MAX(0.0, tr + disc)); // full axis lengths
+      major[c] = 4.0 * sqrt(MAX(0.0, tr + disc));    // full axis lengths
       minor[c] = 4.0 * sqrt(MAX(0.0, tr - disc));
       cx[c] = ref_x[c] + mx;
       cy[c] = ref_y[c] + my;
@@ -731,7 +731,7 @@ void FixPlantCellDrying::cell_geometry()
       if (area[c] <= 0.0)
         error->all(FLERR, "{}: cell {} wall area {} <= 0: wall IDs must run counter-clockwise",
                    STYLE, c, area[c]);
-      if (perimeter0[c] <= 0.0) { // the fresh geometry, first step
+      if (perimeter0[c] <= 0.0) {    // the fresh geometry, first step
         perimeter0[c] = perimeter[c];
         diameter0[c] = sqrt(4.0 * area[c] / MY_PI);
       }
@@ -740,7 +740,7 @@ void FixPlantCellDrying::cell_geometry()
       const double l6 = pow(lambda, 6.0);
       const double alpha = sqrt(0.5 * (beta + sqrt(beta * beta - 4.0 * (beta - 1.0) / l6)));
       z_cell[c] = alpha * lambda * z0;
-      d_ratio[c] = sqrt(4.0 * area[c] / MY_PI) / diameter0[c]; // eqn (13): D/D0
+      d_ratio[c] = sqrt(4.0 * area[c] / MY_PI) / diameter0[c];    // eqn (13): D/D0
       area_c[c] = perimeter[c] * z_cell[c] + (area_total ? 2.0 * area[c] : 0.0);
     } else {
       z_cell[c] = z0;
@@ -783,7 +783,7 @@ void FixPlantCellDrying::exchange_mass()
     const double mnew = rmass[i] + dm;
     rhostar[i] *= mnew / rmass[i];
     rmass[i] = mnew;
-    flux_local[c] += dm; // reduced at the next cell_geometry()
+    flux_local[c] += dm;    // reduced at the next cell_geometry()
   }
 }
 
@@ -833,7 +833,7 @@ void FixPlantCellDrying::end_of_step()
       if (state + 1 < (int) states.size())
         start_state(state + 1);
       else {
-        state = (int) states.size(); // done: keep the last state's values
+        state = (int) states.size();    // done: keep the last state's values
         if (comm->me == 0) utils::logmesg(lmp, "{}: moisture schedule complete\n", STYLE);
       }
     }
@@ -1097,7 +1097,7 @@ int FixPlantCellDrying::unpack_exchange(int nlocal, double *buf)
 
 int FixPlantCellDrying::pack_restart(int i, double *buf)
 {
-  buf[0] = 4; // LAMMPS convention: first value = count including itself
+  buf[0] = 4;    // LAMMPS convention: first value = count including itself
   buf[1] = rhostar[i];
   buf[2] = drhostar[i];
   buf[3] = visc_corr[i];

@@ -47,15 +47,15 @@ class PairPlantCellLJ : public Pair {
   static double term_force(const Term &t, double r, double &energy);
 
  protected:
-  int **nterm;  // number of terms per type pair (0 = no interaction)
-  Term ***term; // term[i][j][k]
+  int **nterm;     // number of terms per type pair (0 = no interaction)
+  Term ***term;    // term[i][j][k]
   double **cut;
 
   void allocate();
   void write_terms(FILE *fp, int i, int j);
 };
 
-} // namespace LAMMPS_NS
+}    // namespace LAMMPS_NS
 
 #endif
 #endif

@@ -43,7 +43,7 @@ PairPlantCellSPH::PairPlantCellSPH(LAMMPS *_lmp) :
   single_enable = 1;
   restartinfo = 1;
   comm_reverse = 2;
-  no_virial_fdotr_compute = 1; // the viscous force is not central
+  no_virial_fdotr_compute = 1;    // the viscous force is not central
 }
 
 /* ---------------------------------------------------------------------- */
@@ -295,7 +295,7 @@ void PairPlantCellSPH::coeff(int narg, char **arg)
       h0[i][j] = h;
       hmax[i][j] = hm;
       visc_corrected[i][j] = corrected;
-      cut[i][j] = none ? 0.0 : 2.0 * h * hm; // kernel support 2h, h up to hmax h0
+      cut[i][j] = none ? 0.0 : 2.0 * h * hm;    // kernel support 2h, h up to hmax h0
       setflag[i][j] = 1;
       count++;
     }
@@ -313,9 +313,9 @@ void PairPlantCellSPH::init_style()
   ensure_masses();
   if (!comm->ghost_velocity)
     error->all(FLERR, "{}: needs 'comm_modify vel yes' (ghost velocities)", STYLE);
-  int ifix = modify->find_fix_by_style("^plantcell/drying$");
-  if (ifix < 0) error->all(FLERR, "{}: needs fix plantcell/drying (the per-cell registry)", STYLE);
-  cells = dynamic_cast<FixPlantCellDrying *>(modify->fix[ifix]);
+  Fix *registry = PlantCellUtils::find_fix_style(modify, "plantcell/drying");
+  if (!registry) error->all(FLERR, "{}: needs fix plantcell/drying (the per-cell registry)", STYLE);
+  cells = dynamic_cast<FixPlantCellDrying *>(registry);
   const int ft = cells->fluid_type;
   if (!setflag[ft][ft] || h0[ft][ft] <= 0.0)
     error->all(FLERR, "{}: no coefficients for the fluid type {} of fix plantcell/drying", STYLE,

@@ -38,20 +38,20 @@ class PairPlantCellSPH : public Pair {
   double memory_usage() override;
 
  protected:
-  double **rho0, **k_mod, **mu, **h0, **hmax; // per type pair (fluid-fluid)
-  int **visc_corrected;                       // Laplacian renormalization on/off
+  double **rho0, **k_mod, **mu, **h0, **hmax;    // per type pair (fluid-fluid)
+  int **visc_corrected;                          // Laplacian renormalization on/off
   double **cut;
-  class FixPlantCellDrying *cells; // the per-cell registry
-  double *pfac;                    // per atom: P / rho^2
-  double *rho;                     // per atom: rho = rho* / Z
-  double *vol;                     // per atom: 2-d volume m / rho*
+  class FixPlantCellDrying *cells;    // the per-cell registry
+  double *pfac;                       // per atom: P / rho^2
+  double *rho;                        // per atom: rho = rho* / Z
+  double *vol;                        // per atom: 2-d volume m / rho*
   int nmax;
 
   void allocate();
   void ensure_masses();
 };
 
-} // namespace LAMMPS_NS
+}    // namespace LAMMPS_NS
 
 #endif
 #endif

@@ -51,12 +51,12 @@ class PlantCellBondStore : protected Pointers {
   std::string style, id, prefix;
   std::vector<std::string> names;
   int nslot;
-  int ikey;               // index of the key array in atom->iarray
-  std::vector<int> ivals; // indices of the value arrays in atom->darray
+  int ikey;                  // index of the key array in atom->iarray
+  std::vector<int> ivals;    // indices of the value arrays in atom->darray
   int **keys;
   std::vector<double **> vals;
 };
 
-} // namespace LAMMPS_NS
+}    // namespace LAMMPS_NS
 
 #endif

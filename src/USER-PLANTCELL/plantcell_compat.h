@@ -102,7 +102,7 @@ namespace PlantCellCompat {
 #endif
   }
 
-} // namespace PlantCellCompat
-} // namespace LAMMPS_NS
+}    // namespace PlantCellCompat
+}    // namespace LAMMPS_NS
 
 #endif

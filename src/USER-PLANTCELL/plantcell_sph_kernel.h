@@ -58,7 +58,7 @@ namespace PlantCellSPH {
     return 7.0 * k_mod / rho0 * q2 * q2 * q2;
   }
 
-} // namespace PlantCellSPH
-} // namespace LAMMPS_NS
+}    // namespace PlantCellSPH
+}    // namespace LAMMPS_NS
 
 #endif

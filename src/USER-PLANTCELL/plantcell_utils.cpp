@@ -6,10 +6,13 @@
 #include "plantcell_utils.h"
 
 #include "error.h"
+#include "fix.h"
+#include "modify.h"
 
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 
 using namespace LAMMPS_NS;
 
@@ -43,4 +46,13 @@ void PlantCellUtils::require_non_negative(const char *file, int line, Error *err
                                           double value)
 {
   if (!(value >= 0.0)) error->all(file, line, "{}: {} must be >= 0, got {}", style, name, value);
+}
+
+/* ---------------------------------------------------------------------- */
+
+Fix *PlantCellUtils::find_fix_style(Modify *modify, const char *style)
+{
+  for (int i = 0; i < modify->nfix; i++)
+    if (strcmp(modify->fix[i]->style, style) == 0) return modify->fix[i];
+  return nullptr;
 }

@@ -14,6 +14,9 @@
 #include <string>
 
 namespace LAMMPS_NS {
+class Fix;
+class Modify;
+
 namespace PlantCellUtils {
 
   // Parse a finite floating-point number; error->all naming style/argument otherwise.
@@ -26,7 +29,11 @@ namespace PlantCellUtils {
   void require_non_negative(const char *file, int line, Error *error, const std::string &style,
                             const std::string &name, double value);
 
-} // namespace PlantCellUtils
-} // namespace LAMMPS_NS
+  // The fix whose style is exactly `style` (the first one), or nullptr. Written with the
+  // members every LAMMPS version has (find_fix_by_style() is gone from newer ones).
+  Fix *find_fix_style(Modify *modify, const char *style);
+
+}    // namespace PlantCellUtils
+}    // namespace LAMMPS_NS
 
 #endif

@@ -43,7 +43,7 @@ void register_v1(lammpsplugin_regfunc reg, void *lmp, void *handle, const char *
   plugin.handle = handle;
   (*reg)(&plugin, lmp);
 }
-} // namespace
+}    // namespace
 
 extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *lmp, void *handle,
                                                                          void *regfunc)
