@@ -9,8 +9,8 @@ mode=${1:-full}
 out=${PLANTCELL_DEMO_OUT:-$PLANTCELL_BUILD/demo}
 ranks=$(( $(nproc) >= 2 ? 2 : 1 ))
 case "$mode" in
-  full)  vars=(-var nwall 96 -var dt 2e-9 -var steps 40000) ;;
-  quick) vars=(-var nwall 48 -var dt 3e-9 -var steps 25000) ;;
+  full)  nwall=96; vars=(-var nwall 96 -var dt 2e-9 -var steps 40000) ;;
+  quick) nwall=48; vars=(-var nwall 48 -var dt 3e-9 -var steps 25000) ;;
   *) echo "usage: $0 [full|quick]" >&2; exit 2 ;;
 esac
 run=$out/tissue19-$mode
@@ -26,7 +26,7 @@ mpirun -np "$ranks" stdbuf -oL lmp -in tissue19.in "${vars[@]}" -log log.lammps 
   | grep --line-buffered -E "plantcell/drying: (state|end)|ERROR|tissue19.data:" \
   | sed -u 's/^Fix plantcell\/drying: /  /'
 echo "plantcell demo: simulation took $((SECONDS - t0)) s"
-/usr/bin/python3 -m plantcell.plot tissue19.csv --out fig13.png \
+/usr/bin/python3 -m plantcell.plot tissue19.csv --out fig13.png --n-wall "$nwall" \
   --title "19-cell tissue drying ($mode resolution)"
 echo "plantcell demo: results in $run/tissue19:"
 echo "  tissue19.csv (per state), tissue19.csv.cells (per cell), fig13.png (curves),"
