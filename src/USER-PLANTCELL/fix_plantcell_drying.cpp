@@ -57,10 +57,10 @@ enum {
 FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), ncell(0), wall_type(0), fluid_type(0), rhostar(nullptr),
     drhostar(nullptr), visc_corr(nullptr), trace_m(nullptr), rho_pressure(nullptr), rho0(0.0),
-    k_mod(0.0), z0(0.0), beta(0.5), area_total(1), check_every(100), density_tol(0.05), dtf(0.0),
-    leaks_last(0), max_deviation(0.0), sph(nullptr), stats_step(-1), density_rms(0.0),
-    bending_on(1), contraction_scale(1.0), contraction_on(1), steps_per_state(0),
-    settle_fraction(0.25), hardening(0.0), scale_wall_mass(1), state(-1), state_start(0),
+    k_mod(0.0), bending_on(1), contraction_on(1), contraction_scale(1.0), z0(0.0), beta(0.5),
+    area_total(1), check_every(100), density_tol(0.05), dtf(0.0), leaks_last(0), max_deviation(0.0),
+    sph(nullptr), stats_step(-1), density_rms(0.0), steps_per_state(0), settle_fraction(0.25),
+    hardening(0.0), scale_wall_mass(1), water_mass(0), state(-1), state_start(0),
     internal_group(-1), csv(nullptr), csv_cells(nullptr), intrusions_last(0)
 {
   using namespace PlantCellUtils;
@@ -129,6 +129,14 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
         scale_wall_mass = 0;
       else
         error->all(FLERR, "{}: wall_mass must be scale or fixed, got '{}'", STYLE, v);
+    } else if (strcmp(key, "water") == 0) {
+      const char *v = value(key);
+      if (strcmp(v, "turgor") == 0)
+        water_mass = 0;
+      else if (strcmp(v, "mass") == 0)
+        water_mass = 1;
+      else
+        error->all(FLERR, "{}: water must be turgor or mass, got '{}'", STYLE, v);
     } else if (strcmp(key, "internal") == 0) {
       const char *v = value(key);
       internal_group = group->find(v);
@@ -176,8 +184,11 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
   if (!have_osmotic) osmotic = -turgor;    // eqn (19) with Pi = -P_T (Table 1)
   if (!states.empty() && steps_per_state == 0)
     error->all(FLERR, "{}: keyword 'states' needs 'steps' (steps per state)", STYLE);
-  if (states.empty() && (steps_per_state > 0 || hardening > 0.0))
-    error->all(FLERR, "{}: 'steps' and 'hardening' need a 'states' list", STYLE);
+  if (states.empty() && (steps_per_state > 0 || hardening > 0.0 || water_mass))
+    error->all(FLERR, "{}: 'steps', 'hardening' and 'water mass' need a 'states' list", STYLE);
+  if (water_mass && !(perm > 0.0))
+    error->all(FLERR, "{}: 'water mass' drains the cells through eqn (19): needs permeability > 0",
+               STYLE);
   if (states.empty() && !csv_path.empty())
     error->all(FLERR, "{}: 'output' writes one row per state and needs a 'states' list", STYLE);
   if (!states.empty() && wall_type == 0)
@@ -416,7 +427,7 @@ void FixPlantCellDrying::start_state(int i)
   state_start = update->ntimestep;
   const double x = states[i];
   for (int c = 1; c <= ncell; c++) {
-    const double xc = x * (1.0 - hardening * radial[c] * (1.0 - x));
+    const double xc = cell_moisture(i, c);
     moisture[c] = xc;
     p_turgor[c] = xc * p_turgor0;
     p_osmotic[c] = (p_turgor0 > 0.0) ? p_osmotic0 / p_turgor0 * p_turgor[c] : p_osmotic0;
@@ -435,6 +446,31 @@ void FixPlantCellDrying::start_state(int i)
                    settle ? fmt::format(" (first {} settling: bending and contraction off)",
                                         (bigint) llround(settle_fraction * steps_per_state))
                           : "");
+}
+
+/* ----------------------------------------------------------------------
+   X/X0 of cell c in state i: X_i (1 - H r_c (1 - X_i)), drier outside with hardening H > 0
+------------------------------------------------------------------------- */
+
+double FixPlantCellDrying::cell_moisture(int i, int c) const
+{
+  const double x = states[i];
+  return x * (1.0 - hardening * radial[c] * (1.0 - x));
+}
+
+/* ----------------------------------------------------------------------
+   water mass: the fluid mass cell c should have at step k of state i >= 1, relative to the
+   first state's final mass: ramped linearly from the last state's X to this one's over the
+   settling and contraction ramp (2 x settle, or half the state without settling), then held
+------------------------------------------------------------------------- */
+
+double FixPlantCellDrying::target_mass_ratio(int i, int c, bigint k) const
+{
+  const double ramp = (settle_fraction > 0.0) ? 2.0 * settle_fraction * steps_per_state
+                                              : 0.5 * steps_per_state;
+  const double s = MIN(1.0, (double) k / MAX(1.0, ramp));
+  const double x_prev = cell_moisture(i - 1, c), x_now = cell_moisture(i, c);
+  return (x_prev + s * (x_now - x_prev)) / cell_moisture(0, c);
 }
 
 /* ----------------------------------------------------------------------
@@ -771,6 +807,21 @@ void FixPlantCellDrying::exchange_mass()
   double *rmass = atom->rmass;
   int *type = atom->type;
   tagint *molecule = atom->molecule;
+  if (water_mass && state >= 1 && !fresh.empty()) {
+    // water mass: the surroundings' water potential is set per cell so that eqn (19) drains
+    // the cell to its prescribed fluid mass m*: the osmotic potential of a cell holding too
+    // much water is lowered by K (m/m* - 1), K the EOS constant (one step then closes about
+    // 1/7 of the gap, whatever the units), never below a pressure of 0. After the schedule
+    // the last state's mass is kept.
+    const int last = (int) states.size() - 1;
+    const int i_state = MIN(state, last);
+    const bigint k = (state > last) ? steps_per_state : update->ntimestep - state_start;
+    for (int c = 1; c <= ncell; c++) {
+      const double target = target_mass_ratio(i_state, c, k) * fresh_fluid_mass(c);
+      if (target <= 0.0 || mfluid[c] <= 0.0) continue;
+      p_osmotic[c] = -MAX(0.0, p_turgor[c] - k_mod * (mfluid[c] / target - 1.0));
+    }
+  }
   for (int i = 0; i < atom->nlocal; i++) {
     if (type[i] != fluid_type) continue;
     const tagint c = molecule[i];

@@ -102,6 +102,7 @@ class FixPlantCellDrying : public Fix {
   bigint steps_per_state;
   double settle_fraction, hardening;
   int scale_wall_mass;
+  int water_mass;        // 1: the fluid mass follows X/X0 (water mass), 0: eqn (19) (water turgor)
   int state;             // index of the current state, -1 before the schedule starts
   bigint state_start;    // step at which it started
   int internal_group;
@@ -117,6 +118,8 @@ class FixPlantCellDrying : public Fix {
   void gather_wall_edges(std::vector<double> &);
   static bool inside_polygon(const double *p, const std::vector<double> &all,
                              const std::vector<int> &edges);
+  double cell_moisture(int i, int c) const;
+  double target_mass_ratio(int i, int c, bigint k) const;
   void start_state(int);
   void end_state();
   int count_intrusions();

@@ -8,6 +8,7 @@ import sys
 import numpy as np
 
 import plantcell_testing as pt
+import scenes
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 DECK = ROOT / "examples" / "single-cell" / "in.single-cell"
@@ -23,6 +24,19 @@ def make_cell(tmp_path, n_wall=48, rings=0):
     tissue.write_data(t, data)
     tissue.write_coefficients(t, str(data) + ".coeffs")
     return data, t
+
+
+def read_tissue_commands(data):
+    """Commands that read a builder's data file with the PLANTCELL styles, in SI units."""
+    return scenes.header_commands(scenes.SI) + f"""
+variable pot getenv LAMMPS_POTENTIALS
+include ${{pot}}/apple.plantcell
+pair_style hybrid/overlay plantcell/sph plantcell/lj
+bond_style hybrid plantcell/wall plantcell/pectin
+angle_style plantcell/bend
+read_data {data} extra/special/per/atom 16
+include {data}.coeffs
+"""
 
 
 def run_cell(lmp, data, steps, dt, extra_vars=None):

@@ -81,13 +81,7 @@ def test_wall_ids_consecutive_counter_clockwise():
 
 def test_data_file_read_by_lammps(tmp_path, lmp):
     data, t = cs.make_cell(tmp_path, n_wall=48, rings=1)
-    pt.run_commands(lmp, scenes.header_commands(SI) + """
-variable pot getenv LAMMPS_POTENTIALS
-include ${pot}/apple.plantcell
-pair_style hybrid/overlay plantcell/sph plantcell/lj
-bond_style hybrid plantcell/wall plantcell/pectin
-angle_style plantcell/bend
-""" + f"read_data {data} extra/special/per/atom 16\ninclude {data}.coeffs\n")
+    pt.run_commands(lmp, cs.read_tissue_commands(data))
     assert lmp.get_natoms() == len(t.positions)
     assert lmp.extract_global("nbonds") == len(t.bonds)
     assert lmp.extract_global("nangles") == len(t.angles)
@@ -180,14 +174,7 @@ def test_regular_ngon_approaches_circle(lmp, n):
 def run_schedule(tmp_path, extra="", rings=1, n_wall=48, steps=1500, states="1.0 0.6"):
     data, t = cs.make_cell(tmp_path, n_wall=n_wall, rings=rings)
     lmp = pt.new_lammps()
-    pt.run_commands(lmp, scenes.header_commands(SI) + f"""
-variable pot getenv LAMMPS_POTENTIALS
-include ${{pot}}/apple.plantcell
-pair_style hybrid/overlay plantcell/sph plantcell/lj
-bond_style hybrid plantcell/wall plantcell/pectin
-angle_style plantcell/bend
-read_data {data} extra/special/per/atom 16
-include {data}.coeffs
+    pt.run_commands(lmp, cs.read_tissue_commands(data) + f"""
 comm_modify vel yes
 neighbor 1e-6 bin
 fix drying all plantcell/drying wall 1 fluid 2 turgor 200e3 permeability 2.5e-6 height 1e-4 &
@@ -235,6 +222,33 @@ def test_case_hardening_dries_outer_cells_first(tmp_path):
         assert xo == pytest.approx(0.6 * (1 - 0.5 * 0.4), rel=1e-9)
 
 
+def test_water_mass_drains_below_turgor(tmp_path):
+    """water mass: the 7-cell tissue dried 1.0 -> 0.6 with 2000 steps per state. Eqn (19) then
+    drains each cell towards 0.6 of its fresh mass: it ends with less water, a lower pressure
+    and a smaller area than the same run with the paper's water turgor; mass is conserved
+    against the exchanged mass to round-off."""
+    res = {}
+    for water in ("turgor", "mass"):
+        out = tmp_path / water
+        out.mkdir()
+        lmp, _ = run_schedule(out, extra=f"water {water}", steps=2000)
+        try:
+            lmp.command("run 0 post no")
+            total0 = lmp.extract_fix("drying", 0, 1, 3)
+            lmp.command("run 4000 post no")
+            total = lmp.extract_fix("drying", 0, 1, 3)
+            exchanged = lmp.extract_fix("drying", 0, 1, 4)
+            assert total == pytest.approx(total0 + exchanged, rel=1e-12)
+        finally:
+            lmp.close()
+        res[water] = list(csv.DictReader(open(out / "run.csv")))[1]
+    turgor, mass = res["turgor"], res["mass"]
+    assert float(mass["moisture"]) < float(turgor["moisture"]) - 0.02
+    assert float(mass["P_mean"]) < 0.7 * float(turgor["P_mean"])
+    assert float(mass["A"]) < float(turgor["A"]) - 0.01
+    assert int(mass["leaks"]) == 0 and int(mass["intrusions"]) == 0
+
+
 BAD_FIX = [
     ("states 1.0 1.2 steps 10", "moisture state X/X0 must be in (0, 1], got 1.2"),
     ("states 0 steps 10", "moisture state X/X0 must be in (0, 1], got 0"),
@@ -246,7 +260,10 @@ BAD_FIX = [
     ("states 1.0 steps 10 wall_mass heavy", "wall_mass must be scale or fixed"),
     ("states 1.0 steps 10 internal nosuchgroup", "group 'nosuchgroup' does not exist"),
     ("output run.csv", "'output' writes one row per state and needs a 'states' list"),
-    ("steps 100", "'steps' and 'hardening' need a 'states' list"),
+    ("steps 100", "'steps', 'hardening' and 'water mass' need a 'states' list"),
+    ("water mass", "'steps', 'hardening' and 'water mass' need a 'states' list"),
+    ("states 1.0 steps 10 water wet", "water must be turgor or mass, got 'wet'"),
+    ("states 1.0 steps 10 water mass", "'water mass' drains the cells through eqn (19): needs"),
 ]
 
 

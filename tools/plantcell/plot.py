@@ -33,7 +33,7 @@ def read_run(path):
 
 def add_prediction(path, d, n_wall, d0=150e-6):
     """Add 'P_predicted' (the wall law's P/P0, see plantcell.predict) to a run's data, from the
-    fresh internal-cell perimeters in the run's .cells file."""
+    fresh internal-cell perimeters in the run's .cells file and each state's mean pressure."""
     from . import predict, tissue
     cells_path = pathlib.Path(str(path) + ".cells")
     if not cells_path.exists():
@@ -42,9 +42,11 @@ def add_prediction(path, d, n_wall, d0=150e-6):
         rows = [r for r in csv.DictReader(fh) if r["state"] == "1" and r["internal"] == "1"]
     p0 = 6.0 * tissue.hexagon_side(d0)               # the builder's hexagon perimeter
     lam_t = float(np.mean([float(r["P"]) for r in rows])) / p0
-    d["P_predicted"] = np.array([predict.perimeter_ratio(x, lam_t, n_wall=n_wall, d0=d0)
-                                 / predict.perimeter_ratio(1.0, lam_t, n_wall=n_wall, d0=d0)
-                                 for x in d["X_nominal"]])
+    # at the pressure each state measured (its turgor with 'water turgor', about 0 for drained
+    # cells with 'water mass')
+    fresh = predict.perimeter_ratio(1.0, lam_t, n_wall=n_wall, d0=d0, pressure=d["P_mean"][0])
+    d["P_predicted"] = np.array([predict.perimeter_ratio(x, lam_t, n_wall=n_wall, d0=d0, pressure=p)
+                                 / fresh for x, p in zip(d["X_nominal"], d["P_mean"])])
     return lam_t
 
 

@@ -22,7 +22,7 @@ def alpha(lam, beta=0.5):
 
 
 def perimeter_ratio(x, lam_t, n_wall=96, d0=150e-6, p_t0=200e3, g=18e6, z0=100e-6, t0=6e-6,
-                    k_wc=4e4, a=0.2, b=0.9):
+                    k_wc=4e4, a=0.2, b=0.9, pressure=None):
     """Predicted P/P0 of a cell dried to X/X0 = x whose fresh wall stretch was lam_t.
 
     Parameters
@@ -33,7 +33,11 @@ def perimeter_ratio(x, lam_t, n_wall=96, d0=150e-6, p_t0=200e3, g=18e6, z0=100e-
         Fresh-state stretch of the wall elements, fresh perimeter / builder perimeter (1).
     n_wall, d0 : int, float
         Wall particles per cell and cell diameter (m): give the element width L0.
+    pressure : float, optional
+        The cell's pressure (Pa) if not its turgor x p_t0 (e.g. a run's measured mean: with
+        fix plantcell/drying 'water mass' the drained cells hold almost none).
     """
+    load = x * p_t0 if pressure is None else pressure
     l0 = 6.0 * _tissue.hexagon_side(d0) / n_wall
     c = 1.0 - a / b * (1.0 - x)
     r_fresh = lam_t * n_wall * l0 / (2.0 * math.pi)
@@ -41,7 +45,7 @@ def perimeter_ratio(x, lam_t, n_wall=96, d0=150e-6, p_t0=200e3, g=18e6, z0=100e-
     def residual(lam):
         fe = g * z0 * t0 * (lam - 1.0 / (alpha(lam) ** 2 * lam ** 5))
         fc = k_wc * l0 * (lam - c * lam_t) if x < 1.0 else 0.0
-        return fe + fc - x * p_t0 * z0 * r_fresh * lam / lam_t
+        return fe + fc - load * z0 * r_fresh * lam / lam_t
 
     lo, hi = 0.3, 2.0
     for _ in range(200):

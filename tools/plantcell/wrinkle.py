@@ -1,0 +1,167 @@
+"""Wall wrinkling of every cell, per dump frame: solidity and inward folds of the wall polygon.
+
+A taut cell is convex: its wall polygon fills its convex hull (solidity A / A_hull = 1) and
+turns the same way at every wall particle. A wrinkled wall folds inwards: the solidity drops
+below 1 and the polygon has concave stretches. A fold is a run of consecutive wall particles
+at which the wall turns clockwise (inwards, for the builder's counter-clockwise walls) by more
+than --fold-deg degrees in all; a straight or bulging wall has none, whatever its noise.
+
+    python3 -m plantcell.wrinkle tissue19.dump --cells tissue19.csv.cells
+
+Reads LAMMPS text dumps with columns id mol type x y (as examples/common/drying.in writes).
+"""
+
+import argparse
+import csv
+import sys
+
+import numpy as np
+
+
+def read_dump(path):
+    """Yield (timestep, {column: array}) for each frame of a LAMMPS custom text dump."""
+    with open(path) as fh:
+        lines = iter(fh)
+        for line in lines:
+            if not line.startswith("ITEM: TIMESTEP"):
+                continue
+            step = int(next(lines))
+            next(lines)
+            n = int(next(lines))
+            for _ in range(4):    # ITEM: BOX BOUNDS and its three lines
+                next(lines)
+            cols = next(lines).split()[2:]
+            data = np.array([next(lines).split() for _ in range(n)], dtype=float).reshape(n, len(cols))
+            yield step, {c: data[:, k] for k, c in enumerate(cols)}
+
+
+def polygon_area(p):
+    """Signed shoelace area of the closed polygon p (n x 2), > 0 counter-clockwise."""
+    return 0.5 * float(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
+
+
+def convex_hull(p):
+    """Counter-clockwise convex hull of the points p (monotone chain), as an array."""
+    pts = sorted(map(tuple, p))
+
+    def half(points):
+        out = []
+        for q in points:
+            while len(out) >= 2 and ((out[-1][0] - out[-2][0]) * (q[1] - out[-2][1])
+                                     - (out[-1][1] - out[-2][1]) * (q[0] - out[-2][0])) <= 0.0:
+                out.pop()
+            out.append(q)
+        return out[:-1]
+
+    return np.array(half(pts) + half(pts[::-1]))
+
+
+def turning_angles(p):
+    """Signed turning angle at every vertex of the closed polygon p (> 0: counter-clockwise)."""
+    a = p - np.roll(p, 1, axis=0)
+    b = np.roll(p, -1, axis=0) - p
+    return np.arctan2(a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0], np.sum(a * b, axis=1))
+
+
+def folds(p, fold_deg=10.0):
+    """Number of inward folds: maximal runs of clockwise turning whose sum exceeds fold_deg."""
+    t = turning_angles(p)
+    if np.all(t < 0.0):
+        return 0 if -np.sum(t) < np.radians(fold_deg) else 1
+    start = int(np.argmax(t >= 0.0))    # begin the scan where the wall turns outwards
+    t = np.roll(t, -start)
+    count, run = 0, 0.0
+    for v in list(t) + [0.0]:
+        if v < 0.0:
+            run += v
+        else:
+            count += run < -np.radians(fold_deg)
+            run = 0.0
+    return count
+
+
+def wall_measures(p, fold_deg=10.0):
+    """(solidity, folds) of one wall polygon ordered counter-clockwise."""
+    return polygon_area(p) / polygon_area(convex_hull(p)), folds(p, fold_deg)
+
+
+def frame_measures(cols, wall_type=1, fold_deg=10.0):
+    """{cell: (solidity, folds)} for one dump frame: each cell's wall particles in ID order."""
+    out = {}
+    wall = cols["type"] == wall_type
+    ids, mol = cols["id"][wall], cols["mol"][wall]
+    xy = np.column_stack([cols["x"][wall], cols["y"][wall]])
+    for c in np.unique(mol):
+        sel = mol == c
+        order = np.argsort(ids[sel])
+        out[int(c)] = wall_measures(xy[sel][order], fold_deg)
+    return out
+
+
+def draw_walls(cols, out_png, keep=None, wall_type=1, title=None):
+    """Picture of one frame's wall polygons (internal cells, or all): each wall as a closed
+    line through its particles, the fluid as dots; the folds show at this scale."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 7), dpi=130)
+    wall = cols["type"] == wall_type
+    for c in np.unique(cols["mol"]):
+        if keep is not None and int(c) not in keep:
+            continue
+        sel = wall & (cols["mol"] == c)
+        order = np.argsort(cols["id"][sel])
+        x, y = cols["x"][sel][order] * 1e6, cols["y"][sel][order] * 1e6
+        fl = ~wall & (cols["mol"] == c)
+        ax.plot(cols["x"][fl] * 1e6, cols["y"][fl] * 1e6, ".", ms=1.5, color="lightskyblue")
+        ax.plot(np.append(x, x[0]), np.append(y, y[0]), "-", lw=1.0, color="sienna")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (um)")
+    ax.set_ylabel("y (um)")
+    if title:
+        ax.set_title(title)
+    fig.tight_layout()
+    fig.savefig(out_png)
+    plt.close(fig)
+
+
+def internal_cells(cells_csv):
+    """The cells a fix plantcell/drying .cells file marks internal."""
+    with open(cells_csv, newline="") as fh:
+        return {int(r["cell"]) for r in csv.DictReader(fh) if int(r["internal"])}
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python3 -m plantcell.wrinkle", description=__doc__.splitlines()[0])
+    ap.add_argument("dump", help="LAMMPS text dump with columns id mol type x y")
+    ap.add_argument("--cells", help="the run's .cells file: average over its internal cells only")
+    ap.add_argument("--wall-type", type=int, default=1, help="atom type of the wall (default 1)")
+    ap.add_argument("--fold-deg", type=float, default=10.0,
+                    help="inward turning a fold needs, in degrees (default 10)")
+    ap.add_argument("--csv", help="also write one row per frame and cell here")
+    ap.add_argument("--png", help="also draw the last frame's walls (the cells averaged) here")
+    args = ap.parse_args(argv)
+    keep = internal_cells(args.cells) if args.cells else None
+    rows = []
+    print("step, cells, mean solidity, min solidity, folds, cells with folds")
+    for step, cols in read_dump(args.dump):
+        m = {c: v for c, v in frame_measures(cols, args.wall_type, args.fold_deg).items()
+             if keep is None or c in keep}
+        sol = np.array([v[0] for v in m.values()])
+        nf = np.array([v[1] for v in m.values()])
+        print(f"{step}, {len(m)}, {sol.mean():.4f}, {sol.min():.4f}, {int(nf.sum())}, {int(np.sum(nf > 0))}")
+        rows += [(step, c, v[0], v[1]) for c, v in sorted(m.items())]
+        last = (step, cols)
+    if args.png and rows:
+        draw_walls(last[1], args.png, keep, args.wall_type,
+                   f"walls at step {last[0]}: solidity {sol.mean():.3f}, {int(nf.sum())} folds")
+    if args.csv:
+        with open(args.csv, "w", newline="") as fh:
+            w = csv.writer(fh)
+            w.writerow(["step", "cell", "solidity", "folds"])
+            w.writerows(rows)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
