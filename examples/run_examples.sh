@@ -27,11 +27,12 @@ for n in "${names[@]}"; do
   fi
   (cd "$scratch/$n" && /usr/bin/python3 -m plantcell.plot "$n.csv" --out fig13.png \
       --n-wall "$( [ "$mode" = full ] && echo 96 || echo 48 )" --title "$n ($mode, $ranks ranks)" > predict.txt \
-   && /usr/bin/python3 -m plantcell.wrinkle "$n.dump" --cells "$n.csv.cells" --png walls.png > wrinkle.txt)
+   && /usr/bin/python3 -m plantcell.wrinkle "$n.dump" --cells "$n.csv.cells" --png walls.png > wrinkle.txt \
+   && /usr/bin/python3 -m plantcell.wrinkle "$n.dump" --cells "$n.csv.cells" --png moisture.png --all-cells > /dev/null)
   out=$here/$n/results-$mode-${ranks}ranks
   rm -rf "$out" && mkdir -p "$out"
   cp "$scratch/$n/log.lammps" "$scratch/$n/$n.csv" "$scratch/$n/$n.csv.cells" \
-     "$scratch/$n/fig13.png" "$scratch/$n/predict.txt" "$scratch/$n/wrinkle.txt" "$scratch/$n/walls.png" "$out/"
+     "$scratch/$n/fig13.png" "$scratch/$n/predict.txt" "$scratch/$n/wrinkle.txt" "$scratch/$n/walls.png" "$scratch/$n/moisture.png" "$out/"
   last=$(ls "$scratch/$n"/$n.*.png 2>/dev/null | sort -t. -k2 -n | tail -n 1 || true)
   [ -n "$last" ] && cp "$last" "$out/final-state.png"
   echo "$n: $((SECONDS - t0)) s, results in $out"

@@ -98,14 +98,16 @@ def frame_measures(cols, wall_type=1, fold_deg=10.0):
     return out
 
 
-def draw_walls(cols, out_png, keep=None, wall_type=1, title=None):
-    """Picture of one frame's wall polygons (internal cells, or all): each wall as a closed
-    line through its particles, the fluid as dots; the folds show at this scale."""
+def draw_walls(cols, out_png, keep=None, wall_type=1, title=None, moisture=None):
+    """Picture of one frame's wall polygons (the cells in keep, or all): each wall as a closed
+    line through its particles, the fluid as dots, coloured by the cell's X/X0 when moisture
+    ({cell: X/X0}) is given; the folds show at this scale."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7, 7), dpi=130)
+    fig, ax = plt.subplots(figsize=(7.5, 7), dpi=130)
     wall = cols["type"] == wall_type
+    norm = plt.Normalize(min(moisture.values()), max(moisture.values()) + 1e-9) if moisture else None
     for c in np.unique(cols["mol"]):
         if keep is not None and int(c) not in keep:
             continue
@@ -113,8 +115,12 @@ def draw_walls(cols, out_png, keep=None, wall_type=1, title=None):
         order = np.argsort(cols["id"][sel])
         x, y = cols["x"][sel][order] * 1e6, cols["y"][sel][order] * 1e6
         fl = ~wall & (cols["mol"] == c)
-        ax.plot(cols["x"][fl] * 1e6, cols["y"][fl] * 1e6, ".", ms=1.5, color="lightskyblue")
+        colour = plt.cm.viridis(norm(moisture[int(c)])) if moisture else "lightskyblue"
+        ax.plot(cols["x"][fl] * 1e6, cols["y"][fl] * 1e6, ".", ms=1.5, color=colour)
         ax.plot(np.append(x, x[0]), np.append(y, y[0]), "-", lw=1.0, color="sienna")
+    if moisture:
+        fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap="viridis"), ax=ax, shrink=0.8,
+                     label="cell X/X0 (fluid colour)")
     ax.set_aspect("equal")
     ax.set_xlabel("x (um)")
     ax.set_ylabel("y (um)")
@@ -123,6 +129,14 @@ def draw_walls(cols, out_png, keep=None, wall_type=1, title=None):
     fig.tight_layout()
     fig.savefig(out_png)
     plt.close(fig)
+
+
+def last_state_moisture(cells_csv):
+    """{cell: X/X0} of the last state in a fix plantcell/drying .cells file."""
+    with open(cells_csv, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    last = max(int(r["state"]) for r in rows)
+    return {int(r["cell"]): float(r["X"]) for r in rows if int(r["state"]) == last}
 
 
 def internal_cells(cells_csv):
@@ -140,6 +154,8 @@ def main(argv=None):
                     help="inward turning a fold needs, in degrees (default 10)")
     ap.add_argument("--csv", help="also write one row per frame and cell here")
     ap.add_argument("--png", help="also draw the last frame's walls (the cells averaged) here")
+    ap.add_argument("--all-cells", action="store_true",
+                    help="draw every cell, fluid coloured by its X/X0 (needs --cells)")
     args = ap.parse_args(argv)
     keep = internal_cells(args.cells) if args.cells else None
     rows = []
@@ -153,8 +169,12 @@ def main(argv=None):
         rows += [(step, c, v[0], v[1]) for c, v in sorted(m.items())]
         last = (step, cols)
     if args.png and rows:
-        draw_walls(last[1], args.png, keep, args.wall_type,
-                   f"walls at step {last[0]}: solidity {sol.mean():.3f}, {int(nf.sum())} folds")
+        title = f"walls at step {last[0]}: solidity {sol.mean():.3f}, {int(nf.sum())} folds"
+        if args.all_cells and args.cells:
+            draw_walls(last[1], args.png, None, args.wall_type, title,
+                       last_state_moisture(args.cells))
+        else:
+            draw_walls(last[1], args.png, keep, args.wall_type, title)
     if args.csv:
         with open(args.csv, "w", newline="") as fh:
             w = csv.writer(fh)
