@@ -35,5 +35,7 @@ for n in "${names[@]}"; do
      "$scratch/$n/fig13.png" "$scratch/$n/predict.txt" "$scratch/$n/wrinkle.txt" "$scratch/$n/walls.png" "$scratch/$n/moisture.png" "$out/"
   last=$(ls "$scratch/$n"/$n.*.png 2>/dev/null | sort -t. -k2 -n | tail -n 1 || true)
   [ -n "$last" ] && cp "$last" "$out/final-state.png"
+  # full runs keep the picture of every state (start and end of each), as the paper's figures
+  if [ "$mode" = full ]; then cp "$scratch/$n"/$n.*.png "$out/"; fi
   echo "$n: $((SECONDS - t0)) s, results in $out"
 done
