@@ -28,6 +28,10 @@ mpirun -np "$ranks" stdbuf -oL lmp -in tissue19.in "${vars[@]}" -log log.lammps 
 echo "plantcell demo: simulation took $((SECONDS - t0)) s"
 /usr/bin/python3 -m plantcell.plot tissue19.csv --out fig13.png --n-wall "$nwall" \
   --title "19-cell tissue drying ($mode resolution)"
+echo "plantcell demo: wall wrinkling of the internal cells per state (solidity 1 = taut, convex):"
+/usr/bin/python3 -m plantcell.wrinkle tissue19.dump --cells tissue19.csv.cells --png walls.png | sed 's/^/  /'
 echo "plantcell demo: results in $run/tissue19:"
 echo "  tissue19.csv (per state), tissue19.csv.cells (per cell), fig13.png (curves),"
-echo "  tissue19.<step>.png (a picture per state), tissue19.dump (OVITO), log.lammps"
+echo "  tissue19.<step>.png (a picture per state), walls.png (internal walls at X/X0 = 0.3),"
+echo "  tissue19.dump (OVITO), log.lammps"
+echo "  drained cells with wrinkled walls: examples/wrinkling19 (fix plantcell/drying 'water mass')"
