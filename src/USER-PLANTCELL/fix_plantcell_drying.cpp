@@ -71,6 +71,14 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
     if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword '{}' needs a value", STYLE, key);
     return arg[iarg + 1];
   };
+  // a keyword with two named values: 1 for the first, 0 for the second
+  auto either = [&](const char *key, const char *yes, const char *no) -> int {
+    const char *v = value(key);
+    if (strcmp(v, yes) == 0) return 1;
+    if (strcmp(v, no) != 0)
+      error->all(FLERR, "{}: {} must be {} or {}, got '{}'", STYLE, key, yes, no, v);
+    return 0;
+  };
   while (iarg < narg) {
     const char *key = arg[iarg];
     if (strcmp(key, "wall") == 0 || strcmp(key, "fluid") == 0) {
@@ -122,21 +130,9 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
       if (!(hardening >= 0.0 && hardening <= 1.0))
         error->all(FLERR, "{}: hardening must be in [0, 1], got {}", STYLE, hardening);
     } else if (strcmp(key, "wall_mass") == 0) {
-      const char *v = value(key);
-      if (strcmp(v, "scale") == 0)
-        scale_wall_mass = 1;
-      else if (strcmp(v, "fixed") == 0)
-        scale_wall_mass = 0;
-      else
-        error->all(FLERR, "{}: wall_mass must be scale or fixed, got '{}'", STYLE, v);
+      scale_wall_mass = either(key, "scale", "fixed");
     } else if (strcmp(key, "water") == 0) {
-      const char *v = value(key);
-      if (strcmp(v, "turgor") == 0)
-        water_mass = 0;
-      else if (strcmp(v, "mass") == 0)
-        water_mass = 1;
-      else
-        error->all(FLERR, "{}: water must be turgor or mass, got '{}'", STYLE, v);
+      water_mass = 1 - either(key, "turgor", "mass");
     } else if (strcmp(key, "internal") == 0) {
       const char *v = value(key);
       internal_group = group->find(v);
@@ -152,13 +148,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
       if (beta < 0.0 || beta > 1.0)
         error->all(FLERR, "{}: beta must be in [0, 1], got {}", STYLE, beta);
     } else if (strcmp(key, "area") == 0) {
-      const char *v = value(key);
-      if (strcmp(v, "total") == 0)
-        area_total = 1;
-      else if (strcmp(v, "lateral") == 0)
-        area_total = 0;
-      else
-        error->all(FLERR, "{}: area must be total or lateral, got '{}'", STYLE, v);
+      area_total = either(key, "total", "lateral");
     } else if (strcmp(key, "check") == 0) {
       const double c = numeric(FLERR, error, STYLE, "check", value(key));
       if (c != floor(c) || c < 0)

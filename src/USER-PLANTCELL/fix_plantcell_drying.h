@@ -102,7 +102,7 @@ class FixPlantCellDrying : public Fix {
   bigint steps_per_state;
   double settle_fraction, hardening;
   int scale_wall_mass;
-  int water_mass;        // 1: the fluid mass follows X/X0 (water mass), 0: eqn (19) (water turgor)
+  int water_mass;        // 1: eqn (19) drains cells to X/X0 of their mass, 0: to their turgor
   int state;             // index of the current state, -1 before the schedule starts
   bigint state_start;    // step at which it started
   int internal_group;
