@@ -27,7 +27,7 @@ sys.path.insert(0, str(ROOT / "tests" / "python"))
 sys.path.insert(0, str(ROOT / "tools"))
 
 import cell_scenes as cs          # noqa: E402
-from plantcell import tissue      # noqa: E402
+from plantcell import dump, tissue    # noqa: E402
 
 STEPS, DT = 120000, 2e-9
 
@@ -56,10 +56,7 @@ run 0
     log = (wd / "log.lammps").read_text()
     rows = [l.split() for l in log.splitlines()
             if re.match(r"^\s+\d+\s+[\d.e+-]+\s+[\d.e+-]+", l) and len(l.split()) == 8]
-    lines = (wd / "final.dump").read_text().splitlines()
-    start = max(i for i, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
-    a = np.array([[float(v) for v in l.split()] for l in lines[start + 1:]])
-    return rows, a, wall
+    return rows, dump.last_frame(wd / "final.dump"), wall
 
 
 def main():

@@ -20,27 +20,24 @@ import tempfile
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent
 sys.path.insert(0, str(ROOT / "tools"))
+sys.path.insert(0, str(ROOT / "tests" / "python"))
 
-from plantcell import wrinkle    # noqa: E402
+import cell_scenes as cs                 # noqa: E402
+from plantcell import dump, wrinkle    # noqa: E402
 
 STEPS, REPEATS = 5000, 3
 
 
 def run(water, nprocs, wd):
     """One run; returns (loop seconds, steps, atoms, last CSV row, mean internal solidity)."""
-    deck = (ROOT / "examples" / "common" / "drying.in").read_text()
-    text = ("variable name index t7\nvariable rings index 1\nvariable nwall index 48\n"
-            f"variable dt index 3e-9\nvariable steps index {STEPS}\n"
-            "variable states index \"1.0 0.6\"\nvariable nstates index 2\n"
-            f"variable images index no\nvariable water index {water}\n" + deck)
-    (wd / "in.t7").write_text(text)
+    (wd / "in.t7").write_text(cs.drying_deck(water, steps=STEPS, dt=3e-9))
     env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
     subprocess.run(["mpirun", "-np", str(nprocs), "lmp", "-in", "in.t7", "-log", "log.lammps",
                     "-nocite", "-screen", "none"], cwd=wd, env=env, check=True)
     log = (wd / "log.lammps").read_text()
     m = re.search(r"Loop time of ([\d.e+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", log)
     last = list(csv.DictReader(open(wd / "t7.csv")))[-1]
-    frames = list(wrinkle.read_dump(wd / "t7.dump"))
+    frames = list(dump.frames(wd / "t7.dump"))
     keep = wrinkle.internal_cells(wd / "t7.csv.cells")
     sol = [v[0] for c, v in wrinkle.frame_measures(frames[-1][1]).items() if c in keep]
     return float(m.group(1)), int(m.group(2)), int(m.group(3)), last, sum(sol) / len(sol)

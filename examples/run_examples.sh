@@ -27,8 +27,8 @@ for n in "${names[@]}"; do
   fi
   (cd "$scratch/$n" && /usr/bin/python3 -m plantcell.plot "$n.csv" --out fig13.png \
       --n-wall "$( [ "$mode" = full ] && echo 96 || echo 48 )" --title "$n ($mode, $ranks ranks)" > predict.txt \
-   && /usr/bin/python3 -m plantcell.wrinkle "$n.dump" --cells "$n.csv.cells" --png walls.png > wrinkle.txt \
-   && /usr/bin/python3 -m plantcell.wrinkle "$n.dump" --cells "$n.csv.cells" --png moisture.png --all-cells > /dev/null)
+   && /usr/bin/python3 -m plantcell.wrinkle "$n.dump" --cells "$n.csv.cells" --png walls.png \
+        --moisture-png moisture.png > wrinkle.txt)
   out=$here/$n/results-$mode-${ranks}ranks
   rm -rf "$out" && mkdir -p "$out"
   cp "$scratch/$n/log.lammps" "$scratch/$n/$n.csv" "$scratch/$n/$n.csv.cells" \

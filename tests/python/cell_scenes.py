@@ -39,6 +39,16 @@ include {data}.coeffs
 """
 
 
+def drying_deck(water="turgor", steps=6000, dt=4e-9):
+    """The 7-cell tissue (48 wall particles per cell) dried 1.0 -> 0.6 by
+    examples/common/drying.in, no pictures; writes t7.csv, t7.csv.cells and t7.dump."""
+    deck = (ROOT / "examples" / "common" / "drying.in").read_text()
+    return ("variable name index t7\nvariable rings index 1\nvariable nwall index 48\n"
+            f"variable dt index {dt!r}\nvariable steps index {steps}\n"
+            "variable states index \"1.0 0.6\"\nvariable nstates index 2\n"
+            f"variable images index no\nvariable water index {water}\n" + deck)
+
+
 def run_cell(lmp, data, steps, dt, extra_vars=None):
     """Run the single-cell example deck in an instance (variables passed as index values)."""
     vars_ = dict(data=str(data), steps=str(steps), dt=repr(dt))

@@ -20,10 +20,14 @@ import pathlib
 import re
 import shutil
 import subprocess
+import sys
 
 import numpy as np
 
 import lammps
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "tools"))
+from plantcell.dump import last_frame  # noqa: E402
 
 QUIET = ["-log", "none", "-screen", "none", "-echo", "none", "-nocite"]
 
@@ -256,10 +260,7 @@ def assert_same_run(one, two, rtol_force=1e-9):
 
 def read_dump(path):
     """Read the last frame of a text dump with columns ``id x y z fx fy fz``."""
-    lines = pathlib.Path(path).read_text().splitlines()
-    start = max(i for i, line in enumerate(lines) if line.startswith("ITEM: ATOMS"))
-    rows = np.array([[float(v) for v in line.split()] for line in lines[start + 1:] if line.strip()])
-    rows = rows[np.argsort(rows[:, 0])]
+    rows = last_frame(path)
     return rows[:, 0].astype(int), rows[:, 1:]
 
 

@@ -315,16 +315,11 @@ def test_tissue_curves_one_vs_two_ranks(tmp_path, water):
     either water option: the same curves within 0.5 % (summation order differs between
     decompositions, so the runs are not bitwise equal; the steady states agree), and the
     perimeter the wall law implies at the measured pressure."""
-    deck = (ROOT / "examples" / "common" / "drying.in").read_text()
     res = {}
     for n in (1, 2):
         wd = tmp_path / f"np{n}" / "run"
         wd.mkdir(parents=True)
-        text = ("variable name index t7\nvariable rings index 1\nvariable nwall index 48\n"
-                "variable dt index 4e-9\nvariable steps index 6000\n"
-                "variable states index \"1.0 0.6\"\nvariable nstates index 2\n"
-                f"variable images index no\nvariable water index {water}\n" + deck)
-        pt.run_deck_mpi(text, wd, n, dump=None)
+        pt.run_deck_mpi(cs.drying_deck(water), wd, n, dump=None)
         res[n] = list(csv.DictReader(open(wd / "t7.csv")))
     assert len(res[1]) == len(res[2]) == 2
     for r1, r2 in zip(res[1], res[2]):

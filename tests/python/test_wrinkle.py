@@ -9,6 +9,7 @@ import pytest
 import cell_scenes as cs
 import plantcell_testing as pt
 from plantcell import wrinkle
+from plantcell.dump import frames as dump_frames
 from cell_scenes import tissue
 
 
@@ -56,7 +57,7 @@ def test_dump_of_a_built_tissue(tmp_path, lmp):
     dump = tmp_path / "t.dump"
     pt.run_commands(lmp, cs.read_tissue_commands(data) +
                     f"write_dump all custom {dump} id mol type x y z modify sort id\n")
-    frames = list(wrinkle.read_dump(dump))
+    frames = list(dump_frames(dump))
     assert [f[0] for f in frames] == [0]
     m = wrinkle.frame_measures(frames[0][1])
     assert sorted(m) == list(range(1, 8))

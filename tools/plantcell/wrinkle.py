@@ -17,22 +17,7 @@ import sys
 
 import numpy as np
 
-
-def read_dump(path):
-    """Yield (timestep, {column: array}) for each frame of a LAMMPS custom text dump."""
-    with open(path) as fh:
-        lines = iter(fh)
-        for line in lines:
-            if not line.startswith("ITEM: TIMESTEP"):
-                continue
-            step = int(next(lines))
-            next(lines)
-            n = int(next(lines))
-            for _ in range(4):    # ITEM: BOX BOUNDS and its three lines
-                next(lines)
-            cols = next(lines).split()[2:]
-            data = np.array([next(lines).split() for _ in range(n)], dtype=float).reshape(n, len(cols))
-            yield step, {c: data[:, k] for k, c in enumerate(cols)}
+from .dump import frames
 
 
 def polygon_area(p):
@@ -85,17 +70,20 @@ def wall_measures(p, fold_deg=10.0):
     return polygon_area(p) / polygon_area(convex_hull(p)), folds(p, fold_deg)
 
 
+def walls(cols, wall_type=1):
+    """Yield (cell, wall polygon n x 2 in atom-ID order, fluid points) for one dump frame."""
+    wall = cols["type"] == wall_type
+    xy = np.column_stack([cols["x"], cols["y"]])
+    for c in np.unique(cols["mol"]):
+        mine = cols["mol"] == c
+        sel = wall & mine
+        order = np.argsort(cols["id"][sel])
+        yield int(c), xy[sel][order], xy[~wall & mine]
+
+
 def frame_measures(cols, wall_type=1, fold_deg=10.0):
     """{cell: (solidity, folds)} for one dump frame: each cell's wall particles in ID order."""
-    out = {}
-    wall = cols["type"] == wall_type
-    ids, mol = cols["id"][wall], cols["mol"][wall]
-    xy = np.column_stack([cols["x"][wall], cols["y"][wall]])
-    for c in np.unique(mol):
-        sel = mol == c
-        order = np.argsort(ids[sel])
-        out[int(c)] = wall_measures(xy[sel][order], fold_deg)
-    return out
+    return {c: wall_measures(p, fold_deg) for c, p, _ in walls(cols, wall_type)}
 
 
 def draw_walls(cols, out_png, keep=None, wall_type=1, title=None, moisture=None):
@@ -106,18 +94,14 @@ def draw_walls(cols, out_png, keep=None, wall_type=1, title=None, moisture=None)
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(7.5, 7), dpi=130)
-    wall = cols["type"] == wall_type
     norm = plt.Normalize(min(moisture.values()), max(moisture.values()) + 1e-9) if moisture else None
-    for c in np.unique(cols["mol"]):
-        if keep is not None and int(c) not in keep:
+    for c, p, fluid in walls(cols, wall_type):
+        if keep is not None and c not in keep:
             continue
-        sel = wall & (cols["mol"] == c)
-        order = np.argsort(cols["id"][sel])
-        x, y = cols["x"][sel][order] * 1e6, cols["y"][sel][order] * 1e6
-        fl = ~wall & (cols["mol"] == c)
-        colour = plt.cm.viridis(norm(moisture[int(c)])) if moisture else "lightskyblue"
-        ax.plot(cols["x"][fl] * 1e6, cols["y"][fl] * 1e6, ".", ms=1.5, color=colour)
-        ax.plot(np.append(x, x[0]), np.append(y, y[0]), "-", lw=1.0, color="sienna")
+        colour = plt.cm.viridis(norm(moisture[c])) if moisture else "lightskyblue"
+        ax.plot(fluid[:, 0] * 1e6, fluid[:, 1] * 1e6, ".", ms=1.5, color=colour)
+        ring = np.vstack([p, p[:1]]) * 1e6
+        ax.plot(ring[:, 0], ring[:, 1], "-", lw=1.0, color="sienna")
     if moisture:
         fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap="viridis"), ax=ax, shrink=0.8,
                      label="cell X/X0 (fluid colour)")
@@ -154,13 +138,14 @@ def main(argv=None):
                     help="inward turning a fold needs, in degrees (default 10)")
     ap.add_argument("--csv", help="also write one row per frame and cell here")
     ap.add_argument("--png", help="also draw the last frame's walls (the cells averaged) here")
-    ap.add_argument("--all-cells", action="store_true",
-                    help="draw every cell, fluid coloured by its X/X0 (needs --cells)")
+    ap.add_argument("--moisture-png",
+                    help="also draw every cell of the last frame, fluid coloured by the cell's "
+                         "X/X0 in the last state (needs --cells)")
     args = ap.parse_args(argv)
     keep = internal_cells(args.cells) if args.cells else None
     rows = []
     print("step, cells, mean solidity, min solidity, folds, cells with folds")
-    for step, cols in read_dump(args.dump):
+    for step, cols in frames(args.dump):
         m = {c: v for c, v in frame_measures(cols, args.wall_type, args.fold_deg).items()
              if keep is None or c in keep}
         sol = np.array([v[0] for v in m.values()])
@@ -168,13 +153,12 @@ def main(argv=None):
         print(f"{step}, {len(m)}, {sol.mean():.4f}, {sol.min():.4f}, {int(nf.sum())}, {int(np.sum(nf > 0))}")
         rows += [(step, c, v[0], v[1]) for c, v in sorted(m.items())]
         last = (step, cols)
+    if args.moisture_png and args.cells and rows:
+        draw_walls(last[1], args.moisture_png, None, args.wall_type,
+                   f"cells at step {last[0]}", last_state_moisture(args.cells))
     if args.png and rows:
-        title = f"walls at step {last[0]}: solidity {sol.mean():.3f}, {int(nf.sum())} folds"
-        if args.all_cells and args.cells:
-            draw_walls(last[1], args.png, None, args.wall_type, title,
-                       last_state_moisture(args.cells))
-        else:
-            draw_walls(last[1], args.png, keep, args.wall_type, title)
+        draw_walls(last[1], args.png, keep, args.wall_type,
+                   f"walls at step {last[0]}: solidity {sol.mean():.3f}, {int(nf.sum())} folds")
     if args.csv:
         with open(args.csv, "w", newline="") as fh:
             w = csv.writer(fh)
