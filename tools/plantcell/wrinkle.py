@@ -94,7 +94,11 @@ def draw_walls(cols, out_png, keep=None, wall_type=1, title=None, moisture=None)
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(7.5, 7), dpi=130)
-    norm = plt.Normalize(min(moisture.values()), max(moisture.values()) + 1e-9) if moisture else None
+    norm = None
+    if moisture:    # a uniform tissue gets a range of +-0.05 around its one value
+        lo, hi = min(moisture.values()), max(moisture.values())
+        pad = 0.05 if hi - lo < 1e-6 else 0.0
+        norm = plt.Normalize(lo - pad, hi + pad)
     for c, p, fluid in walls(cols, wall_type):
         if keep is not None and c not in keep:
             continue
