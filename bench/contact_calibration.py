@@ -12,14 +12,12 @@ smallest cell-cell gap in units of r0 = T_p/2. Writes results/contact_calibratio
 import argparse
 import csv
 import pathlib
-import sys
 import time
 
-HERE = pathlib.Path(__file__).resolve().parent
-sys.path.insert(0, str(HERE.parent / "tests" / "python"))
+from plantcell import testing as pt
+from plantcell.scenes import contact
 
-import plantcell_testing as pt          # noqa: E402
-import test_wall_mechanics as tw        # noqa: E402
+HERE = pathlib.Path(__file__).resolve().parent
 
 
 def main():
@@ -34,15 +32,15 @@ def main():
             lmp = pt.new_lammps()
             t0 = time.perf_counter()
             try:
-                inside, load, gap = tw.press_rings(lmp, f0, press=press)
+                inside, load, gap = contact.press_rings(lmp, f0, press=press)
                 status = "held" if inside == 0 else "penetrated"
             except Exception as err:   # torn walls: bond atoms lost
                 inside, load, gap, status = -1, float("nan"), float("nan"), "torn: " + str(err)[:40]
             finally:
                 lmp.close()
             rows.append(dict(f0_c=f0, press=press, status=status, particles_inside=inside,
-                             load_per_contact_over_turgor=round(load / tw.LOAD_TURGOR, 2),
-                             min_gap_over_r0=round(gap / (tw.T_P / 2), 3),
+                             load_per_contact_over_turgor=round(load / contact.LOAD_TURGOR, 2),
+                             min_gap_over_r0=round(gap / (contact.T_P / 2), 3),
                              seconds=round(time.perf_counter() - t0, 2)))
             print(rows[-1], flush=True)
     args.out.parent.mkdir(parents=True, exist_ok=True)

@@ -4,7 +4,8 @@ coupling. Runs examples/single-cell at 1 and 2 ranks; reports the steady state (
 density deviation, leaks, diameter against the hoop balance), the steps to steady state and
 the wall time, then, from the final state, the pressure of the fluid next to the wall against
 the bulk and how close the fluid comes to the wall line. Writes results/single_cell.csv and
-copies the logs to examples/single-cell/results-full-<n>ranks/.
+the runs' logs results/single_cell-<n>ranks.log (the example's own logs,
+examples/single-cell/results-full-<n>ranks/, come from examples/run_examples.sh).
 
     . build/env.sh && /usr/bin/python3 bench/single_cell.py
 """
@@ -15,19 +16,15 @@ import pathlib
 import re
 import shutil
 import subprocess
-import sys
 import tempfile
 import time
 
 import numpy as np
 
-HERE = pathlib.Path(__file__).resolve().parent
-ROOT = HERE.parent
-sys.path.insert(0, str(ROOT / "tests" / "python"))
-sys.path.insert(0, str(ROOT / "tools"))
+from plantcell import dump, tissue
+from plantcell.scenes import cell as cs
 
-import cell_scenes as cs          # noqa: E402
-from plantcell import dump, tissue    # noqa: E402
+HERE = pathlib.Path(__file__).resolve().parent
 
 STEPS, DT = 120000, 2e-9
 
@@ -42,7 +39,8 @@ def segment_distance(p, a, b):
 def coupling(data, nprocs, wd):
     """Run the deck under mpirun; return the thermo table and the final per-atom state."""
     deck = cs.DECK.read_text() + """
-dump fin all custom 1 final.dump id mol type x y f_drying[2]
+compute rhoP all plantcell/rho/atom
+dump fin all custom 1 final.dump id mol type x y c_rhoP[2]
 dump_modify fin sort id format float %.10g
 run 0
 """
@@ -99,9 +97,8 @@ def main():
                        mean_gap_first_layer_over_L0=round(float(np.mean(dist[near])) / l0, 3))
             out_rows.append(row)
             print(row, flush=True)
-            dest = ROOT / "examples" / "single-cell" / f"results-full-{nprocs}ranks"
-            dest.mkdir(parents=True, exist_ok=True)
-            shutil.copy(wd / "log.lammps", dest / "log.lammps")
+            (HERE / "results").mkdir(exist_ok=True)
+            shutil.copy(wd / "log.lammps", HERE / "results" / f"single_cell-{nprocs}ranks.log")
     res = HERE / "results" / "single_cell.csv"
     with res.open("w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(out_rows[0]))

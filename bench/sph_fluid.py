@@ -41,7 +41,7 @@ mass            1 $(1000*v_dx^2*1e-4)
 pair_coeff      1 1 1000 20e6 0.1 $(1.2*v_dx) hmax 1.0
 comm_modify     vel yes
 neighbor        1.5e-6 bin
-fix             drying all plantcell/drying fluid 1 turgor 200e3 permeability 0 height 1e-4 check 0 density_tolerance 0.5
+fix             fluid all plantcell/fluid fluid 1 turgor 200e3 height 1e-4 check 0 density_tolerance 0.5
 fix             nve all nve
 fix             2d all enforce2d
 velocity        all create 1e13 4928 dist gaussian

@@ -17,13 +17,10 @@ import subprocess
 import sys
 import tempfile
 
-HERE = pathlib.Path(__file__).resolve().parent
-ROOT = HERE.parent
-sys.path.insert(0, str(ROOT / "tools"))
-sys.path.insert(0, str(ROOT / "tests" / "python"))
+from plantcell import dump, wrinkle
+from plantcell.scenes import cell as cs
 
-import cell_scenes as cs                 # noqa: E402
-from plantcell import dump, wrinkle    # noqa: E402
+HERE = pathlib.Path(__file__).resolve().parent
 
 STEPS, REPEATS = 5000, 3
 

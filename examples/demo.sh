@@ -6,7 +6,9 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 mode=${1:-full}
-out=${PLANTCELL_DEMO_OUT:-$PLANTCELL_BUILD/demo}
+# everything, pictures included, goes to build/demo/ (never into examples/)
+out=${PLANTCELL_DEMO_OUT:-${PLANTCELL_BUILD:-$here/../build}/demo}
+py=${PLANTCELL_PYTHON:-python3}
 ranks=$(( $(nproc) >= 2 ? 2 : 1 ))
 case "$mode" in
   full)  nwall=96; vars=(-var nwall 96 -var dt 2e-9 -var steps 40000) ;;
@@ -26,12 +28,13 @@ mpirun -np "$ranks" stdbuf -oL lmp -in tissue19.in "${vars[@]}" -log log.lammps 
   | grep --line-buffered -E "plantcell/drying: (state|end)|ERROR|tissue19.data:" \
   | sed -u 's/^Fix plantcell\/drying: /  /'
 echo "plantcell demo: simulation took $((SECONDS - t0)) s"
-/usr/bin/python3 -m plantcell.plot tissue19.csv --out fig13.png --n-wall "$nwall" \
+"$py" -m plantcell.plot tissue19.csv --out fig13.png --n-wall "$nwall" \
   --title "19-cell tissue drying ($mode resolution)"
 echo "plantcell demo: wall wrinkling of the internal cells per state (solidity 1 = taut, convex):"
-/usr/bin/python3 -m plantcell.wrinkle tissue19.dump --cells tissue19.csv.cells --png walls.png | sed 's/^/  /'
+"$py" -m plantcell.wrinkle tissue19.dump --cells tissue19.csv.cells --png walls.png | sed 's/^/  /'
 echo "plantcell demo: results in $run/tissue19:"
 echo "  tissue19.csv (per state), tissue19.csv.cells (per cell), fig13.png (curves),"
 echo "  tissue19.<step>.png (a picture per state), walls.png (internal walls at X/X0 = 0.3),"
 echo "  tissue19.dump (OVITO), log.lammps"
+echo "  reference: examples/tissue19/results-full-2ranks/ (logs, CSVs), doc/img/tissue19-full-*.png"
 echo "  drained cells with wrinkled walls: examples/wrinkling19 (fix plantcell/drying 'water mass')"

@@ -1,18 +1,40 @@
 #!/usr/bin/env bash
-# Run the tissue examples in a scratch copy and collect their logs, CSVs and pictures back
-# into examples/<name>/results-<mode>-<ranks>/. Expects build/env.sh to be sourced.
+# Run the examples in a scratch folder, build/examples-<mode>-<ranks>/<name>/, and collect
+# their logs, CSVs and small text outputs (predict.txt, wrinkle.txt) back into
+# examples/<name>/results-<mode>-<ranks>ranks/. Pictures (curves, walls, a picture per state)
+# stay in the scratch folder: they are not committed (the few the docs show are in doc/img/).
+# Expects build/env.sh to be sourced.
 #   examples/run_examples.sh [quick|full] [ranks] [name ...]
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 mode=${1:-quick}; ranks=${2:-2}; shift $(( $# >= 2 ? 2 : $# ))
-names=("$@"); [ ${#names[@]} -gt 0 ] || names=(tissue7 tissue19 tissue37 voids18 voids36 hardening19 wrinkling19)
+names=("$@"); [ ${#names[@]} -gt 0 ] || names=(single-cell tissue7 tissue19 tissue37 voids18 voids36 hardening19 wrinkling19)
 case "$mode" in
   full)  vars=(-var nwall 96 -var dt 2e-9 -var steps 40000) ;;
   quick) vars=(-var nwall 48 -var dt 3e-9 -var steps 25000) ;;
   *) echo "usage: $0 [quick|full] [ranks] [name ...]" >&2; exit 2 ;;
 esac
+py=${PLANTCELL_PYTHON:-python3}
 scratch=${PLANTCELL_BUILD:-$here/../build}/examples-$mode-$ranks
 for n in "${names[@]}"; do
+  if [ "$n" = single-cell ]; then
+    # one cell inflating to turgor: the deck's own defaults at full resolution; quick as in
+    # tests/python/test_sph.py (48 wall particles, 40,000 steps of 4 ns). Only a log.
+    if [ "$mode" = full ]; then nw=96; v=(); else nw=48; v=(-var steps 40000 -var dt 4e-9); fi
+    rm -rf "$scratch/$n" && mkdir -p "$scratch/$n"
+    cp "$here/$n/in.$n" "$scratch/$n/"
+    t0=$SECONDS
+    if ! (cd "$scratch/$n" && "$py" -m plantcell.tissue --rings 0 --n-wall "$nw" --out cell1.data > screen.txt \
+          && mpirun -np "$ranks" stdbuf -oL lmp -in "in.$n" "${v[@]}" -log log.lammps -nocite >> screen.txt); then
+      echo "$n: FAILED after $((SECONDS - t0)) s: $(grep -m1 ERROR "$scratch/$n/screen.txt")"
+      continue
+    fi
+    out=$here/$n/results-$mode-${ranks}ranks
+    rm -rf "$out" && mkdir -p "$out"
+    cp "$scratch/$n/log.lammps" "$out/"
+    echo "$n: $((SECONDS - t0)) s, log in $out"
+    continue
+  fi
   v=("${vars[@]}")
   # outer cells of the hardening run dry to X/X0 = 0.2: their walls weigh a fifth, and the
   # quick step (3 ns) is then at the edge of stability (it stopped once at 1 rank): use 2 ns
@@ -25,17 +47,16 @@ for n in "${names[@]}"; do
     echo "$n: FAILED after $((SECONDS - t0)) s: $(grep -m1 ERROR "$scratch/$n/screen.txt")"
     continue
   fi
-  (cd "$scratch/$n" && /usr/bin/python3 -m plantcell.plot "$n.csv" --out fig13.png \
+  # hardening19 also gets the per-ring curves (rings.png; their numbers go to predict.txt)
+  rings=(); [ "$n" = hardening19 ] && rings=(--rings rings.png)
+  (cd "$scratch/$n" && "$py" -m plantcell.plot "$n.csv" --out fig13.png "${rings[@]}" \
       --n-wall "$( [ "$mode" = full ] && echo 96 || echo 48 )" --title "$n ($mode, $ranks ranks)" > predict.txt \
-   && /usr/bin/python3 -m plantcell.wrinkle "$n.dump" --cells "$n.csv.cells" --png walls.png \
+   && "$py" -m plantcell.wrinkle "$n.dump" --cells "$n.csv.cells" --png walls.png \
         --moisture-png moisture.png > wrinkle.txt)
   out=$here/$n/results-$mode-${ranks}ranks
   rm -rf "$out" && mkdir -p "$out"
   cp "$scratch/$n/log.lammps" "$scratch/$n/$n.csv" "$scratch/$n/$n.csv.cells" \
-     "$scratch/$n/fig13.png" "$scratch/$n/predict.txt" "$scratch/$n/wrinkle.txt" "$scratch/$n/walls.png" "$scratch/$n/moisture.png" "$out/"
-  last=$(ls "$scratch/$n"/$n.*.png 2>/dev/null | sort -t. -k2 -n | tail -n 1 || true)
-  [ -n "$last" ] && cp "$last" "$out/final-state.png"
-  # full runs keep the picture of every state (start and end of each), as the paper's figures
-  if [ "$mode" = full ]; then cp "$scratch/$n"/$n.*.png "$out/"; fi
+     "$scratch/$n/predict.txt" "$scratch/$n/wrinkle.txt" "$out/"
   echo "$n: $((SECONDS - t0)) s, results in $out"
+  echo "$n: pictures (fig13.png, walls.png, moisture.png, $n.<step>.png) in $scratch/$n"
 done

@@ -11,8 +11,13 @@ target_link_libraries(test_plantcell_cpp PRIVATE "${PLANTCELL_LAMMPS_BINARY_DIR}
 set_target_properties(test_plantcell_cpp PROPERTIES BUILD_RPATH "${PLANTCELL_LAMMPS_BINARY_DIR}")
 add_test(NAME cpp.unit COMMAND test_plantcell_cpp)
 
+# LAMMPS' force-style harness on our styles (tests/force-styles)
+add_subdirectory(force-styles)
+
 set(pyenv
-    "PYTHONPATH=${PLANTCELL_PYTHONPATH}:${PROJECT_SOURCE_DIR}/tools:${PROJECT_SOURCE_DIR}/tests/python"
+    "PYTHONPATH=${PLANTCELL_PYTHONPATH}:${PROJECT_SOURCE_DIR}/tools"
+    "PLANTCELL_PYTHON=${PLANTCELL_PYTHON}"
+    "PLANTCELL_ROOT=${PROJECT_SOURCE_DIR}"
     "LD_LIBRARY_PATH=${PLANTCELL_LAMMPS_BINARY_DIR}"
     "PATH=${PLANTCELL_LAMMPS_BINARY_DIR}:$ENV{PATH}"
     "LAMMPS_POTENTIALS=${PROJECT_SOURCE_DIR}/potentials"

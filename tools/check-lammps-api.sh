@@ -25,7 +25,7 @@ fi
 cmake --build "$bdir" --parallel "$(nproc)" > "$base/api-$suite-build.log" 2>&1 || {
   tail -n 40 "$base/api-$suite-build.log"; echo "check-lammps-api: build against $tree FAILED"; exit 1; }
 echo "check-lammps-api: built in $((SECONDS - t0)) s"
-ctest --test-dir "$bdir" --output-on-failure -R 'cpp.unit|python.fast' > "$base/api-$suite-ctest.log" 2>&1 || {
+ctest --test-dir "$bdir" --output-on-failure -R 'cpp.unit|python.fast|harness' > "$base/api-$suite-ctest.log" 2>&1 || {
   tail -n 60 "$base/api-$suite-ctest.log"; echo "check-lammps-api: tests against $tree FAILED"; exit 1; }
 grep -E "tests passed|tests failed" "$base/api-$suite-ctest.log" | sed 's/^/check-lammps-api: /'
 echo "check-lammps-api: LAMMPS $(sed -n 's/#define LAMMPS_VERSION "\(.*\)"/\1/p' "$tree/src/version.h") OK"

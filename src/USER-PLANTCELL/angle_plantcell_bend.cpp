@@ -14,12 +14,14 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_plantcell_drying.h"
+#include "fix_plantcell_fluid.h"
+#include "plantcell_registry.h"
 #include "force.h"
 #include "math_const.h"
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "plantcell_atom_store.h"
 #include "plantcell_bond_store.h"
 #include "plantcell_utils.h"
 #include "update.h"
@@ -31,8 +33,11 @@ using namespace LAMMPS_NS;
 using MathConst::MY_PI;
 
 static const char STYLE[] = "Angle plantcell/bend";
-static const char FIX_ID[] = "PLANTCELL_BEND";
+
 static constexpr double FOLD_LIMIT = 0.999;    // |dphi| / pi beyond which the wall has folded
+// per-angle store: key = centre atom; values: reference, tags of end atoms 1 and 3 (exact as
+// doubles below 2^53), so that angles sharing a centre atom keep references of their own
+enum { PHI0 = 0, TAG1 = 1, TAG3 = 2 };
 
 /* ---------------------------------------------------------------------- */
 
@@ -40,7 +45,8 @@ AnglePlantCellBend::AnglePlantCellBend(LAMMPS *_lmp) :
     Angle(_lmp), k_b(nullptr), ref_mode(nullptr), phi_ref(nullptr), cells(nullptr), store(nullptr)
 {
   writedata = 1;
-  store = new PlantCellBondStore(lmp, STYLE, FIX_ID, "pcbend", {"phi0"}, 3);
+  store = new PlantCellBondStore(lmp, STYLE, PlantCellAtomStore::FIX_ID, "pcbend",
+                                 {"phi0", "tag1", "tag3"}, 3);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -81,24 +87,42 @@ bool AnglePlantCellBend::reference(int i1, int i2, int i3, int type, double phi,
   }
   const int nlocal = atom->nlocal;
   tagint *tag = atom->tag;
-  const tagint centre = tag[i2];
   // newton_bond on: the angle lives on its centre atom; off: on every atom of the angle
   const int owners[3] = {i2, i1, i3};
   const int nowner = force->newton_bond ? 1 : 3;
   for (int k = 0; k < nowner; k++) {
     const int i = owners[k];
     if (i >= nlocal) continue;
-    const int s = store->find(i, centre);
+    const int s = find_angle(i, tag[i1], tag[i2], tag[i3]);
     if (s >= 0) {
-      phi0 = store->value(i, s, 0);
+      phi0 = store->value(i, s, PHI0);
       return true;
     }
   }
   if (k_b[type] <= 0.0) return false;
-  for (int k = 0; k < nowner; k++)
-    if (owners[k] < nlocal) store->value(owners[k], store->claim(owners[k], centre), 0) = phi;
+  for (int k = 0; k < nowner; k++) {
+    const int i = owners[k];
+    if (i >= nlocal) continue;
+    const int s = store->claim_new(i, tag[i2]);
+    store->value(i, s, PHI0) = phi;
+    store->value(i, s, TAG1) = (double) tag[i1];
+    store->value(i, s, TAG3) = (double) tag[i3];
+  }
   phi0 = phi;
   return true;
+}
+
+/* ----------------------------------------------------------------------
+   slot of angle (t1, t2, t3) on local atom i, or -1
+------------------------------------------------------------------------- */
+
+int AnglePlantCellBend::find_angle(int i, tagint t1, tagint t2, tagint t3)
+{
+  for (int s = 0; s < store->slots(); s++)
+    if (store->key(i, s) == t2 && store->value(i, s, TAG1) == (double) t1 &&
+        store->value(i, s, TAG3) == (double) t3)
+      return s;
+  return -1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -106,7 +130,7 @@ bool AnglePlantCellBend::reference(int i1, int i2, int i3, int type, double phi,
 void AnglePlantCellBend::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
-  if (cells && !cells->bending_on) return;    // settling phase: no force, no capture
+  if (cells && !cells->schedule().bending_on) return;    // settling phase: no force, no capture
   store->fetch();
 
   double **x = atom->x;
@@ -241,8 +265,9 @@ void AnglePlantCellBend::init_style()
     error->all(FLERR, "{}: needs 'dimension 2' (the wall angle is signed in the x-y plane)", STYLE);
   store->ensure_fix();
   store->fetch();
-  cells = dynamic_cast<FixPlantCellDrying *>(
-      PlantCellUtils::find_fix_style(modify, "plantcell/drying"));
+  auto fluid = dynamic_cast<FixPlantCellFluid *>(
+      PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  cells = fluid ? &fluid->cells() : nullptr;
   if (comm->me == 0)
     for (int i = 1; i <= atom->nangletypes; i++)
       if (setflag[i]) {
@@ -316,9 +341,9 @@ double AnglePlantCellBend::single(int type, int i1, int i2, int i3)
     const int owners[3] = {i2, i1, i3};
     for (int i : owners)
       if (i < atom->nlocal) {
-        const int s = store->find(i, atom->tag[i2]);
+        const int s = find_angle(i, atom->tag[i1], atom->tag[i2], atom->tag[i3]);
         if (s >= 0) {
-          phi0 = store->value(i, s, 0);
+          phi0 = store->value(i, s, PHI0);
           break;
         }
       }

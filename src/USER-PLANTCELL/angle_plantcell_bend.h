@@ -43,11 +43,12 @@ class AnglePlantCellBend : public Angle {
   int *ref_mode;      // reference external angle: captured per angle, or fixed per type
   double *phi_ref;    // the fixed reference external angle (radians), REF_FIXED only
 
-  class FixPlantCellDrying *cells;    // the registry: bending off while settling (optional)
+  const class PlantCellRegistry *cells;    // bending off while settling (optional)
   class PlantCellBondStore *store;    // per angle, on the owning atom(s): captured reference
 
   void allocate();
   bool reference(int i1, int i2, int i3, int type, double phi, double &phi0);
+  int find_angle(int i, tagint t1, tagint t2, tagint t3);
 };
 
 }    // namespace LAMMPS_NS

@@ -13,11 +13,14 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
-#include "fix_plantcell_drying.h"
+#include "fix_plantcell_fluid.h"
+#include "plantcell_registry.h"
+#include "plantcell_wall_law.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "plantcell_atom_store.h"
 #include "plantcell_bond_store.h"
 #include "plantcell_utils.h"
 #include "update.h"
@@ -28,7 +31,7 @@
 using namespace LAMMPS_NS;
 
 static const char STYLE[] = "Bond plantcell/wall";
-static const char FIX_ID[] = "PLANTCELL_WALL";
+
 enum { L0 = 0, LT0 = 1 };    // columns of the per-bond store
 
 /* ---------------------------------------------------------------------- */
@@ -40,7 +43,7 @@ BondPlantCellWall::BondPlantCellWall(LAMMPS *_lmp) :
 {
   writedata = 1;
   reinitflag = 1;
-  store = new PlantCellBondStore(lmp, STYLE, FIX_ID, "pcwall", {"L0", "Lt0"}, 2);
+  store = new PlantCellBondStore(lmp, STYLE, PlantCellAtomStore::FIX_ID, "pcwall", {"L0", "Lt0"}, 2);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -64,13 +67,12 @@ BondPlantCellWall::~BondPlantCellWall()
 }
 
 /* ----------------------------------------------------------------------
-   eqn (3): alpha(lambda) = sqrt([beta + sqrt(beta^2 - 4 (beta - 1) / lambda^6)] / 2)
+   eqn (3), coded once in plantcell_wall_law.h
 ------------------------------------------------------------------------- */
 
 double BondPlantCellWall::alpha(double lambda, double b)
 {
-  const double l6 = lambda * lambda * lambda * lambda * lambda * lambda;
-  return sqrt(0.5 * (b + sqrt(b * b - 4.0 * (b - 1.0) / l6)));
+  return PlantCellWallLaw::alpha(lambda, b);
 }
 
 /* ----------------------------------------------------------------------
@@ -125,12 +127,13 @@ double BondPlantCellWall::contraction_target(int type, double lt0, double x) con
 }
 
 /* ----------------------------------------------------------------------
-   X/X0 of a bond: the cell's value from fix plantcell/drying, else the type's coefficient
+   X/X0 of a bond: the cell's value in the registry (fix plantcell/drying), else the type's
+   coefficient
 ------------------------------------------------------------------------- */
 
 double BondPlantCellWall::moisture_of(int i1, int type) const
 {
-  return cells ? cells->moisture[atom->molecule[i1]] : moisture[type];
+  return cells ? cells->schedule().moisture[atom->molecule[i1]] : moisture[type];
 }
 
 /* ----------------------------------------------------------------------
@@ -143,18 +146,29 @@ void BondPlantCellWall::bond_state(int i1, int i2, double r, int type, double x,
                                    double &lt0)
 {
   tagint *tag = atom->tag;
-  const int slot = store->claim(i1, tag[i2]);
-  double &rest = store->value(i1, slot, L0);
-  double &turgid = store->value(i1, slot, LT0);
+  // the state may sit on either atom: with newton_bond off the bond list takes the pair in
+  // local-index order, which atom sorting changes, and a newton-on run keeps one copy only
+  int owner = i1, slot = store->find(i1, tag[i2]);
+  if (slot < 0 && i2 < atom->nlocal) {
+    const int s2 = store->find(i2, tag[i1]);
+    if (s2 >= 0) {
+      owner = i2;
+      slot = s2;
+    }
+  }
+  if (slot < 0) slot = store->claim(i1, tag[i2]);
+  double &rest = store->value(owner, slot, L0);
+  double &turgid = store->value(owner, slot, LT0);
   const bool set_rest = (rest == 0.0);
   const bool set_turgid = (turgid == 0.0 && x < 1.0);
   if (set_rest) rest = r;
   if (set_turgid) turgid = r;
-  // newton_bond off: the partner keeps its own copy; set it here if it is local too
-  if ((set_rest || set_turgid) && !force->newton_bond && i2 < atom->nlocal) {
-    const int s2 = store->claim(i2, tag[i1]);
-    if (set_rest) store->value(i2, s2, L0) = r;
-    if (set_turgid) store->value(i2, s2, LT0) = r;
+  // newton_bond off: the partner keeps a full copy (both widths); set it if it is local too
+  const int partner = (owner == i1) ? i2 : i1;
+  if ((set_rest || set_turgid) && !force->newton_bond && partner < atom->nlocal) {
+    const int s2 = store->claim(partner, tag[owner]);
+    store->value(partner, s2, L0) = rest;
+    store->value(partner, s2, LT0) = turgid;
   }
   l0 = rest;
   lt0 = turgid;
@@ -197,8 +211,8 @@ void BondPlantCellWall::compute(int eflag, int vflag)
     // eqns (2)-(3): neo-Hookean stiff force; eqn (8): contraction (once L'0 is known)
     double tension = stiff_force(type, lambda);
     double target = 0.0;
-    const bool contract = lt0 > 0.0 && (!cells || cells->contraction_on);
-    const double kwc = k_wc[type] * (cells ? cells->contraction_scale : 1.0);
+    const bool contract = lt0 > 0.0 && (!cells || cells->schedule().contraction_on);
+    const double kwc = k_wc[type] * (cells ? cells->schedule().contraction_scale : 1.0);
     if (contract) {
       target = contraction_target(type, lt0, x_moist);
       tension += kwc * (r - target);
@@ -370,8 +384,9 @@ void BondPlantCellWall::coeff(int narg, char **arg)
 
 void BondPlantCellWall::init_style()
 {
-  cells = dynamic_cast<FixPlantCellDrying *>(
-      PlantCellUtils::find_fix_style(modify, "plantcell/drying"));
+  auto fluid = dynamic_cast<FixPlantCellFluid *>(
+      PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  cells = fluid ? &fluid->cells() : nullptr;
   store->ensure_fix();    // e.g. after read_restart, which restores the style but no fix
   store->fetch();
 
@@ -410,6 +425,7 @@ double BondPlantCellWall::equilibrium_distance(int i)
 
 void BondPlantCellWall::write_restart(FILE *fp)
 {
+  write_restart_settings(fp);    // LAMMPS' read_restart does not call the *_settings() hooks
   const int n = atom->nbondtypes;
   for (double *arr : {g_mod, z0, t0, gamma, k_wc, beta, a_wc, b_wc, moisture})
     fwrite(&arr[1], sizeof(double), n, fp);
@@ -419,6 +435,7 @@ void BondPlantCellWall::write_restart(FILE *fp)
 
 void BondPlantCellWall::read_restart(FILE *fp)
 {
+  read_restart_settings(fp);
   allocate();
   const int n = atom->nbondtypes;
   for (double *arr : {g_mod, z0, t0, gamma, k_wc, beta, a_wc, b_wc, moisture}) {
@@ -475,9 +492,9 @@ double BondPlantCellWall::single(int type, double rsq, int i, int j, double &ffo
   const double lambda = r / l0;
   double tension = stiff_force(type, lambda);
   double energy = stiff_energy(type, lambda, l0);
-  if (lt0 > 0.0 && (!cells || cells->contraction_on)) {
+  if (lt0 > 0.0 && (!cells || cells->schedule().contraction_on)) {
     const double dl = r - contraction_target(type, lt0, moisture_of(owner, type));
-    const double kwc = k_wc[type] * (cells ? cells->contraction_scale : 1.0);
+    const double kwc = k_wc[type] * (cells ? cells->schedule().contraction_scale : 1.0);
     tension += kwc * dl;
     energy += 0.5 * kwc * dl * dl;
   }

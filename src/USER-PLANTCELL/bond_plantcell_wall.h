@@ -54,7 +54,7 @@ class BondPlantCellWall : public Bond {
   double *moisture;       // normalized moisture content X/X0 of eqn (8)
   double *r_max;          // upper bound of the bond length, for the communication cutoff check
 
-  class FixPlantCellDrying *cells;    // the registry: X/X0 per cell, settling (optional)
+  const class PlantCellRegistry *cells;    // X/X0 per cell, settling (optional)
   class PlantCellBondStore *store;    // per bond: L0 (rest width) and Lt0 (turgid width L'0)
 
   void allocate();

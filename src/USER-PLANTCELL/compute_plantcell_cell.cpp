@@ -13,7 +13,8 @@
 #include "compute_plantcell_cell.h"
 
 #include "error.h"
-#include "fix_plantcell_drying.h"
+#include "fix_plantcell_fluid.h"
+#include "plantcell_registry.h"
 #include "memory.h"
 #include "modify.h"
 #include "plantcell_utils.h"
@@ -39,11 +40,7 @@ ComputePlantCellCell::ComputePlantCellCell(LAMMPS *_lmp, int narg, char **arg) :
   size_array_cols = NCOL;
   extarray = 0;
   vector = new double[NVEC];
-  Fix *registry = PlantCellUtils::find_fix_style(modify, "plantcell/drying");
-  if (!registry)
-    error->all(FLERR, "{}: needs fix plantcell/drying (the per-cell registry), defined first",
-               STYLE);
-  cells = dynamic_cast<FixPlantCellDrying *>(registry);
+  find_registry();
   grow();
 }
 
@@ -57,11 +54,23 @@ ComputePlantCellCell::~ComputePlantCellCell()
 
 /* ---------------------------------------------------------------------- */
 
+void ComputePlantCellCell::find_registry()
+{
+  auto fluid = dynamic_cast<FixPlantCellFluid *>(
+      PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  if (!fluid)
+    error->all(FLERR, "{}: needs fix plantcell/fluid (the per-cell registry), defined first",
+               STYLE);
+  cells = &fluid->cells();
+}
+
+/* ---------------------------------------------------------------------- */
+
 void ComputePlantCellCell::grow()
 {
-  if (cells->ncell == nrows && array) return;
+  if (cells->ncell() == nrows && array) return;
   memory->destroy(array);
-  nrows = cells->ncell;
+  nrows = cells->ncell();
   memory->create(array, nrows, NCOL, "plantcell/cell:array");
   size_array_rows = nrows;
 }
@@ -70,9 +79,7 @@ void ComputePlantCellCell::grow()
 
 void ComputePlantCellCell::init()
 {
-  Fix *registry = PlantCellUtils::find_fix_style(modify, "plantcell/drying");
-  if (!registry) error->all(FLERR, "{}: fix plantcell/drying is gone", STYLE);
-  cells = dynamic_cast<FixPlantCellDrying *>(registry);
+  find_registry();
   grow();
 }
 
@@ -87,16 +94,17 @@ void ComputePlantCellCell::compute_array()
 {
   invoked_array = update->ntimestep;
   grow();
-  double q[FixPlantCellDrying::NQ];
+  using R = PlantCellRegistry;
+  double q[R::NQ];
   for (int c = 1; c <= nrows; c++) {
     double *row = array[c - 1];
     cells->cell_quantities(c, q);
-    for (int k = 0; k < 6; k++) row[k] = q[k];
-    row[6] = cells->moisture[c];
+    for (int k = 0; k < R::Q_FLUID_MASS; k++) row[k] = q[k];
+    row[COL_X_NOMINAL] = cells->schedule().moisture[c];
     const double m0 = cells->fresh_fluid_mass(c);
-    row[7] = (m0 > 0.0) ? q[6] / m0 : 1.0;
-    row[8] = cells->internal(c);
-    row[9] = q[6];
+    row[COL_MOISTURE] = (m0 > 0.0) ? q[R::Q_FLUID_MASS] / m0 : 1.0;
+    row[COL_INTERNAL] = cells->schedule().internal[c];
+    row[COL_FLUID_MASS] = q[R::Q_FLUID_MASS];
   }
 }
 
@@ -109,14 +117,15 @@ void ComputePlantCellCell::compute_array()
 void ComputePlantCellCell::compute_vector()
 {
   invoked_vector = update->ntimestep;
-  double mean[FixPlantCellDrying::NQ], sd[FixPlantCellDrying::NQ];
-  cells->internal_means(cells->fresh_reference(), mean, sd);
-  for (int k = 0; k < 6; k++) {
+  using R = PlantCellRegistry;
+  double mean[R::NQ], sd[R::NQ];
+  cells->internal_means(cells->schedule().fresh, mean, sd);
+  for (int k = 0; k < R::Q_FLUID_MASS; k++) {
     vector[k] = mean[k];
-    vector[6 + k] = sd[k];
+    vector[R::Q_FLUID_MASS + k] = sd[k];
   }
-  vector[12] = mean[6];
+  vector[VEC_MOISTURE] = mean[R::Q_FLUID_MASS];
   int n = 0;
-  for (int c = 1; c <= cells->ncell; c++) n += cells->internal(c);
-  vector[13] = n;
+  for (int c = 1; c <= cells->ncell(); c++) n += cells->schedule().internal[c];
+  vector[VEC_NINTERNAL] = n;
 }

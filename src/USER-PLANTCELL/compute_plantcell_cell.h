@@ -26,13 +26,16 @@ class ComputePlantCellCell : public Compute {
   void compute_vector() override;
   void compute_array() override;
 
-  static constexpr int NCOL = 10;
-  static constexpr int NVEC = 14;
+  // array columns 0-5 A, D, P, R, EL, C (PlantCellRegistry::Quantity order), then these
+  enum { COL_X_NOMINAL = 6, COL_MOISTURE, COL_INTERNAL, COL_FLUID_MASS, NCOL };
+  // vector: 0-5 means of A/A0 ... C/C0, 6-11 their standard deviations, then these
+  enum { VEC_MOISTURE = 12, VEC_NINTERNAL, NVEC };
 
  private:
-  class FixPlantCellDrying *cells;
+  const class PlantCellRegistry *cells;
   int nrows;
   void grow();
+  void find_registry();
 };
 
 }    // namespace LAMMPS_NS

@@ -356,9 +356,9 @@ void PairPlantCellLJ::read_restart(FILE *fp)
 
 /* ---------------------------------------------------------------------- */
 
-void PairPlantCellLJ::write_terms(FILE *fp, int i, int j)
+void PairPlantCellLJ::write_terms(FILE *fp, int i, int j, bool both_types)
 {
-  std::string line = fmt::format("{} {}", i, j);
+  std::string line = both_types ? fmt::format("{} {}", i, j) : fmt::format("{}", i);
   if (nterm[i][j] == 0) line += " none";
   for (int k = 0; k < nterm[i][j]; k++) {
     const Term &t = term[i][j][k];
@@ -370,7 +370,8 @@ void PairPlantCellLJ::write_terms(FILE *fp, int i, int j)
 }
 
 /* ----------------------------------------------------------------------
-   "Pair Coeffs" holds I I only; the cross terms need 'write_data ... pair ij'
+   "Pair Coeffs" holds I I only, one type per line ("I terms": read_data repeats the type);
+   the cross terms need 'write_data ... pair ij' ("PairIJ Coeffs", "I J terms")
 ------------------------------------------------------------------------- */
 
 void PairPlantCellLJ::write_data(FILE *fp)
@@ -380,7 +381,7 @@ void PairPlantCellLJ::write_data(FILE *fp)
     for (int j = i + 1; j <= atom->ntypes; j++)
       if (nterm[i][j] > 0) cross = true;
   if (cross) error->warning(FLERR, "{}: use 'write_data ... pair ij' to keep the I J terms", STYLE);
-  for (int i = 1; i <= atom->ntypes; i++) write_terms(fp, i, i);
+  for (int i = 1; i <= atom->ntypes; i++) write_terms(fp, i, i, false);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -388,7 +389,7 @@ void PairPlantCellLJ::write_data(FILE *fp)
 void PairPlantCellLJ::write_data_all(FILE *fp)
 {
   for (int i = 1; i <= atom->ntypes; i++)
-    for (int j = i; j <= atom->ntypes; j++) write_terms(fp, i, j);
+    for (int j = i; j <= atom->ntypes; j++) write_terms(fp, i, j, true);
 }
 
 /* ---------------------------------------------------------------------- */

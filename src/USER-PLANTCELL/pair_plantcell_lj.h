@@ -52,7 +52,8 @@ class PairPlantCellLJ : public Pair {
   double **cut;
 
   void allocate();
-  void write_terms(FILE *fp, int i, int j);
+  // one coefficient line; both_types: "I J terms" (PairIJ Coeffs), else "I terms" (Pair Coeffs)
+  void write_terms(FILE *fp, int i, int j, bool both_types);
 };
 
 }    // namespace LAMMPS_NS

@@ -15,12 +15,13 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
-#include "fix_plantcell_drying.h"
+#include "fix_plantcell_fluid.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "plantcell_compat.h"
+#include "plantcell_registry.h"
 #include "plantcell_sph_kernel.h"
 #include "plantcell_utils.h"
 
@@ -30,14 +31,13 @@
 using namespace LAMMPS_NS;
 
 static const char STYLE[] = "Pair plantcell/sph";
-static const char MASS_FIX_ID[] = "PLANTCELL_MASS";
 
 /* ---------------------------------------------------------------------- */
 
 PairPlantCellSPH::PairPlantCellSPH(LAMMPS *_lmp) :
     Pair(_lmp), rho0(nullptr), k_mod(nullptr), mu(nullptr), h0(nullptr), hmax(nullptr),
-    visc_corrected(nullptr), cut(nullptr), cells(nullptr), pfac(nullptr), rho(nullptr),
-    vol(nullptr), nmax(0)
+    visc_corrected(nullptr), cut(nullptr), fluid(nullptr), pfac(nullptr), rho(nullptr),
+    vol(nullptr), trace_m(nullptr), nmax(0)
 {
   writedata = 1;
   single_enable = 1;
@@ -53,6 +53,7 @@ PairPlantCellSPH::~PairPlantCellSPH()
   memory->destroy(pfac);
   memory->destroy(rho);
   memory->destroy(vol);
+  memory->destroy(trace_m);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -81,29 +82,30 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
   const int nlocal = atom->nlocal;
   const int nall = nlocal + atom->nghost;
   const int newton_pair = force->newton_pair;
-  const int ftype = cells->fluid_type;
-  double *drho = cells->drhostar;
-  double *trm = cells->trace_m;
-  const double *corr = cells->visc_corr;
-  const double *rhostar = cells->rhostar;
-  const double *zc = cells->z_cell.data();
-  const double *dr = cells->d_ratio.data();
-  const double *pt = cells->p_turgor.data();
-
   if (atom->nmax > nmax) {
     nmax = atom->nmax;
     memory->grow(pfac, nmax, "pair:pfac");
     memory->grow(rho, nmax, "pair:rho");
     memory->grow(vol, nmax, "pair:vol");
+    memory->grow(trace_m, nmax, "pair:trace_m");
   }
+  const int ftype = fluid->fluid_type();
+  const PlantCellRegistry &cells = fluid->cells();
+  double *drho = fluid->drhostar();
+  double *trm = trace_m;
+  const double *corr = fluid->visc_corr();
+  const double *rhostar = fluid->rhostar();
+  const double *zc = cells.geometry().z.data();
+  const double *d_ratio = cells.geometry().d_ratio.data();    // D/D0, eqn (13)
+  const double *pt = cells.schedule().turgor.data();
   // per atom once: rho = rho*/Z (eqn 15) and P/rho^2 with P from eqn (14)
-  const double r0 = rho0[ftype][ftype], kk = k_mod[ftype][ftype];
+  const double rho_ref = rho0[ftype][ftype], kk = k_mod[ftype][ftype];
   const int corrected = visc_corrected[ftype][ftype];
   for (int i = 0; i < nall; i++) {
     drho[i] = trm[i] = 0.0;
     if (type[i] != ftype) continue;
     rho[i] = rhostar[i] / zc[molecule[i]];
-    pfac[i] = PlantCellSPH::pressure(rho[i], r0, kk, pt[molecule[i]]) / (rho[i] * rho[i]);
+    pfac[i] = PlantCellSPH::pressure(rho[i], rho_ref, kk, pt[molecule[i]]) / (rho[i] * rho[i]);
     vol[i] = rmass[i] / rhostar[i];
   }
 
@@ -117,7 +119,7 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
     const int itype = type[i];
     if (itype != ftype) continue;
     const tagint cell = molecule[i];
-    const double h = h0[itype][itype] * dr[cell];
+    const double h = h0[itype][itype] * d_ratio[cell];
     const double inv_h = 1.0 / h;
     const double norm4 = PlantCellSPH::kernel_norm4(h);
     const double cutsq_cell = 4.0 * h * h;
@@ -183,7 +185,7 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
   if (newton_pair) PlantCellCompat::reverse_comm(comm, this);
 
   // the correction for the next step (forward-communicated by the fix), bounded to [0.5, 2]
-  double *c = cells->visc_corr;
+  double *c = fluid->visc_corr();
   for (int i = 0; i < nlocal; i++)
     if (type[i] == ftype) c[i] = (trm[i] < 0.0) ? MAX(0.5, MIN(2.0, -2.0 / trm[i])) : 1.0;
 }
@@ -230,8 +232,7 @@ void PairPlantCellSPH::settings(int narg, char **arg)
 
 void PairPlantCellSPH::ensure_masses()
 {
-  if (!atom->rmass_flag && modify->find_fix(MASS_FIX_ID) < 0)
-    modify->add_fix(std::string(MASS_FIX_ID) + " all property/atom rmass ghost yes");
+  FixPlantCellFluid::ensure_atom_state(lmp);    // masses, rho*, its rate, the correction
 }
 
 /* ----------------------------------------------------------------------
@@ -251,18 +252,18 @@ void PairPlantCellSPH::coeff(int narg, char **arg)
 
   using namespace PlantCellUtils;
   bool none = (strcmp(arg[2], "none") == 0);
-  double r0 = 0.0, k = 0.0, m = 0.0, h = 0.0, hm = 1.2;
+  double rho_ref = 0.0, k = 0.0, m = 0.0, h = 0.0, hm = 1.2;
   int corrected = 1;
   if (none) {
     if (narg != 3) error->all(FLERR, "{}: 'none' takes no further values", STYLE);
   } else {
     if (narg < 6)
       error->all(FLERR, "{}: expected I J rho0 K mu h0 [keywords], got {} values", STYLE, narg);
-    r0 = numeric(FLERR, error, STYLE, "rho0", arg[2]);
+    rho_ref = numeric(FLERR, error, STYLE, "rho0", arg[2]);
     k = numeric(FLERR, error, STYLE, "K", arg[3]);
     m = numeric(FLERR, error, STYLE, "mu", arg[4]);
     h = numeric(FLERR, error, STYLE, "h0", arg[5]);
-    require_positive(FLERR, error, STYLE, "rho0", r0);
+    require_positive(FLERR, error, STYLE, "rho0", rho_ref);
     require_positive(FLERR, error, STYLE, "K", k);
     require_non_negative(FLERR, error, STYLE, "mu", m);
     require_positive(FLERR, error, STYLE, "h0", h);
@@ -289,7 +290,7 @@ void PairPlantCellSPH::coeff(int narg, char **arg)
       if (!none && i != j)
         error->all(FLERR, "{}: SPH coefficients need I = J (the fluid type), got {} {}", STYLE, i,
                    j);
-      rho0[i][j] = r0;
+      rho0[i][j] = rho_ref;
       k_mod[i][j] = k;
       mu[i][j] = m;
       h0[i][j] = h;
@@ -313,12 +314,14 @@ void PairPlantCellSPH::init_style()
   ensure_masses();
   if (!comm->ghost_velocity)
     error->all(FLERR, "{}: needs 'comm_modify vel yes' (ghost velocities)", STYLE);
-  Fix *registry = PlantCellUtils::find_fix_style(modify, "plantcell/drying");
-  if (!registry) error->all(FLERR, "{}: needs fix plantcell/drying (the per-cell registry)", STYLE);
-  cells = dynamic_cast<FixPlantCellDrying *>(registry);
-  const int ft = cells->fluid_type;
+  fluid = dynamic_cast<FixPlantCellFluid *>(
+      PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  if (!fluid)
+    error->all(FLERR, "{}: needs fix plantcell/fluid (the fluid's integrator and registry)",
+               STYLE);
+  const int ft = fluid->fluid_type();
   if (!setflag[ft][ft] || h0[ft][ft] <= 0.0)
-    error->all(FLERR, "{}: no coefficients for the fluid type {} of fix plantcell/drying", STYLE,
+    error->all(FLERR, "{}: no coefficients for the fluid type {} of fix plantcell/fluid", STYLE,
                ft);
   Pair::init_style();
   if (comm->me == 0)
@@ -421,19 +424,21 @@ double PairPlantCellSPH::single(int i, int j, int itype, int jtype, double rsq,
                                 double /*factor_coul*/, double /*factor_lj*/, double &fforce)
 {
   fforce = 0.0;
-  if (!cells || itype != cells->fluid_type || jtype != itype) return 0.0;
+  if (!fluid || itype != fluid->fluid_type() || jtype != itype) return 0.0;
   tagint *molecule = atom->molecule;
   if (molecule[i] != molecule[j]) return 0.0;
   const tagint c = molecule[i];
-  const double h = h0[itype][itype] * cells->d_ratio[c];
+  const PlantCellRegistry &cells = fluid->cells();
+  const double z = cells.geometry().z[c];
+  const double h = h0[itype][itype] * cells.geometry().d_ratio[c];
   const double r = sqrt(rsq);
   if (r >= 2.0 * h) return 0.0;
-  const double ri = cells->rho_of(i), rj = cells->rho_of(j);
-  const double r0 = rho0[itype][itype], kk = k_mod[itype][itype], p = cells->p_turgor[c];
-  const double pf = PlantCellSPH::pressure(ri, r0, kk, p) / (ri * ri) +
-                    PlantCellSPH::pressure(rj, r0, kk, p) / (rj * rj);
-  fforce = -atom->rmass[i] * atom->rmass[j] * pf / cells->z_cell[c] *
-           PlantCellSPH::kernel_derivative(r, h) / r;
+  const double rho_i = fluid->rhostar()[i] / z, rho_j = fluid->rhostar()[j] / z;
+  const double rho_ref = rho0[itype][itype], kk = k_mod[itype][itype];
+  const double p_t = cells.schedule().turgor[c];
+  const double pf = PlantCellSPH::pressure(rho_i, rho_ref, kk, p_t) / (rho_i * rho_i) +
+                    PlantCellSPH::pressure(rho_j, rho_ref, kk, p_t) / (rho_j * rho_j);
+  fforce = -atom->rmass[i] * atom->rmass[j] * pf / z * PlantCellSPH::kernel_derivative(r, h) / r;
   return 0.0;
 }
 
@@ -453,7 +458,7 @@ void *PairPlantCellSPH::extract(const char *str, int &dim)
 
 int PairPlantCellSPH::pack_reverse_comm(int n, int first, double *buf)
 {
-  double *drho = cells->drhostar, *trm = cells->trace_m;
+  double *drho = fluid->drhostar(), *trm = trace_m;
   int m = 0;
   for (int k = first; k < first + n; k++) {
     buf[m++] = drho[k];
@@ -464,7 +469,7 @@ int PairPlantCellSPH::pack_reverse_comm(int n, int first, double *buf)
 
 void PairPlantCellSPH::unpack_reverse_comm(int n, int *list, double *buf)
 {
-  double *drho = cells->drhostar, *trm = cells->trace_m;
+  double *drho = fluid->drhostar(), *trm = trace_m;
   int m = 0;
   for (int k = 0; k < n; k++) {
     drho[list[k]] += buf[m++];
@@ -476,5 +481,5 @@ void PairPlantCellSPH::unpack_reverse_comm(int n, int *list, double *buf)
 
 double PairPlantCellSPH::memory_usage()
 {
-  return Pair::memory_usage() + 2.0 * nmax * sizeof(double);
+  return Pair::memory_usage() + 4.0 * nmax * sizeof(double);
 }

@@ -41,10 +41,11 @@ class PairPlantCellSPH : public Pair {
   double **rho0, **k_mod, **mu, **h0, **hmax;    // per type pair (fluid-fluid)
   int **visc_corrected;                          // Laplacian renormalization on/off
   double **cut;
-  class FixPlantCellDrying *cells;    // the per-cell registry
-  double *pfac;                       // per atom: P / rho^2
+  class FixPlantCellFluid *fluid;    // the integrator: per-atom rho*, the per-cell registry
+  double *pfac;                      // per atom: P / rho^2
   double *rho;                        // per atom: rho = rho* / Z
   double *vol;                        // per atom: 2-d volume m / rho*
+  double *trace_m;                    // per atom: tr(M) of the viscous Laplacian correction
   int nmax;
 
   void allocate();

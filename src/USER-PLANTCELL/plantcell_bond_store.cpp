@@ -5,6 +5,8 @@
 
 #include "plantcell_bond_store.h"
 
+#include "plantcell_atom_store.h"
+
 #include "atom.h"
 #include "error.h"
 #include "modify.h"
@@ -25,11 +27,7 @@ PlantCellBondStore::PlantCellBondStore(LAMMPS *_lmp, const std::string &_style,
 
 void PlantCellBondStore::ensure_fix()
 {
-  if (modify->find_fix(id) >= 0) return;
-  std::string cmd = id + " all property/atom i2_" + prefix + "_key " + std::to_string(nslot);
-  for (const auto &n : names) cmd += " d2_" + prefix + "_" + n + " " + std::to_string(nslot);
-  cmd += " ghost no";
-  modify->add_fix(cmd);
+  PlantCellAtomStore::ensure(lmp, false);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -57,9 +55,16 @@ void PlantCellBondStore::fetch()
 
 int PlantCellBondStore::claim(int i, tagint key)
 {
-  int s = find(i, key);
+  const int s = find(i, key);
   if (s >= 0) return s;
-  for (s = 0; s < nslot; s++)
+  return claim_new(i, key);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PlantCellBondStore::claim_new(int i, tagint key)
+{
+  for (int s = 0; s < nslot; s++)
     if (keys[i][s] == 0) {
       keys[i][s] = key;
       for (auto &v : vals) v[i][s] = 0.0;

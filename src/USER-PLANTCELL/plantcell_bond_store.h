@@ -4,9 +4,9 @@
 
    Per-bond (or per-angle) state kept on the atoms that own the bond: up to NSLOT entries per
    atom, each keyed by the tag of a partner atom (a wall bond: the other atom; a bending angle:
-   the centre atom) and holding NVALUE doubles. The storage is a LAMMPS "fix property/atom"
-   (i2_<prefix>_key NSLOT and d2_<prefix>_<value> NSLOT ...), so it migrates with atoms, is kept
-   in restart files and is written to and read from data files like any property/atom section.
+   the centre atom) and holding NVALUE doubles. The storage is columns i2_<prefix>_key NSLOT and
+   d2_<prefix>_<value> NSLOT ... of the package's fix property/atom (plantcell_atom_store.h), so
+   it migrates with atoms, is kept in restart files and goes to and from data files.
    A value of 0 means "not captured yet".
 ------------------------------------------------------------------------- */
 
@@ -42,6 +42,10 @@ class PlantCellBondStore : protected Pointers {
   }
   // find the slot of `key` on atom i, or claim a free one; error->one if all are taken
   int claim(int i, tagint key);
+  // claim a free slot for `key` even if another slot has the same key (several entries per
+  // partner, told apart by their values); error->one if all are taken
+  int claim_new(int i, tagint key);
+  tagint key(int i, int slot) const { return keys[i][slot]; }
 
   double &value(int i, int slot, int k) { return vals[k][i][slot]; }
   const std::string &fix_id() const { return id; }

@@ -13,7 +13,10 @@
 #include "bond_plantcell_pectin.h"
 #include "bond_plantcell_wall.h"
 #include "compute_plantcell_cell.h"
+#include "compute_plantcell_rho_atom.h"
 #include "fix_plantcell_drying.h"
+#include "fix_plantcell_fluid.h"
+#include "fix_plantcell_osmosis.h"
 #include "pair_plantcell_lj.h"
 #include "pair_plantcell_sph.h"
 
@@ -64,20 +67,33 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
   register_v1(reg, lmp, handle, "pair", "plantcell/sph", "PLANTCELL cell fluid SPH, eqns (10)-(16)",
               (lammpsplugin_factory1 *) &create_style<PairPlantCellSPH, Pair>);
 
-  lammpsplugin_t fix;
-  fix.version = LAMMPS_VERSION;
-  fix.style = "fix";
-  fix.name = "plantcell/drying";
-  fix.info = "PLANTCELL per-cell registry, fluid density/mass integration, moisture schedule";
-  fix.author = "PLANTCELL developers";
-  fix.creator.v2 = (lammpsplugin_factory2 *) &create_fix<FixPlantCellDrying, Fix>;
-  fix.handle = handle;
-  (*reg)(&fix, lmp);
-
-  lammpsplugin_t compute = fix;
-  compute.style = "compute";
-  compute.name = "plantcell/cell";
-  compute.info = "PLANTCELL per-cell geometry: area, diameter, perimeter, roundness, elongation";
-  compute.creator.v2 = (lammpsplugin_factory2 *) &create_fix<ComputePlantCellCell, Compute>;
-  (*reg)(&compute, lmp);
+  // fixes and computes take (narg, arg): the v2 creator
+  const struct {
+    const char *style, *name, *info;
+    lammpsplugin_factory2 *creator;
+  } v2[] = {
+      {"fix", "plantcell/fluid",
+       "PLANTCELL cell fluid integrator: per-cell registry, density and mass, health checks",
+       (lammpsplugin_factory2 *) &create_fix<FixPlantCellFluid, Fix>},
+      {"fix", "plantcell/osmosis", "PLANTCELL osmotic mass flux through the wall, eqn (19)",
+       (lammpsplugin_factory2 *) &create_fix<FixPlantCellOsmosis, Fix>},
+      {"fix", "plantcell/drying", "PLANTCELL moisture schedule, section 2.5",
+       (lammpsplugin_factory2 *) &create_fix<FixPlantCellDrying, Fix>},
+      {"compute", "plantcell/cell",
+       "PLANTCELL per-cell geometry: area, diameter, perimeter, roundness, elongation",
+       (lammpsplugin_factory2 *) &create_fix<ComputePlantCellCell, Compute>},
+      {"compute", "plantcell/rho/atom", "PLANTCELL per-atom fluid density and pressure",
+       (lammpsplugin_factory2 *) &create_fix<ComputePlantCellRhoAtom, Compute>},
+  };
+  for (const auto &p : v2) {
+    lammpsplugin_t plugin;
+    plugin.version = LAMMPS_VERSION;
+    plugin.style = p.style;
+    plugin.name = p.name;
+    plugin.info = p.info;
+    plugin.author = "PLANTCELL developers";
+    plugin.creator.v2 = p.creator;
+    plugin.handle = handle;
+    (*reg)(&plugin, lmp);
+  }
 }

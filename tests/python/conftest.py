@@ -2,7 +2,7 @@
 
 import pytest
 
-import plantcell_testing as pt
+from plantcell import testing as pt
 
 
 def pytest_configure(config):

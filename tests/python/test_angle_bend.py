@@ -11,9 +11,9 @@ import re
 import numpy as np
 import pytest
 
-import plantcell_testing as pt
-import scenes
-from scenes import SI, MICRO
+from plantcell import testing as pt
+from plantcell.scenes import wall as scenes
+from plantcell.scenes.wall import SI, MICRO
 
 KB = 1e-12      # N m (Table 1)
 L = 5e-6        # m
@@ -155,7 +155,7 @@ def test_restart_keeps_reference(tmp_path):
 def test_write_data_keeps_reference(tmp_path):
     before = scenes.header_commands(SI) + "angle_style plantcell/bend\n"
     ref, got = pt.data_roundtrip(bent_ring, tmp_path, before,
-                                 read_args="fix PLANTCELL_BEND NULL PLANTCELL_BEND")
+                                 read_args="fix PLANTCELL_ATOM NULL PLANTCELL_ATOM")
     tol = 1e-12 if pt.lammps_version() >= 20230208 else 1e-4
     np.testing.assert_allclose(got[0], ref[0], rtol=0, atol=tol * np.abs(ref[0]).max())
     assert "reference capture" in (tmp_path / "roundtrip.data").read_text()

@@ -12,7 +12,7 @@ import subprocess
 import numpy as np
 import pytest
 
-import plantcell_testing as pt
+from plantcell import testing as pt
 
 K_SI, TP_SI = 20.0, 8e-6          # N/m, m (Table 1)
 # units micro: force 1e-9 N, distance 1e-6 m -> stiffness unit 1e-3 N/m

@@ -12,9 +12,9 @@ import re
 import numpy as np
 import pytest
 
-import plantcell_testing as pt
-import scenes
-from scenes import SI, MICRO, G, Z0, T0, GAMMA, K_WC
+from plantcell import testing as pt
+from plantcell.scenes import wall as scenes
+from plantcell.scenes.wall import SI, MICRO, G, Z0, T0, GAMMA, K_WC
 
 GZT = G * Z0 * T0
 
@@ -192,16 +192,16 @@ def test_restart_roundtrip_keeps_rest_and_turgid_widths(tmp_path):
 
 
 def test_write_data_roundtrip_keeps_rest_and_turgid_widths(tmp_path):
-    """The per-bond state travels in the data file's PLANTCELL_WALL section.
+    """The per-bond state travels in the data file's PLANTCELL_ATOM section (its pcwall columns).
 
     LAMMPS 29Sep2021 writes property/atom values with %g (6 digits); later versions write them
     exactly. Forces agree to that precision, energies likewise.
     """
     before = scenes.header_commands(SI) + "bond_style plantcell/wall\n"
     ref, got = pt.data_roundtrip(hexagon, tmp_path, before + "comm_modify vel yes\n",
-                                 read_args="fix PLANTCELL_WALL NULL PLANTCELL_WALL")
+                                 read_args="fix PLANTCELL_ATOM NULL PLANTCELL_ATOM")
     text = (tmp_path / "roundtrip.data").read_text()
-    assert "PLANTCELL_WALL" in text
+    assert "PLANTCELL_ATOM" in text and "d_pcwall_L0" in text
     version = pt.lammps_version()
     tol = 1e-12 if version >= 20230208 else 2e-5
     np.testing.assert_allclose(got[0], ref[0], rtol=0, atol=tol * np.abs(ref[0]).max())
@@ -216,7 +216,7 @@ def test_reading_data_without_section_keyword_fails_clearly(tmp_path):
     finally:
         lmp.close()
     setup = scenes.header_commands(SI) + "bond_style plantcell/wall\n"
-    pt.assert_fails(f"read_data {tmp_path / 'w.data'}", "PLANTCELL_WALL", setup=setup)
+    pt.assert_fails(f"read_data {tmp_path / 'w.data'}", "PLANTCELL_ATOM", setup=setup)
 
 
 def test_coefficients_changed_after_setup(lmp):

@@ -10,9 +10,9 @@ import re
 import numpy as np
 import pytest
 
-import plantcell_testing as pt
-import scenes
-from scenes import SI, MICRO
+from plantcell import testing as pt
+from plantcell.scenes import wall as scenes
+from plantcell.scenes.wall import SI, MICRO
 
 F0, R0, RC = 7e-10, 5e-6, 8e-6
 

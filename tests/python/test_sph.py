@@ -1,4 +1,5 @@
-"""pair_style plantcell/sph with fix plantcell/drying: the cell fluid, eqns (10)-(19).
+"""pair_style plantcell/sph with fix plantcell/fluid and fix plantcell/osmosis: the cell
+fluid, eqns (10)-(19).
 
 Kernel (12) and EOS (14) are checked exactly in tests/cpp/test_sph_kernel.cpp; here the
 styles run: fluid at rest, Poiseuille flow (Morris, Fox & Zhu 1997), cell separation, mass
@@ -12,9 +13,9 @@ import re
 import numpy as np
 import pytest
 
-import cell_scenes as cs
-import plantcell_testing as pt
-import sph_scenes as ss
+from plantcell import testing as pt
+from plantcell.scenes import cell as cs
+from plantcell.scenes import sph as ss
 
 
 def max_speed(lmp):
@@ -28,8 +29,8 @@ def test_fluid_at_rest_with_turgor_stays_at_rest(lmp):
     ss.fluid_box(lmp)
     lmp.command("run 10000 post no")
     assert max_speed(lmp) < 1e-9
-    assert lmp.extract_fix("drying", 0, 1, 2) == pytest.approx(200e3, rel=1e-12)
-    assert lmp.extract_fix("drying", 0, 1, 0) < 1e-12       # density deviation
+    assert lmp.extract_fix("fluid", 0, 1, 2) == pytest.approx(200e3, rel=1e-12)
+    assert lmp.extract_fix("fluid", 0, 1, 0) < 1e-12       # density deviation
 
 
 def test_poiseuille_matches_series_below_one_percent():
@@ -101,7 +102,7 @@ def test_momentum_conserved(lmp):
 def test_restart_roundtrip_keeps_density(tmp_path):
     setup = lambda l: ss.fluid_box(l, nx=8, ny=8, jitter=0.1)   # noqa: E731
     after = ("comm_modify vel yes\nneighbor 1.5e-6 bin\n"
-             "fix drying all plantcell/drying fluid 1 turgor 200e3 permeability 0 height 1e-4\n"
+             "fix fluid all plantcell/fluid fluid 1 turgor 200e3 height 1e-4\n"
              "fix nve all nve\nfix 2d all enforce2d\n")
     ref, got = pt.restart_roundtrip(setup, tmp_path, steps=100, after_read=after)
     np.testing.assert_allclose(got[0], ref[0], rtol=0, atol=1e-20)
@@ -114,19 +115,21 @@ def test_single_cell_inflates_to_turgor(lmp, tmp_path):
     exact, diameter within 0.5 % of the hoop balance of the wall law."""
     data, _ = cs.make_cell(tmp_path, n_wall=48)
     cs.run_cell(lmp, data, steps=40000, dt=4e-9)
-    p_mean = lmp.extract_fix("drying", 0, 1, 2)
+    p_mean = lmp.extract_fix("fluid", 0, 1, 2)
     assert p_mean == pytest.approx(200e3, rel=0.02)
-    assert lmp.extract_fix("drying", 0, 1, 0) < 1e-3
-    assert lmp.extract_fix("drying", 0, 1, 1) == 0
-    # mass: initial fluid mass + everything exchanged through the wall
-    m_now = cs.registry(lmp, 7)
-    m_flux = cs.registry(lmp, 9)
-    n_fluid = cs.registry(lmp, 6)
+    assert lmp.extract_fix("fluid", 0, 1, 0) < 1e-3
+    assert lmp.extract_fix("fluid", 0, 1, 1) == 0
+    # mass: the fluid particles' masses now = initial fluid mass + everything exchanged
+    n = lmp.extract_global("nlocal")
+    typ = lmp.numpy.extract_atom("type")[:n]
+    m_now = lmp.numpy.extract_atom("rmass")[:n][typ == 2].sum()
+    m_flux = cs.registry(lmp, "exchanged")
+    n_fluid = cs.registry(lmp, "nfluid")
     m0 = n_fluid * 1000.0 * (6 * cs.tissue.hexagon_side(150e-6) / 48) ** 2 * 100e-6
     assert m_now == pytest.approx(m0 + m_flux, rel=1e-12)
     assert m_flux > 0.3 * m0                     # the cell really took up water
     d_pred, _ = cs.hoop_prediction(48, p_mean)
-    assert cs.registry(lmp, 2) == pytest.approx(d_pred, rel=5e-3)
+    assert cs.registry(lmp, "diameter") == pytest.approx(d_pred, rel=5e-3)
 
 
 @pytest.mark.mpi
@@ -138,7 +141,7 @@ def test_single_cell_one_vs_two_ranks(tmp_path):
     res = {}
     for n in (1, 2):
         text = (f"variable data index {data}\nvariable steps index 40000\nvariable dt index 4e-9\n"
-                + deck + "\nprint \"RESULT $(f_drying[1][3]) $(f_drying[3])\"\n"
+                + deck + "\nprint \"RESULT $(f_fluid[1][3]) $(f_fluid[3])\"\n"
                 "write_dump all custom final.dump id x y z fx fy fz modify sort id\n")
         pt.run_deck_mpi(text, tmp_path / f"np{n}", n)
         log = (tmp_path / f"np{n}" / "log.lammps").read_text()
@@ -189,23 +192,21 @@ create_box 1 box
 
 
 FIX_BAD = [
-    ("fix d all plantcell/drying turgor 2e5 permeability 0 height 1e-4", "keyword 'fluid'"),
-    ("fix d all plantcell/drying fluid 1 permeability 0 height 1e-4", "keyword 'turgor' (P_T) is required"),
-    ("fix d all plantcell/drying fluid 1 turgor 2e5 height 1e-4", "keyword 'permeability'"),
-    ("fix d all plantcell/drying fluid 1 turgor 2e5 permeability 0", "keyword 'height' (Z0) is required"),
-    ("fix d all plantcell/drying fluid 3 turgor 2e5 permeability 0 height 1e-4", "fluid type must be an atom type 1-1, got '3'"),
-    ("fix d all plantcell/drying fluid 1 wall 1 turgor 2e5 permeability 0 height 1e-4", "wall and fluid must be different atom types"),
-    ("fix d all plantcell/drying fluid 1 turgor -5 permeability 0 height 1e-4", "turgor P_T must be >= 0, got -5"),
-    ("fix d all plantcell/drying fluid 1 turgor 2e5 osmotic 1e5 permeability 0 height 1e-4", "osmotic potential Pi must be <= 0"),
-    ("fix d all plantcell/drying fluid 1 turgor 2e5 permeability 0 height 1e-4 area sides", "area must be total or lateral"),
-    ("fix d all plantcell/drying fluid 1 turgor 2e5 permeability 0 height 1e-4 colour red", "unknown keyword 'colour'"),
-    ("fix d all plantcell/drying fluid 1 turgor 2e5 permeability 0 height 1e-4 density_tolerance 2", "density_tolerance must be in (0, 1)"),
+    ("fix d all plantcell/fluid height 1e-4", "keyword 'fluid' (fluid atom type) is required"),
+    ("fix d all plantcell/fluid fluid 1", "keyword 'height' (Z0) is required"),
+    ("fix d all plantcell/fluid fluid 3 height 1e-4", "fluid type must be an atom type 1-1, got '3'"),
+    ("fix d all plantcell/fluid fluid 1 wall 1 height 1e-4", "wall and fluid must be different atom types"),
+    ("fix d all plantcell/fluid fluid 1 turgor -5 height 1e-4", "turgor P_T must be >= 0, got -5"),
+    ("fix d all plantcell/fluid fluid 1 height -1e-4", "height Z0 must be > 0, got -0.0001"),
+    ("fix d all plantcell/fluid fluid 1 height 1e-4 beta 2", "beta must be in [0, 1], got 2"),
+    ("fix d all plantcell/fluid fluid 1 height 1e-4 check -1", "check must be an integer in [0, 2e9]"),
+    ("fix d all plantcell/fluid fluid 1 height 1e-4 check 1e12", "check must be an integer in [0, 2e9]"),
+    ("fix d all plantcell/fluid fluid 1 height 1e-4 colour red", "unknown keyword 'colour'"),
+    ("fix d all plantcell/fluid fluid 1 height 1e-4 density_tolerance 2", "density_tolerance must be in (0, 1)"),
+    ("fix d all plantcell/fluid fluid 1 height", "keyword 'height' needs a value"),
 ]
 
-
-@pytest.mark.parametrize("command,message", FIX_BAD, ids=[m[:40] for _, m in FIX_BAD])
-def test_bad_fix_input(command, message):
-    setup = """
+FLUID_BOX = """
 units si
 dimension 2
 atom_style angle
@@ -215,7 +216,42 @@ create_box 1 box
 create_atoms 1 single 5e-5 5e-5 0 units box
 set atom 1 mol 1
 """
-    assert "Fix plantcell/drying:" in pt.assert_fails(command, message, setup=setup)
+
+
+@pytest.mark.parametrize("command,message", FIX_BAD, ids=[m[:40] for _, m in FIX_BAD])
+def test_bad_fluid_fix_input(command, message):
+    assert "Fix plantcell/fluid:" in pt.assert_fails(command, message, setup=FLUID_BOX)
+
+
+OSMOSIS_BAD = [
+    ("", "keyword 'permeability' (L_p) is required"),
+    ("permeability -1", "permeability L_p must be >= 0, got -1"),
+    ("permeability 0 osmotic 1e5", "osmotic potential Pi must be <= 0, got 100000"),
+    ("permeability 0 area sides", "area must be total or lateral, got 'sides'"),
+    ("permeability 0 colour red", "unknown keyword 'colour'"),
+    ("permeability", "keyword 'permeability' needs a value"),
+]
+
+
+@pytest.mark.parametrize("extra,message", OSMOSIS_BAD, ids=[m[:40] for _, m in OSMOSIS_BAD])
+def test_bad_osmosis_input(extra, message):
+    setup = FLUID_BOX + "fix fl all plantcell/fluid fluid 1 height 1e-4\n"
+    out = pt.assert_fails(f"fix o all plantcell/osmosis {extra}", message, setup=setup)
+    assert "Fix plantcell/osmosis:" in out
+
+
+def test_osmosis_needs_the_fluid_fix():
+    pt.assert_fails("fix o all plantcell/osmosis permeability 0",
+                    "needs fix plantcell/fluid, defined first", setup=FLUID_BOX)
+
+
+def test_fluid_box_needs_only_the_fluid_fix_and_the_pair(lmp):
+    """A plain periodic fluid box: pair plantcell/sph + fix plantcell/fluid, no osmosis, no
+    schedule; at rest with P_T = 0 the mean pressure stays 0 and the density rho0."""
+    ss.fluid_box(lmp, turgor=0.0)
+    lmp.command("run 100 post no")
+    assert lmp.extract_fix("fluid", 0, 1, 0) < 1e-12
+    assert abs(lmp.extract_fix("fluid", 0, 1, 2)) < 1e-6
 
 
 def test_missing_partner_3d_box_and_molecules():
@@ -233,12 +269,13 @@ pair_coeff 1 1 1000 20e6 0.1 6e-6
 comm_modify vel yes
 """
     two_d = base.replace("units si\n", "units si\ndimension 2\n")
-    pt.assert_fails("run 0", "needs fix plantcell/drying (the per-cell registry)", setup=two_d)
-    pt.assert_fails("fix d all plantcell/drying fluid 1 turgor 2e5 permeability 0 height 1e-4",
+    pt.assert_fails("run 0", "needs fix plantcell/fluid (the fluid's integrator and registry)",
+                    setup=two_d)
+    pt.assert_fails("fix d all plantcell/fluid fluid 1 turgor 2e5 height 1e-4",
                     "the cell model is 2-d: use 'dimension 2'", setup=base)
     atomic = two_d.replace("atom_style angle", "atom_style atomic").replace("set atom 1 mol 1\n", "")
-    pt.assert_fails("fix d all plantcell/drying fluid 1 turgor 2e5 permeability 0 height 1e-4",
+    pt.assert_fails("fix d all plantcell/fluid fluid 1 turgor 2e5 height 1e-4",
                     "needs molecule IDs", setup=atomic)
     no_vel = two_d.replace("comm_modify vel yes", "")
-    pt.assert_fails("fix d all plantcell/drying fluid 1 turgor 2e5 permeability 0 height 1e-4\nrun 0",
+    pt.assert_fails("fix d all plantcell/fluid fluid 1 turgor 2e5 height 1e-4\nrun 0",
                     "needs 'comm_modify vel yes'", setup=no_vel)

@@ -1,5 +1,6 @@
 """Tissues: the builder (tools/plantcell/tissue.py), the moisture schedule of fix
-plantcell/drying and compute plantcell/cell (shape metrics with exact answers)."""
+plantcell/fluid, fix plantcell/osmosis, fix plantcell/drying and compute plantcell/cell
+(shape metrics with exact answers)."""
 
 import csv
 import math
@@ -11,11 +12,11 @@ import sys
 import numpy as np
 import pytest
 
-import cell_scenes as cs
-import plantcell_testing as pt
-import scenes
-from cell_scenes import tissue
-from scenes import SI
+from plantcell import testing as pt
+from plantcell import tissue
+from plantcell.scenes import cell as cs
+from plantcell.scenes import wall as scenes
+from plantcell.scenes.wall import SI
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
@@ -124,7 +125,7 @@ special_bonds lj 1 1 1
 mass * 1e-12
 bond_style zero
 bond_coeff 1
-fix drying all plantcell/drying wall 1 fluid 2 turgor 0 permeability 0 height 1e-4
+fix fluid all plantcell/fluid wall 1 fluid 2 turgor 0 height 1e-4
 compute cell all plantcell/cell
 run 0 post no
 """)
@@ -171,14 +172,17 @@ def test_regular_ngon_approaches_circle(lmp, n):
 
 # ------------------------------------------------------------ the schedule ----------------
 
-def run_schedule(tmp_path, extra="", rings=1, n_wall=48, steps=1500, states="1.0 0.6"):
+def run_schedule(tmp_path, extra="", rings=1, n_wall=48, steps=1500, states="1.0 0.6",
+                 osmosis="fix osmosis all plantcell/osmosis permeability 2.5e-6"):
     data, t = cs.make_cell(tmp_path, n_wall=n_wall, rings=rings)
     lmp = pt.new_lammps()
     pt.run_commands(lmp, cs.read_tissue_commands(data) + f"""
 comm_modify vel yes
 neighbor 1e-6 bin
-fix drying all plantcell/drying wall 1 fluid 2 turgor 200e3 permeability 2.5e-6 height 1e-4 &
-    states {states} steps {steps} internal pc_internal output {tmp_path / 'run.csv'} {extra}
+fix fluid all plantcell/fluid wall 1 fluid 2 turgor 200e3 height 1e-4
+{osmosis}
+fix drying all plantcell/drying states {states} steps {steps} internal pc_internal &
+    output {tmp_path / 'run.csv'} {extra}
 fix nve all nve
 fix 2d all enforce2d
 compute cell all plantcell/cell
@@ -222,6 +226,13 @@ def test_case_hardening_dries_outer_cells_first(tmp_path):
         assert xo == pytest.approx(0.6 * (1 - 0.5 * 0.4), rel=1e-9)
 
 
+def fluid_mass(lmp):
+    """Total mass of the fluid particles (type 2), summed from the atoms (1 rank)."""
+    n = lmp.extract_global("nlocal")
+    typ = lmp.numpy.extract_atom("type")[:n]
+    return float(lmp.numpy.extract_atom("rmass")[:n][typ == 2].sum())
+
+
 def test_water_mass_drains_below_turgor(tmp_path):
     """water mass: the 7-cell tissue dried 1.0 -> 0.6 with 2000 steps per state. Eqn (19) then
     drains each cell towards 0.6 of its fresh mass: it ends with less water, a lower pressure
@@ -234,11 +245,10 @@ def test_water_mass_drains_below_turgor(tmp_path):
         lmp, _ = run_schedule(out, extra=f"water {water}", steps=2000)
         try:
             lmp.command("run 0 post no")
-            total0 = lmp.extract_fix("drying", 0, 1, 3)
+            total0 = fluid_mass(lmp)
             lmp.command("run 4000 post no")
-            total = lmp.extract_fix("drying", 0, 1, 3)
-            exchanged = lmp.extract_fix("drying", 0, 1, 4)
-            assert total == pytest.approx(total0 + exchanged, rel=1e-12)
+            exchanged = lmp.extract_fix("osmosis", 0, 0)
+            assert fluid_mass(lmp) == pytest.approx(total0 + exchanged, rel=1e-12)
         finally:
             lmp.close()
         res[water] = list(csv.DictReader(open(out / "run.csv")))[1]
@@ -254,39 +264,55 @@ BAD_FIX = [
     ("states 0 steps 10", "moisture state X/X0 must be in (0, 1], got 0"),
     ("states steps 10", "keyword 'states' needs a list of X/X0 values"),
     ("states 1.0 0.5", "keyword 'states' needs 'steps'"),
-    ("states 1.0 steps 0", "steps (per state) must be an integer >= 1"),
+    ("states 1.0 steps 0", "steps (per state) must be an integer in [1, 1e15], got 0"),
+    ("states 1.0 steps 1e30", "steps (per state) must be an integer in [1, 1e15], got 1e+30"),
+    ("states 1.0 steps 2.5", "steps (per state) must be an integer in [1, 1e15], got 2.5"),
     ("states 1.0 steps 10 settle 1.0", "settle (fraction of a state) must be in [0, 1)"),
     ("states 1.0 steps 10 hardening 2", "hardening must be in [0, 1]"),
     ("states 1.0 steps 10 wall_mass heavy", "wall_mass must be scale or fixed"),
     ("states 1.0 steps 10 internal nosuchgroup", "group 'nosuchgroup' does not exist"),
-    ("output run.csv", "'output' writes one row per state and needs a 'states' list"),
-    ("steps 100", "'steps', 'hardening' and 'water mass' need a 'states' list"),
-    ("water mass", "'steps', 'hardening' and 'water mass' need a 'states' list"),
+    ("states 1.0 steps 10 colour red", "unknown keyword 'colour'"),
+    ("output run.csv", "keyword 'states' (the X/X0 list) is required"),
+    ("steps 100", "keyword 'states' (the X/X0 list) is required"),
     ("states 1.0 steps 10 water wet", "water must be turgor or mass, got 'wet'"),
-    ("states 1.0 steps 10 water mass", "'water mass' drains the cells through eqn (19): needs"),
 ]
+
+SCHEDULE_BOX = scenes.box_commands(SI, 50e-6, ntypes=2) + \
+    "create_atoms 1 single 0 0 0 units box\nset atom 1 mol 1\n"
 
 
 @pytest.mark.parametrize("extra,message", BAD_FIX, ids=[m[:36] for _, m in BAD_FIX])
 def test_bad_schedule_input(extra, message):
-    setup = scenes.box_commands(SI, 50e-6, ntypes=2) + \
-        "create_atoms 1 single 0 0 0 units box\nset atom 1 mol 1\n"
-    cmd = f"fix d all plantcell/drying wall 1 fluid 2 turgor 2e5 permeability 0 height 1e-4 {extra}"
+    setup = SCHEDULE_BOX + "fix fluid all plantcell/fluid wall 1 fluid 2 turgor 2e5 height 1e-4\n"
+    cmd = f"fix d all plantcell/drying {extra}"
     assert "Fix plantcell/drying:" in pt.assert_fails(cmd, message, setup=setup)
 
 
+def test_schedule_needs_the_fluid_fix():
+    pt.assert_fails("fix d all plantcell/drying states 1.0 steps 5",
+                    "needs fix plantcell/fluid (the registry), defined first", setup=SCHEDULE_BOX)
+
+
 def test_schedule_without_wall_type_fails():
-    setup = scenes.box_commands(SI, 50e-6, ntypes=2) + \
-        "create_atoms 1 single 0 0 0 units box\nset atom 1 mol 1\n"
-    pt.assert_fails("fix d all plantcell/drying fluid 2 turgor 2e5 permeability 0 height 1e-4 "
-                    "states 1.0 steps 5", "needs 'wall'", setup=setup)
+    setup = SCHEDULE_BOX + "mass * 1e-12\nfix fluid all plantcell/fluid fluid 2 height 1e-4\n"
+    pt.assert_fails("fix d all plantcell/drying states 1.0 steps 5 wall_mass fixed\nrun 0",
+                    "a moisture schedule needs the wall atom type", setup=setup)
+
+
+def test_water_mass_needs_osmosis(tmp_path):
+    lmp, _ = run_schedule(tmp_path, extra="water mass", osmosis="")
+    try:
+        with pytest.raises(Exception, match="'water mass' drains the cells through eqn"):
+            lmp.command("run 0 post no")
+    finally:
+        lmp.close()
 
 
 def test_compute_bad_input():
     setup = scenes.box_commands(SI, 50e-6, ntypes=2) + \
         "create_atoms 1 single 0 0 0 units box\nset atom 1 mol 1\n"
-    pt.assert_fails("compute c all plantcell/cell", "needs fix plantcell/drying", setup=setup)
-    pt.assert_fails("fix d all plantcell/drying wall 1 fluid 2 turgor 2e5 permeability 0 height "
+    pt.assert_fails("compute c all plantcell/cell", "needs fix plantcell/fluid", setup=setup)
+    pt.assert_fails("fix d all plantcell/fluid wall 1 fluid 2 turgor 2e5 height "
                     "1e-4\ncompute c all plantcell/cell extra", "takes no arguments", setup=setup)
 
 
@@ -303,7 +329,7 @@ def test_wall_ids_not_consecutive_fail(lmp):
 mass * 1e-12
 bond_style zero
 bond_coeff 1
-fix drying all plantcell/drying wall 1 fluid 2 turgor 0 permeability 0 height 1e-4
+fix fluid all plantcell/fluid wall 1 fluid 2 turgor 0 height 1e-4
 run 0 post no
 """)
 

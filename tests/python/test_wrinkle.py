@@ -6,11 +6,10 @@ import math
 import numpy as np
 import pytest
 
-import cell_scenes as cs
-import plantcell_testing as pt
-from plantcell import wrinkle
+from plantcell import testing as pt
+from plantcell import tissue, wrinkle
 from plantcell.dump import frames as dump_frames
-from cell_scenes import tissue
+from plantcell.scenes import cell as cs
 
 
 def ring(r, n=96):

@@ -1,0 +1,576 @@
+/* ----------------------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Contributing authors: the PLANTCELL developers
+
+   fix plantcell/fluid: the cell fluid's integrator. Per step: half steps of the 2-d density
+   rho* (eqns 15-16, velocity Verlet), forward communication of rho*, masses and the viscosity
+   correction, the per-cell reduction (plantcell_wall_geometry.h) into the registry
+   (plantcell_registry.h), the health checks (plantcell_health.h), and the mass exchange of
+   fix plantcell/osmosis. Karunasena et al., Soft Matter 2014, section 2.
+------------------------------------------------------------------------- */
+
+#include "fix_plantcell_fluid.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_plantcell_osmosis.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "pair.h"
+#include "plantcell_atom_store.h"
+#include "plantcell_compat.h"
+#include "plantcell_health.h"
+#include "plantcell_polygon.h"
+#include "plantcell_registry.h"
+#include "plantcell_sph_kernel.h"
+#include "plantcell_utils.h"
+#include "plantcell_wall_geometry.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+#include <utility>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+static const char STYLE[] = "Fix plantcell/fluid";
+static const char *const ATOM_COLUMNS[] = {"pc_rhostar", "pc_drhostar", "pc_visc"};
+// per atom: the state the last force evaluation saw (velocity Verlet's v(n - 1/2), the
+// half-stepped rho*, the mass before the exchange, the viscosity correction of step n - 1)
+static const char FORCE_STATE[] = "pc_forcestate";
+enum { FS_VX, FS_VY, FS_VZ, FS_RHOSTAR, FS_MASS, FS_VISC, FS_N };
+
+/* ----------------------------------------------------------------------
+   fix ID group plantcell/fluid fluid Tf height Z0 [wall Tw] [turgor P_T] [beta B]
+                                [check N] [density_tolerance d]
+------------------------------------------------------------------------- */
+
+FixPlantCellFluid::FixPlantCellFluid(LAMMPS *_lmp, int narg, char **arg) :
+    Fix(_lmp, narg, arg), ftype(0), wtype(0), beta(0.5), rho_ref(0.0), k_mod(0.0), dtf(0.0),
+    check_every(100), leaks_last(0), max_deviation(0.0), rms_density(0.0), stats_step(-1),
+    irho(-1), idrho(-1), ivisc(-1), iforce(-1), force_step(-1), swapped(false), registry(nullptr), geometry(nullptr), checks(nullptr),
+    osmosis(nullptr)
+{
+  using namespace PlantCellUtils;
+  double turgor = 0.0, z0 = 0.0, density_tol = 0.05;
+  int iarg = 3;
+  auto value = [&](const char *key) -> const char * {
+    if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword '{}' needs a value", STYLE, key);
+    return arg[iarg + 1];
+  };
+  while (iarg < narg) {
+    const char *key = arg[iarg];
+    if (strcmp(key, "wall") == 0 || strcmp(key, "fluid") == 0) {
+      const char *v = value(key);
+      const double t = numeric(FLERR, error, STYLE, key, v);
+      if (t != floor(t) || t < 1 || t > atom->ntypes)
+        error->all(FLERR, "{}: {} type must be an atom type 1-{}, got '{}'", STYLE, key,
+                   atom->ntypes, v);
+      (strcmp(key, "wall") == 0 ? wtype : ftype) = (int) t;
+    } else if (strcmp(key, "turgor") == 0) {
+      turgor = numeric(FLERR, error, STYLE, "turgor", value(key));
+      require_non_negative(FLERR, error, STYLE, "turgor P_T", turgor);
+    } else if (strcmp(key, "height") == 0) {
+      z0 = numeric(FLERR, error, STYLE, "height", value(key));
+      require_positive(FLERR, error, STYLE, "height Z0", z0);
+    } else if (strcmp(key, "beta") == 0) {
+      beta = numeric(FLERR, error, STYLE, "beta", value(key));
+      if (beta < 0.0 || beta > 1.0)
+        error->all(FLERR, "{}: beta must be in [0, 1], got {}", STYLE, beta);
+    } else if (strcmp(key, "check") == 0) {
+      const double c = numeric(FLERR, error, STYLE, "check", value(key));
+      if (c != floor(c) || c < 0 || c > 2e9)
+        error->all(FLERR, "{}: check must be an integer in [0, 2e9] (steps), got {}", STYLE, c);
+      check_every = (int) c;
+    } else if (strcmp(key, "density_tolerance") == 0) {
+      density_tol = numeric(FLERR, error, STYLE, "density_tolerance", value(key));
+      if (!(density_tol > 0.0 && density_tol < 1.0))
+        error->all(FLERR, "{}: density_tolerance must be in (0, 1), got {}", STYLE, density_tol);
+    } else
+      error->all(FLERR, "{}: unknown keyword '{}' (see doc/fix_plantcell_fluid.rst)", STYLE, key);
+    iarg += 2;
+  }
+  if (ftype == 0) error->all(FLERR, "{}: keyword 'fluid' (fluid atom type) is required", STYLE);
+  if (wtype == ftype)
+    error->all(FLERR, "{}: wall and fluid must be different atom types, got {} for both", STYLE,
+               wtype);
+  if (z0 <= 0.0) error->all(FLERR, "{}: keyword 'height' (Z0) is required", STYLE);
+  if (!atom->molecule_flag)
+    error->all(FLERR, "{}: needs molecule IDs (cell = molecule): use atom_style angle or full",
+               STYLE);
+  if (domain->dimension != 2)
+    error->all(FLERR, "{}: the cell model is 2-d: use 'dimension 2'", STYLE);
+
+  registry = new PlantCellRegistry(z0, turgor);
+  geometry = new PlantCellWallGeometry(lmp, STYLE, wtype, ftype, beta);
+  checks = new PlantCellHealth(lmp, STYLE, geometry, density_tol);
+  ncell_grow();
+
+  restart_global = 1;
+  comm_forward = 3;
+  scalar_flag = 1;
+  extscalar = 0;
+  vector_flag = 1;
+  size_vector = 4;
+  extvector = 0;
+  array_flag = 1;
+  size_array_cols = NCOL;
+  extarray = 0;
+  global_freq = 1;
+
+  fill_masses(false);
+}
+
+/* ----------------------------------------------------------------------
+   after the constructor (a fix may create other fixes only here)
+------------------------------------------------------------------------- */
+
+void FixPlantCellFluid::post_constructor()
+{
+  ensure_atom_state(lmp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixPlantCellFluid::~FixPlantCellFluid()
+{
+  delete checks;
+  delete geometry;
+  delete registry;
+}
+
+/* ----------------------------------------------------------------------
+   the per-atom fluid state lives in a fix property/atom (LAMMPS migrates it, keeps it in
+   restart and data files); created here or by pair plantcell/sph (before read_data), and
+   again after read_restart, which restores the values but not the fix
+------------------------------------------------------------------------- */
+
+void FixPlantCellFluid::ensure_atom_state(LAMMPS *lmp)
+{
+  PlantCellAtomStore::ensure(lmp, true);
+}
+
+void FixPlantCellFluid::fetch_atom_state()
+{
+  int *idx[3] = {&irho, &idrho, &ivisc};
+  for (int k = 0; k < 3; k++) {
+    int flag, cols;
+    *idx[k] = atom->find_custom(ATOM_COLUMNS[k], flag, cols);
+    if (*idx[k] < 0 || flag != 1 || cols != 0)
+      error->all(FLERR, "{}: per-atom value d_{} is missing (fix {}: do not unfix it)", STYLE,
+                 ATOM_COLUMNS[k], PlantCellAtomStore::FIX_ID);
+  }
+  int flag, cols;
+  iforce = atom->find_custom(FORCE_STATE, flag, cols);
+  if (iforce < 0 || flag != 1 || cols != FS_N)
+    error->all(FLERR, "{}: per-atom value d2_{} is missing (fix {}: do not unfix it)", STYLE,
+               FORCE_STATE, PlantCellAtomStore::FIX_ID);
+}
+
+double *FixPlantCellFluid::rhostar() const
+{
+  return atom->dvector[irho];
+}
+double *FixPlantCellFluid::drhostar() const
+{
+  return atom->dvector[idrho];
+}
+double *FixPlantCellFluid::visc_corr() const
+{
+  return atom->dvector[ivisc];
+}
+
+/* ----------------------------------------------------------------------
+   number of cells = largest molecule ID; every atom of the group needs one >= 1
+------------------------------------------------------------------------- */
+
+int FixPlantCellFluid::ncell_grow()
+{
+  tagint mmax = 0, mmax_all = 0;
+  int bad = 0, bad_all = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    if (atom->molecule[i] < 1) bad = 1;
+    mmax = MAX(mmax, atom->molecule[i]);
+  }
+  MPI_Allreduce(&bad, &bad_all, 1, MPI_INT, MPI_MAX, world);
+  if (bad_all) error->all(FLERR, "{}: every atom needs a molecule (cell) ID >= 1", STYLE);
+  MPI_Allreduce(&mmax, &mmax_all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  if (mmax_all < 1) error->all(FLERR, "{}: no atom has a molecule (cell) ID >= 1", STYLE);
+  if (mmax_all > 10000000)
+    error->all(FLERR, "{}: molecule IDs up to {} are too many cells", STYLE, mmax_all);
+  registry->resize((int) mmax_all);
+  p_mean.resize(mmax_all + 1, 0.0);
+  size_array_rows = (int) mmax_all;
+  return (int) mmax_all;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixPlantCellFluid::setmask()
+{
+  return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE | END_OF_STEP;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellFluid::init()
+{
+  const int ncell = ncell_grow();    // cells may have been added since the fix was defined
+  int count = 0;
+  for (int i = 0; i < modify->nfix; i++)
+    if (strcmp(modify->fix[i]->style, style) == 0) count++;
+  if (count > 1) error->all(FLERR, "{}: only one instance is allowed, found {}", STYLE, count);
+  ensure_atom_state(lmp);
+  fetch_atom_state();
+  osmosis = dynamic_cast<FixPlantCellOsmosis *>(
+      PlantCellUtils::find_fix_style(modify, "plantcell/osmosis"));
+
+  Pair *sph = force->pair_match("plantcell/sph", 1, 0);
+  bigint nf = 0, nf_all = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->type[i] == ftype) nf++;
+  MPI_Allreduce(&nf, &nf_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nf_all > 0 && !atom->rmass_flag)
+    error->all(FLERR, "{}: fluid needs per-atom masses (rmass); pair_style plantcell/sph creates "
+               "them", STYLE);
+  if (nf_all > 0 && !sph)
+    error->all(FLERR, "{}: fluid atoms of type {} need pair_style plantcell/sph", STYLE, ftype);
+  if (sph) {
+    int dim = 0;
+    auto rho0_arr = static_cast<double **>(sph->extract("rho0", dim));
+    auto k_arr = static_cast<double **>(sph->extract("K", dim));
+    if (!rho0_arr || !k_arr || dim != 2)
+      error->all(FLERR, "{}: cannot read rho0 and K from pair plantcell/sph", STYLE);
+    rho_ref = rho0_arr[ftype][ftype];
+    k_mod = k_arr[ftype][ftype];
+    if (!(rho_ref > 0.0))
+      error->all(FLERR, "{}: pair plantcell/sph has no coefficients for fluid type {} {}", STYLE,
+                 ftype, ftype);
+  }
+  dtf = 0.5 * update->dt;
+  geometry->init(ncell);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellFluid::swap_force_state()
+{
+  double **v = atom->v, **fs = atom->darray[iforce];
+  double *rs = rhostar(), *vc = visc_corr(), *rmass = atom->rmass;
+  for (int i = 0; i < atom->nlocal; i++) {
+    double *s = fs[i];
+    std::swap(v[i][0], s[FS_VX]);
+    std::swap(v[i][1], s[FS_VY]);
+    std::swap(v[i][2], s[FS_VZ]);
+    std::swap(rs[i], s[FS_RHOSTAR]);
+    if (rmass) std::swap(rmass[i], s[FS_MASS]);
+  }
+  // the correction: in, the last step's; out, the one the setup forces computed again (the
+  // same) stays, and the saved one keeps the last step's for a further setup at this step
+  if (!swapped) {
+    visc_in.resize(atom->nlocal);
+    for (int i = 0; i < atom->nlocal; i++) {
+      visc_in[i] = fs[i][FS_VISC];
+      std::swap(vc[i], fs[i][FS_VISC]);
+    }
+  } else
+    for (int i = 0; i < atom->nlocal && i < (int) visc_in.size(); i++) fs[i][FS_VISC] = visc_in[i];
+  swapped = !swapped;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellFluid::reset_dt()
+{
+  dtf = 0.5 * update->dt;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellFluid::setup(int /*vflag*/)
+{
+  if (swapped) swap_force_state();    // back to the state at the end of the step
+  end_of_step();
+}
+
+/* ----------------------------------------------------------------------
+   first call: fill unset masses from per-type masses, rho* = Z0 rho0 and no viscosity
+   correction (1) where the per-atom state is still unset (0)
+------------------------------------------------------------------------- */
+
+void FixPlantCellFluid::setup_pre_force(int vflag)
+{
+  // A run that continues one at the step it stopped (a second 'run', or a restart) evaluates
+  // the forces of that step with the state the uninterrupted run used for them (velocity
+  // Verlet's v(n - 1/2), rho* after its first half step, the mass before the exchange, the
+  // last correction), so that it takes the same steps; setup() swaps the end-of-step state back
+  if (force_step == update->ntimestep) {
+    swap_force_state();
+    comm->forward_comm();
+  }
+  fill_masses(true);
+  double *rs = rhostar(), *vc = visc_corr();
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (atom->type[i] != ftype) continue;
+    if (rs[i] <= 0.0) rs[i] = registry->z0() * rho_ref;
+    if (vc[i] <= 0.0) vc[i] = 1.0;
+  }
+  pre_force(vflag);
+}
+
+/* ----------------------------------------------------------------------
+   per-atom masses still 0 (atoms read or created after pair_style plantcell/sph made them)
+   take the per-type mass; done when the fix is defined (so that e.g. 'velocity create'
+   after it sees real masses) and again at setup, where a missing mass is an error
+------------------------------------------------------------------------- */
+
+void FixPlantCellFluid::fill_masses(bool required)
+{
+  if (!atom->rmass_flag) return;
+  double *rmass = atom->rmass;
+  int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (rmass[i] > 0.0) continue;
+    if (atom->mass && atom->mass_setflag[type[i]] && atom->mass[type[i]] > 0.0)
+      rmass[i] = atom->mass[type[i]];
+    else if (required)
+      error->one(FLERR, "{}: atom {} has no mass: set it per type ('mass') or per atom", STYLE,
+                 atom->tag[i]);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellFluid::initial_integrate(int /*vflag*/)
+{
+  // eqn (16) half step; velocity Verlet: rho*(t+dt) = rho*(t) + dt/2 [D(t) + D(t+dt)]
+  double *rs = rhostar(), *drs = drhostar();
+  int *type = atom->type;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (type[i] == ftype) rs[i] += dtf * drs[i];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellFluid::pre_force(int /*vflag*/)
+{
+  if (!swapped) {
+    double **v = atom->v, **fs = atom->darray[iforce];
+    const double *rs = rhostar(), *vc = visc_corr(), *rmass = atom->rmass;
+    for (int i = 0; i < atom->nlocal; i++) {
+      double *s = fs[i];
+      s[FS_VX] = v[i][0];
+      s[FS_VY] = v[i][1];
+      s[FS_VZ] = v[i][2];
+      s[FS_RHOSTAR] = rs[i];
+      s[FS_MASS] = rmass ? rmass[i] : 0.0;
+      s[FS_VISC] = vc[i];
+    }
+    force_step = update->ntimestep;
+  }
+  PlantCellCompat::forward_comm(comm, this);
+  const auto dev = geometry->update(*registry, rhostar(), rho_ref);
+  max_deviation = dev.value;
+  checks->check_step(dev, *registry);
+}
+
+/* ----------------------------------------------------------------------
+   second half step of rho*, then the osmotic mass exchange of eqn (19): the mass changes
+   and rho* with it (the third term of eqn 15)
+------------------------------------------------------------------------- */
+
+void FixPlantCellFluid::final_integrate()
+{
+  double *rs = rhostar(), *drs = drhostar();
+  double *rmass = atom->rmass;
+  int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++)
+    if (type[i] == ftype) rs[i] += dtf * drs[i];
+  if (!osmosis) return;
+  dm.assign(nlocal, 0.0);
+  if (!osmosis->exchange(update->dt, dm.data())) return;
+  for (int i = 0; i < nlocal; i++) {
+    if (dm[i] == 0.0) continue;
+    const double mnew = rmass[i] + dm[i];
+    rs[i] *= mnew / rmass[i];
+    rmass[i] = mnew;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellFluid::end_of_step()
+{
+  if (check_every > 0 && update->ntimestep % check_every == 0) {
+    leaks_last = checks->count_leaks(registry->ncell());
+    if (leaks_last > 0)
+      error->all(FLERR, "{}: leak: {} fluid particle(s) outside their cell wall at step {}", STYLE,
+                 leaks_last, update->ntimestep);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixPlantCellFluid::pressure_of(int i) const
+{
+  const tagint c = atom->molecule[i];
+  const double rho = rhostar()[i] / registry->geometry().z[c];
+  return PlantCellSPH::pressure(rho, rho_ref, k_mod, registry->schedule().turgor[c]);
+}
+
+/* ----------------------------------------------------------------------
+   per-cell mean pressure and the rms density deviation of the fluid: only when an output
+   asks (thermo, fix ave/time, Python all call this on every rank), once per step
+------------------------------------------------------------------------- */
+
+void FixPlantCellFluid::fluid_statistics()
+{
+  if (stats_step == update->ntimestep) return;
+  stats_step = update->ntimestep;
+  const int ncell = registry->ncell(), n1 = ncell + 1;
+  const auto &g = registry->geometry();
+  std::vector<double> sums(n1 + 1, 0.0);
+  const double *rs = rhostar();
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (atom->type[i] != ftype) continue;
+    const tagint c = atom->molecule[i];
+    const double rho = rs[i] / g.z[c];
+    sums[c] += PlantCellSPH::pressure(rho, rho_ref, k_mod, registry->schedule().turgor[c]);
+    sums[n1] += (rho / rho_ref - 1.0) * (rho / rho_ref - 1.0);
+  }
+  MPI_Allreduce(MPI_IN_PLACE, sums.data(), n1 + 1, MPI_DOUBLE, MPI_SUM, world);
+  double nf_all = 0.0;
+  for (int c = 1; c <= ncell; c++) nf_all += g.nfluid[c];
+  rms_density = nf_all > 0 ? sqrt(sums[n1] / nf_all) : 0.0;
+  for (int c = 1; c <= ncell; c++) p_mean[c] = sums[c] / MAX(1, g.nfluid[c]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixPlantCellFluid::compute_scalar()
+{
+  return max_deviation;
+}
+
+/* ----------------------------------------------------------------------
+   1 largest |rho/rho0 - 1|, 2 leaks at the last check, 3 mean fluid pressure,
+   4 total fluid mass
+------------------------------------------------------------------------- */
+
+double FixPlantCellFluid::compute_vector(int n)
+{
+  if (n == 0) return max_deviation;
+  if (n == 1) return leaks_last;
+  fluid_statistics();
+  const auto &g = registry->geometry();
+  double psum = 0.0, msum = 0.0, nf = 0.0;
+  for (int c = 1; c <= registry->ncell(); c++) {
+    psum += p_mean[c] * g.nfluid[c];
+    nf += g.nfluid[c];
+    msum += g.mfluid[c];
+  }
+  if (n == 2) return nf > 0 ? psum / nf : 0.0;
+  return msum;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixPlantCellFluid::compute_array(int i, int j)
+{
+  const int c = i + 1;
+  const auto &g = registry->geometry();
+  switch (j) {
+    case COL_AREA:
+      return g.area[c];
+    case COL_PERIMETER:
+      return g.perimeter[c];
+    case COL_DIAMETER:
+      return PlantCellPolygon::diameter(g.area[c]);
+    case COL_Z:
+      return g.z[c];
+    case COL_DRATIO:
+      return g.d_ratio[c];
+    case COL_NFLUID:
+      return g.nfluid[c];
+    case COL_MFLUID:
+      return g.mfluid[c];
+    default:
+      fluid_statistics();
+      return p_mean[c];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   global restart: per cell the fresh perimeter and diameter and the reference point of the
+   polygon sums (the per-atom state is in fix property/atom PLANTCELL_FLUID)
+------------------------------------------------------------------------- */
+
+void FixPlantCellFluid::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  const auto &g = registry->geometry();
+  std::vector<double> buf = {(double) registry->ncell(), (double) force_step};
+  for (int c = 1; c <= registry->ncell(); c++)
+    buf.insert(buf.end(), {g.perimeter0[c], g.diameter0[c], g.ref_x[c], g.ref_y[c]});
+  int size = (int) (buf.size() * sizeof(double));
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(buf.data(), sizeof(double), buf.size(), fp);
+}
+
+void FixPlantCellFluid::restart(char *buf)
+{
+  auto *list = reinterpret_cast<double *>(buf);
+  const int n = (int) list[0];
+  if (n != registry->ncell())
+    error->all(FLERR, "{}: restart file has {} cells, this system {}", STYLE, n,
+               registry->ncell());
+  force_step = (bigint) list[1];
+  auto &g = registry->geometry_rw();
+  for (int c = 1, m = 2; c <= n; c++) {
+    g.perimeter0[c] = list[m++];
+    g.diameter0[c] = list[m++];
+    g.ref_x[c] = list[m++];
+    g.ref_y[c] = list[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixPlantCellFluid::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
+                                         int * /*pbc*/)
+{
+  const double *rs = rhostar(), *vc = visc_corr();
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    buf[m++] = rs[list[k]];
+    buf[m++] = atom->rmass[list[k]];
+    buf[m++] = vc[list[k]];
+  }
+  return m;
+}
+
+void FixPlantCellFluid::unpack_forward_comm(int n, int first, double *buf)
+{
+  double *rs = rhostar(), *vc = visc_corr();
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    rs[i] = buf[m++];
+    atom->rmass[i] = buf[m++];
+    vc[i] = buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixPlantCellFluid::memory_usage()
+{
+  return (double) dm.capacity() * sizeof(double) + 20.0 * (registry->ncell() + 1) * sizeof(double);
+}

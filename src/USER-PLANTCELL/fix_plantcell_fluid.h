@@ -1,0 +1,101 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Contributing authors: the PLANTCELL developers
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(plantcell/fluid,FixPlantCellFluid);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_PLANTCELL_FLUID_H
+#define LMP_FIX_PLANTCELL_FLUID_H
+
+#include "fix.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+class PlantCellRegistry;
+class PlantCellWallGeometry;
+class PlantCellHealth;
+
+// The cell fluid's integrator: owns the per-cell registry and the fluid's density and mass,
+// reduces the cells' geometry once per step, runs the health checks, and calls fix
+// plantcell/osmosis (if defined) for the mass exchange of eqn (19).
+class FixPlantCellFluid : public Fix {
+ public:
+  FixPlantCellFluid(class LAMMPS *, int, char **);
+  ~FixPlantCellFluid() override;
+  void post_constructor() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void setup_pre_force(int) override;
+  void initial_integrate(int) override;
+  void pre_force(int) override;
+  void final_integrate() override;
+  void end_of_step() override;
+  void reset_dt() override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+  double compute_array(int, int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  double memory_usage() override;
+
+  // per-atom state: a fix property/atom with these columns (created by whichever of the pair
+  // style and this fix comes first, so that read_data can fill it)
+  static void ensure_atom_state(class LAMMPS *);
+  double *rhostar() const;     // 2-d density rho* = Z rho (eqn 15)
+  double *drhostar() const;    // its rate, eqn (16) (written by pair plantcell/sph)
+  double *visc_corr() const;   // viscous Laplacian correction (written by pair plantcell/sph)
+
+  const PlantCellRegistry &cells() const { return *registry; }
+  PlantCellRegistry &cells_rw() { return *registry; }    // fix plantcell/drying: its block
+  PlantCellHealth &health() { return *checks; }
+  int fluid_type() const { return ftype; }
+  int wall_type() const { return wtype; }
+  double rho0() const { return rho_ref; }
+  double k_eos() const { return k_mod; }
+  double pressure_of(int i) const;     // P of eqn (14) of fluid atom i
+  void fluid_statistics();             // per-cell mean pressure, rms density (once per step)
+  double mean_pressure(int c) const { return p_mean[c]; }
+  double density_rms() const { return rms_density; }
+  double density_deviation() const { return max_deviation; }
+  int ncell_grow();    // grow the registry to the largest molecule ID; returns the count
+
+  // per-cell array columns
+  enum { COL_AREA, COL_PERIMETER, COL_DIAMETER, COL_Z, COL_DRATIO, COL_NFLUID, COL_MFLUID,
+         COL_PMEAN, NCOL };
+
+ protected:
+  int ftype, wtype;
+  double beta, rho_ref, k_mod, dtf;
+  int check_every, leaks_last;
+  double max_deviation, rms_density;
+  bigint stats_step;
+  int irho, idrho, ivisc;    // indices of the per-atom columns in atom->dvector
+  int iforce;                // and of the state of the last force evaluation (darray)
+  bigint force_step;         // the step of that evaluation (-1: none)
+  bool swapped;              // setup: the atoms hold the force state, the end-of-step one saved
+  PlantCellRegistry *registry;
+  PlantCellWallGeometry *geometry;
+  PlantCellHealth *checks;
+  class FixPlantCellOsmosis *osmosis;
+  std::vector<double> p_mean, dm, visc_in;
+
+  void fetch_atom_state();
+  void swap_force_state();
+  void fill_masses(bool required);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,135 @@
+/* ----------------------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Contributing authors: the PLANTCELL developers
+------------------------------------------------------------------------- */
+
+#include "plantcell_health.h"
+
+#include "atom.h"
+#include "domain.h"
+#include "error.h"
+#include "plantcell_registry.h"
+#include "update.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+PlantCellHealth::PlantCellHealth(LAMMPS *_lmp, const char *_style,
+                                 PlantCellWallGeometry *_geometry, double _tol) :
+    Pointers(_lmp),
+    style(_style), geom(_geometry), density_tol(_tol)
+{
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PlantCellHealth::check_step(const PlantCellWallGeometry::Deviation &dev,
+                                 const PlantCellRegistry &cells)
+{
+  if (dev.value >= 1e300)
+    error->all(FLERR, "{}: non-finite value at atom {} step {}: unstable, reduce the time step",
+               style, dev.tag, update->ntimestep);
+  if (dev.value > density_tol)
+    error->all(FLERR,
+               "{}: density off by {:.3g} % at atom {} step {} (limit {:.3g} %): dt > CFL or leak",
+               style, 100.0 * dev.value, dev.tag, update->ntimestep, 100.0 * density_tol);
+  const auto &g = cells.geometry();
+  for (int c = 1; c <= cells.ncell(); c++)
+    if (g.perimeter[c] > 0.0 && g.area[c] <= 0.0)
+      error->all(FLERR, "{}: cell {} wall area {} <= 0 at step {}: wall IDs must run "
+                 "counter-clockwise, or the wall folded over",
+                 style, c, g.area[c], update->ntimestep);
+}
+
+/* ----------------------------------------------------------------------
+   even-odd rule: is point p inside the polygon made of the given edges of `all`
+------------------------------------------------------------------------- */
+
+bool PlantCellHealth::inside_polygon(const double *p, const std::vector<double> &all,
+                                     const std::vector<int> &edges)
+{
+  bool in = false;
+  for (int e : edges) {
+    const double x1 = all[e + 1], y1 = all[e + 2], x2 = all[e + 3], y2 = all[e + 4];
+    if ((y1 > p[1]) != (y2 > p[1]) && p[0] < x1 + (p[1] - y1) * (x2 - x1) / (y2 - y1)) in = !in;
+  }
+  return in;
+}
+
+/* ----------------------------------------------------------------------
+   every rank gets all wall edges once (n_cells x N_w x 5 doubles) and tests its fluid
+------------------------------------------------------------------------- */
+
+int PlantCellHealth::count_leaks(int ncell)
+{
+  std::vector<double> all;
+  geom->gather_edges(all);
+  std::vector<std::vector<int>> by_cell(ncell + 1);
+  for (size_t e = 0; e < all.size(); e += 5) by_cell[(int) all[e]].push_back((int) e);
+
+  const int ftype = geom->fluid_type();
+  int outside = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (atom->type[i] != ftype) continue;
+    const auto &list = by_cell[atom->molecule[i]];
+    if (list.empty()) continue;
+    double p[3];
+    domain->unmap(atom->x[i], atom->image[i], p);
+    if (!inside_polygon(p, all, list)) outside++;
+  }
+  int total = 0;
+  MPI_Allreduce(&outside, &total, 1, MPI_INT, MPI_SUM, world);
+  return total;
+}
+
+/* ----------------------------------------------------------------------
+   cell-cell interpenetrations: wall particles inside another cell's wall polygon
+   (bounding boxes first)
+------------------------------------------------------------------------- */
+
+int PlantCellHealth::count_intrusions(int ncell)
+{
+  std::vector<double> all;
+  geom->gather_edges(all);
+  std::vector<double> box(4 * (ncell + 1), 0.0);
+  std::vector<int> has(ncell + 1, 0);
+  std::vector<std::vector<int>> by_cell(ncell + 1);
+  for (size_t e = 0; e < all.size(); e += 5) {
+    const int c = (int) all[e];
+    by_cell[c].push_back((int) e);
+    double *b = &box[4 * c];
+    for (int k = 0; k < 2; k++) {
+      const double ex = all[e + 1 + 2 * k], ey = all[e + 2 + 2 * k];
+      if (!has[c]) {
+        b[0] = b[1] = ex;
+        b[2] = b[3] = ey;
+        has[c] = 1;
+      }
+      b[0] = MIN(b[0], ex);
+      b[1] = MAX(b[1], ex);
+      b[2] = MIN(b[2], ey);
+      b[3] = MAX(b[3], ey);
+    }
+  }
+  const int wtype = geom->wall_type();
+  int inside = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (atom->type[i] != wtype) continue;
+    double p[3];
+    domain->unmap(atom->x[i], atom->image[i], p);
+    for (int c = 1; c <= ncell; c++) {
+      if (c == atom->molecule[i] || !has[c]) continue;
+      const double *b = &box[4 * c];
+      if (p[0] < b[0] || p[0] > b[1] || p[1] < b[2] || p[1] > b[3]) continue;
+      if (inside_polygon(p, all, by_cell[c])) inside++;
+    }
+  }
+  int total = 0;
+  MPI_Allreduce(&inside, &total, 1, MPI_INT, MPI_SUM, world);
+  return total;
+}

@@ -1,0 +1,46 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Contributing authors: the PLANTCELL developers
+
+   The health checks that stop a failing run, in the order that finds the true cause first:
+   non-finite values, then the fluid density, then the wall polygons (area), then leaks (fluid
+   outside its cell's wall) and intrusions (wall particles inside another cell). Owned by fix
+   plantcell/fluid; fix plantcell/drying asks for leaks and intrusions at the end of each state.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PLANTCELL_HEALTH_H
+#define LMP_PLANTCELL_HEALTH_H
+
+#include "plantcell_wall_geometry.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PlantCellHealth : protected Pointers {
+ public:
+  PlantCellHealth(class LAMMPS *, const char *style, PlantCellWallGeometry *geometry,
+                  double density_tolerance);
+
+  // every step, after the reduction: stop on a non-finite value, a density outside
+  // rho0 (1 +- tolerance) or a wall polygon with no area
+  void check_step(const PlantCellWallGeometry::Deviation &dev, const PlantCellRegistry &cells);
+  // fluid particles outside their own cell's wall polygon (even-odd rule)
+  int count_leaks(int ncell);
+  // wall particles inside another cell's wall polygon
+  int count_intrusions(int ncell);
+  double tolerance() const { return density_tol; }
+
+ private:
+  const char *style;
+  PlantCellWallGeometry *geom;
+  double density_tol;
+  static bool inside_polygon(const double *p, const std::vector<double> &all,
+                             const std::vector<int> &edges);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

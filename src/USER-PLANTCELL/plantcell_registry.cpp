@@ -1,0 +1,73 @@
+/* ----------------------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Contributing authors: the PLANTCELL developers
+------------------------------------------------------------------------- */
+
+#include "plantcell_registry.h"
+
+#include "plantcell_polygon.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+void PlantCellRegistry::resize(int n)
+{
+  if (n <= n_) return;
+  const int n1 = n + 1;
+  for (auto *v : {&geom_.area, &geom_.perimeter, &geom_.cx, &geom_.cy, &geom_.major, &geom_.minor,
+                  &geom_.ref_x, &geom_.ref_y, &geom_.perimeter0, &geom_.diameter0, &geom_.mfluid})
+    v->resize(n1, 0.0);
+  geom_.z.resize(n1, z0_);
+  geom_.d_ratio.resize(n1, 1.0);
+  geom_.nfluid.resize(n1, 0);
+  sched_.turgor.resize(n1, turgor0_);
+  sched_.moisture.resize(n1, 1.0);
+  sched_.target_mass.resize(n1, 0.0);
+  sched_.internal.resize(n1, 1);
+  if (!sched_.fresh.empty()) sched_.fresh.resize(NQ * n1, 0.0);
+  n_ = n;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PlantCellRegistry::cell_quantities(int c, double *q) const
+{
+  using namespace PlantCellPolygon;
+  const double a = std::fmax(geom_.area[c], 0.0);
+  q[Q_AREA] = a;
+  q[Q_DIAMETER] = diameter(a);
+  q[Q_PERIMETER] = geom_.perimeter[c];
+  q[Q_ROUNDNESS] = roundness(a, geom_.perimeter[c]);
+  q[Q_ELONGATION] = elongation(geom_.major[c], geom_.minor[c]);
+  q[Q_COMPACTNESS] = compactness(a, geom_.major[c]);
+  q[Q_FLUID_MASS] = geom_.mfluid[c];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PlantCellRegistry::internal_means(const std::vector<double> &ref, double *mean,
+                                       double *sd) const
+{
+  double sum[NQ] = {0}, sq[NQ] = {0}, q[NQ];
+  int n = 0;
+  for (int c = 1; c <= n_; c++) {
+    if (!sched_.internal[c] || geom_.perimeter[c] <= 0.0) continue;
+    cell_quantities(c, q);
+    for (int k = 0; k < NQ; k++) {
+      const double r = ref.empty() ? 1.0 : ref[NQ * c + k];
+      const double v = (r != 0.0) ? q[k] / r : 0.0;
+      sum[k] += v;
+      sq[k] += v * v;
+    }
+    n++;
+  }
+  for (int k = 0; k < NQ; k++) {
+    mean[k] = n ? sum[k] / n : 0.0;
+    sd[k] = (n > 1) ? std::sqrt(std::fmax(0.0, (sq[k] - n * mean[k] * mean[k]) / (n - 1))) : 0.0;
+  }
+}

@@ -1,0 +1,80 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Contributing authors: the PLANTCELL developers
+
+   The per-cell registry: every per-cell value of the model, indexed by cell = molecule ID
+   (1..ncell; index 0 unused). A plain class, owned by fix plantcell/fluid. Each block has one
+   writer; everyone else reads it through the const accessors:
+     geometry  (wall polygon, fluid count and mass, Z, D/D0)   fix plantcell/fluid, every step
+     schedule  (P_T, X/X0, wall switches, target mass, fresh)   fix plantcell/drying
+   Fix plantcell/osmosis keeps its own values (L_p, Pi, A_c, mass exchanged).
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PLANTCELL_REGISTRY_H
+#define LMP_PLANTCELL_REGISTRY_H
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PlantCellRegistry {
+ public:
+  // the per-cell shape quantities of cell_quantities(), in this order
+  enum Quantity { Q_AREA, Q_DIAMETER, Q_PERIMETER, Q_ROUNDNESS, Q_ELONGATION, Q_COMPACTNESS,
+                  Q_FLUID_MASS, NQ };
+
+  struct Geometry {
+    std::vector<double> area, perimeter;         // wall polygon (shoelace, counter-clockwise)
+    std::vector<double> cx, cy, major, minor;    // centroid, full axes of the moment ellipse
+    std::vector<double> ref_x, ref_y;            // reference point of the sums (last centroid)
+    std::vector<double> perimeter0, diameter0;   // fresh geometry (first step with a wall)
+    std::vector<double> z;                       // cell height Z, eqn (18)
+    std::vector<double> d_ratio;                 // D / D0, eqn (13): h = D/D0 h0
+    std::vector<int> nfluid;                     // fluid particles
+    std::vector<double> mfluid;                  // fluid mass
+  };
+
+  struct Schedule {
+    std::vector<double> turgor;         // P_T, eqn (14)
+    std::vector<double> moisture;       // nominal X/X0 of eqn (8)
+    std::vector<double> target_mass;    // 'water mass': fluid mass to drain to, 0 = none
+    std::vector<int> internal;          // 1: the cell counts in the internal means
+    std::vector<double> fresh;          // NQ per cell at the end of the fresh state, or empty
+    int bending_on = 1, contraction_on = 1;    // off in a state's settling phase
+    double contraction_scale = 1.0;            // 0 -> 1: contraction ramped in after settling
+  };
+
+  PlantCellRegistry(double z0, double turgor0) : z0_(z0), turgor0_(turgor0) {}
+
+  int ncell() const { return n_; }
+  void resize(int n);    // grow to n cells; new cells get the defaults (Z0, P_T0, X/X0 = 1)
+  double z0() const { return z0_; }
+  double turgor0() const { return turgor0_; }
+
+  const Geometry &geometry() const { return geom_; }
+  const Schedule &schedule() const { return sched_; }
+  Geometry &geometry_rw() { return geom_; }    // fix plantcell/fluid only
+  Schedule &schedule_rw() { return sched_; }    // fix plantcell/drying only
+
+  // A, D, P, R, EL, C and fluid mass of cell c (see plantcell_polygon.h)
+  void cell_quantities(int c, double *q) const;
+  // mean and standard deviation over the internal cells of each quantity divided by its
+  // reference value (ref: NQ per cell, or empty for the absolute values)
+  void internal_means(const std::vector<double> &ref, double *mean, double *sd) const;
+  double fresh_fluid_mass(int c) const
+  {
+    return sched_.fresh.empty() ? 0.0 : sched_.fresh[NQ * c + Q_FLUID_MASS];
+  }
+
+ private:
+  int n_ = 0;
+  double z0_, turgor0_;
+  Geometry geom_;
+  Schedule sched_;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,212 @@
+/* ----------------------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Contributing authors: the PLANTCELL developers
+------------------------------------------------------------------------- */
+
+#include "plantcell_wall_geometry.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "neighbor.h"
+#include "plantcell_polygon.h"
+#include "plantcell_registry.h"
+#include "plantcell_wall_law.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+namespace Poly = PlantCellPolygon;
+
+enum { SUM_NFLUID = Poly::NSUM, SUM_MFLUID, NSUM };
+
+/* ---------------------------------------------------------------------- */
+
+PlantCellWallGeometry::PlantCellWallGeometry(LAMMPS *_lmp, const char *_style, int _wall,
+                                             int _fluid, double _beta) :
+    Pointers(_lmp),
+    style(_style), wtype(_wall), ftype(_fluid), beta(_beta)
+{
+}
+
+/* ----------------------------------------------------------------------
+   wall particles of a cell must be numbered consecutively: tag range per cell
+------------------------------------------------------------------------- */
+
+void PlantCellWallGeometry::init(int ncell)
+{
+  const int n1 = ncell + 1;
+  tag_min.assign(n1, MAXTAGINT);
+  tag_max.assign(n1, 0);
+  std::vector<bigint> nwall(n1, 0), nwall_all(n1, 0);
+  int bad = 0;
+  tagint bad_tag = 0, bad_mol = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (atom->type[i] != wtype) continue;
+    const tagint c = atom->molecule[i];
+    if (c < 1 || c > ncell) {
+      bad = 1;
+      bad_tag = atom->tag[i];
+      bad_mol = c;
+      continue;
+    }
+    tag_min[c] = MIN(tag_min[c], atom->tag[i]);
+    tag_max[c] = MAX(tag_max[c], atom->tag[i]);
+    nwall[c]++;
+  }
+  if (bad)
+    error->one(FLERR, "{}: wall atom {} has molecule ID {} outside 1-{}", style, bad_tag, bad_mol,
+               ncell);
+  MPI_Allreduce(MPI_IN_PLACE, tag_min.data(), n1, MPI_LMP_TAGINT, MPI_MIN, world);
+  MPI_Allreduce(MPI_IN_PLACE, tag_max.data(), n1, MPI_LMP_TAGINT, MPI_MAX, world);
+  MPI_Allreduce(nwall.data(), nwall_all.data(), n1, MPI_LMP_BIGINT, MPI_SUM, world);
+  for (int c = 1; c <= ncell; c++)
+    if (nwall_all[c] > 0 && (bigint) (tag_max[c] - tag_min[c] + 1) != nwall_all[c])
+      error->all(FLERR, "{}: cell {}: its {} wall particles need consecutive atom IDs, found {}-{}",
+                 style, c, nwall_all[c], tag_min[c], tag_max[c]);
+}
+
+/* ----------------------------------------------------------------------
+   entry n of the bond list as a directed wall edge p -> q of the counter-clockwise polygon
+   of cell c (unwrapped coordinates, anchored at the local atom of the entry); false if it
+   is no wall bond or (newton_bond off) the other rank counts it. Counter-clockwise is
+   increasing atom ID, closing from the last to the first.
+------------------------------------------------------------------------- */
+
+bool PlantCellWallGeometry::wall_edge(int n, tagint &c, double *pq) const
+{
+  int **bondlist = neighbor->bondlist;
+  const int i0 = bondlist[n][0], i1 = bondlist[n][1];    // i0 is local
+  int *type = atom->type;
+  tagint *tag = atom->tag;
+  tagint *molecule = atom->molecule;
+  if (type[i0] != wtype || type[i1] != wtype) return false;
+  c = molecule[i0];
+  if (molecule[i1] != c) return false;    // a pectin bond between cells
+  const int lo = (tag[i0] < tag[i1]) ? i0 : i1, hi = (lo == i0) ? i1 : i0;
+  // newton_bond on: each bond is listed once; off: on both ranks, count it where lo is local
+  if (!force->newton_bond && lo >= atom->nlocal) return false;
+  const tagint ta = tag[lo], tb = tag[hi];
+  bool forward = true;
+  if (tb == ta + 1)
+    forward = true;
+  else if (ta == tag_min[c] && tb == tag_max[c])
+    forward = false;
+  else
+    error->one(FLERR, "{}: wall bond {}-{} of cell {} does not join consecutive wall particles",
+               style, ta, tb, c);
+  double u0[3];
+  domain->unmap(atom->x[i0], atom->image[i0], u0);
+  double **x = atom->x;
+  const double u1x = u0[0] + x[i1][0] - x[i0][0], u1y = u0[1] + x[i1][1] - x[i0][1];
+  const bool i0_is_p = (forward == (i0 == lo));
+  pq[0] = i0_is_p ? u0[0] : u1x;
+  pq[1] = i0_is_p ? u0[1] : u1y;
+  pq[2] = i0_is_p ? u1x : u0[0];
+  pq[3] = i0_is_p ? u1y : u0[1];
+  return true;
+}
+
+/* ----------------------------------------------------------------------
+   one reduction per step: wall polygon sums over the wall bonds, fluid counts and mass;
+   then centroid and ellipse, Z (eqn 18) with lambda = P/P0 (doc/errata.rst, E10), D/D0 (eqn 13)
+------------------------------------------------------------------------- */
+
+PlantCellWallGeometry::Deviation PlantCellWallGeometry::update(PlantCellRegistry &cells,
+                                                               const double *rhostar, double rho0)
+{
+  const int ncell = cells.ncell(), n1 = ncell + 1;
+  PlantCellRegistry::Geometry &g = cells.geometry_rw();
+  sums.assign(NSUM * n1, 0.0);
+  double **x = atom->x;
+  tagint *tag = atom->tag;
+  tagint *molecule = atom->molecule;
+  int *type = atom->type;
+
+  // Neighbor keeps no bond list (and an undefined count) without a bond style
+  const int nbondlist = force->bond ? neighbor->nbondlist : 0;
+  double pq[4];
+  tagint c;
+  for (int n = 0; n < nbondlist; n++) {
+    if (!wall_edge(n, c, pq)) continue;
+    const double dx = pq[2] - pq[0], dy = pq[3] - pq[1];
+    // relative to the cell's reference point (last step's centroid): no cancellation
+    Poly::add_edge(pq[0] - g.ref_x[c], pq[1] - g.ref_y[c], pq[2] - g.ref_x[c],
+                   pq[3] - g.ref_y[c], sqrt(dx * dx + dy * dy), &sums[c], n1);
+  }
+
+  Deviation dev = {0.0, 0};
+  std::vector<double> inv_zrho0(n1);
+  for (int k = 1; k <= ncell; k++) inv_zrho0[k] = 1.0 / (g.z[k] * rho0);
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (type[i] != ftype) continue;
+    const tagint m = molecule[i];
+    sums[SUM_NFLUID * n1 + m] += 1.0;
+    sums[SUM_MFLUID * n1 + m] += atom->rmass[i];
+    double d = fabs(rhostar[i] * inv_zrho0[m] - 1.0);    // |rho/rho0 - 1|
+    if (!std::isfinite(d) || !std::isfinite(x[i][0]) || !std::isfinite(atom->v[i][0])) d = 1e300;
+    if (d > dev.value) {
+      dev.value = d;
+      dev.tag = tag[i];
+    }
+  }
+  MPI_Allreduce(MPI_IN_PLACE, sums.data(), NSUM * n1, MPI_DOUBLE, MPI_SUM, world);
+  struct {
+    double value;
+    int tag;
+  } in = {dev.value, (int) dev.tag}, out;
+  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  dev.value = out.value;
+  dev.tag = out.tag;
+
+  for (int k = 1; k <= ncell; k++) {
+    const double *s = &sums[k];
+    g.area[k] = s[Poly::AREA * n1];
+    g.perimeter[k] = s[Poly::PERIMETER * n1];
+    if (g.area[k] > 0.0) {
+      double mx, my;
+      Poly::ellipse(s, n1, mx, my, g.major[k], g.minor[k]);
+      g.cx[k] = g.ref_x[k] + mx;
+      g.cy[k] = g.ref_y[k] + my;
+      g.ref_x[k] = g.cx[k];
+      g.ref_y[k] = g.cy[k];
+    }
+    g.nfluid[k] = (int) s[SUM_NFLUID * n1];
+    g.mfluid[k] = s[SUM_MFLUID * n1];
+    if (g.perimeter[k] > 0.0 && g.area[k] > 0.0) {
+      if (g.perimeter0[k] <= 0.0) {    // the fresh geometry, first step
+        g.perimeter0[k] = g.perimeter[k];
+        g.diameter0[k] = Poly::diameter(g.area[k]);
+      }
+      g.z[k] = PlantCellWallLaw::cell_height(g.perimeter[k] / g.perimeter0[k], beta, cells.z0());
+      g.d_ratio[k] = Poly::diameter(g.area[k]) / g.diameter0[k];
+    } else if (g.perimeter[k] <= 0.0) {    // no wall: a fluid box
+      g.z[k] = cells.z0();
+      g.d_ratio[k] = 1.0;
+    }
+  }
+  return dev;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PlantCellWallGeometry::gather_edges(std::vector<double> &all)
+{
+  std::vector<double> edges;
+  const int nbondlist = force->bond ? neighbor->nbondlist : 0;
+  double pq[4];
+  tagint c;
+  for (int n = 0; n < nbondlist; n++)
+    if (wall_edge(n, c, pq)) edges.insert(edges.end(), {(double) c, pq[0], pq[1], pq[2], pq[3]});
+  int nmine = (int) edges.size(), nprocs = comm->nprocs;
+  std::vector<int> counts(nprocs), displs(nprocs, 0);
+  MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
+  all.assign(displs[nprocs - 1] + counts[nprocs - 1], 0.0);
+  MPI_Allgatherv(edges.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                 MPI_DOUBLE, world);
+}

@@ -1,0 +1,59 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Contributing authors: the PLANTCELL developers
+
+   The one per-step reduction over the cells: each rank sums the wall edges (bonds) and the
+   fluid particles it owns, one MPI_Allreduce gives every cell its wall polygon (area,
+   perimeter, centroid, moment ellipse: plantcell_polygon.h), fluid count and mass; then the
+   cell height Z (eqn 18, plantcell_wall_law.h) and D/D0 (eqn 13). Owned by fix plantcell/fluid,
+   which writes the results into the registry's geometry block.
+
+   A cell's wall particles need consecutive atom IDs running counter-clockwise (the tissue
+   builder writes them so); the wall edge i -> i+1 (and last -> first) is then directed.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PLANTCELL_WALL_GEOMETRY_H
+#define LMP_PLANTCELL_WALL_GEOMETRY_H
+
+#include "pointers.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+class PlantCellRegistry;
+
+class PlantCellWallGeometry : protected Pointers {
+ public:
+  PlantCellWallGeometry(class LAMMPS *, const char *style, int wall_type, int fluid_type,
+                        double beta);
+
+  // the largest |rho/rho0 - 1| over the fluid (1e300 for a non-finite value) and its atom
+  struct Deviation {
+    double value;
+    tagint tag;
+  };
+
+  // at init: every cell's wall particles have consecutive IDs (error otherwise)
+  void init(int ncell);
+  // the step's reduction; rhostar: per-atom Z rho (read before Z is updated, as the fluid
+  // used it); returns the density deviation for the health checks
+  Deviation update(PlantCellRegistry &cells, const double *rhostar, double rho0);
+  // every rank gets all wall edges (cell, x1, y1, x2, y2), unwrapped, each bond once
+  void gather_edges(std::vector<double> &all);
+  int wall_type() const { return wtype; }
+  int fluid_type() const { return ftype; }
+
+ private:
+  const char *style;
+  int wtype, ftype;
+  double beta;
+  std::vector<tagint> tag_min, tag_max;    // wall atom ID range per cell
+  std::vector<double> sums;
+  bool wall_edge(int n, tagint &c, double *pq) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

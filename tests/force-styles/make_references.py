@@ -1,0 +1,664 @@
+#!/usr/bin/env python3
+"""Test system and reference numbers for LAMMPS' force-style harness on the PLANTCELL styles.
+
+    make_references.py write  [--harness DIR]   data.cells2d/3d, wall-state.in and the YAML files
+    make_references.py check  [--harness DIR]   recompute and compare with the YAML files
+
+The reference numbers do not come from the PLANTCELL C++ code:
+
+* plantcell/pectin: LAMMPS' stock bond_style harmonic with K = k_pectin/2, r0 = T_p on the same
+  system, run by the harness' own generator (test_bond_style -g) in DIR (the build folder
+  tests/force-styles); the numpy model below must agree with it.
+* plantcell/wall, plantcell/bend, plantcell/lj: the formulas of doc/*.rst written out in numpy
+  here (forces from the analytic gradient, checked against central differences of the energy;
+  the wall energy by 48-point Gauss-Legendre quadrature of the force), and the 4 steps of
+  fix nve that the harness runs integrated here with LAMMPS' velocity Verlet (the damping of
+  plantcell/wall sees the half-step velocities, as in LAMMPS).
+
+Units lj. Two 6-particle wall rings (molecules 1 and 2, type 1) with two fluid particles each
+(type 2); ring bonds (types 1, 2), ring angles (types 1, 2) and two angles of type 3 between
+fluid particles that share their centre atom 14. data.cells3d has out-of-plane displacements and
+velocities; data.cells2d is the same system in the plane (angle_style plantcell/bend needs 2d).
+"""
+
+import argparse
+import datetime
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DT = 0.005            # timestep of in.cells
+NSTEPS = 4            # run_lammps() of the harness: run 4
+SPECIAL = {1: 0.5, 2: 0.75, 3: 1.0}     # special_bonds lj of in.cells (bond, angle, dihedral)
+MASS = {1: 1.0, 2: 0.5}
+BOX3 = ((-3.0, 6.6), (-3.5, 3.5), (-3.0, 3.0))
+BOX2 = ((-3.0, 6.6), (-3.5, 3.5), (-0.5, 0.5))
+
+
+# ---------------------------------------------------------------------------------------------
+# the system
+
+def system(dim):
+    rng = np.random.default_rng(20211929)
+    pos, mol, typ = [], [], []
+    for centre, sense, m in (((0.0, 0.0), +1, 1), ((2.7, 0.0), -1, 2)):
+        for k in range(6):
+            th = math.radians(60.0 * k) if sense > 0 else math.radians(180.0 - 60.0 * k)
+            pos.append([centre[0] + math.cos(th), centre[1] + math.sin(th), 0.0])
+            mol.append(m)
+            typ.append(1)
+    fluid = [(-0.3, 0.2, 1), (0.25, -0.25, 1), (2.45, 0.3, 2), (2.95, -0.2, 2)]
+    for x, y, m in fluid:
+        pos.append([x, y, 0.0])
+        mol.append(m)
+        typ.append(2)
+    x = np.array(pos)
+    n = len(x)
+    x[:, :2] += rng.uniform(-0.08, 0.08, (n, 2))
+    dz = rng.uniform(-0.12, 0.12, n)
+    v = np.zeros((n, 3))
+    v[:, :2] = rng.normal(0.0, 0.6, (n, 2))
+    vz = rng.normal(0.0, 0.4, n)
+    if dim == 3:
+        x[:, 2] = dz
+        v[:, 2] = vz
+    x = np.round(x, 6)
+    v = np.round(v, 6)
+    bonds = []
+    for base, btype in ((0, 1), (6, 2)):
+        for k in range(6):
+            i, j = base + k + 1, base + (k + 1) % 6 + 1
+            bonds.append((btype, min(i, j), max(i, j)))
+    angles = []
+    for base, atype in ((0, 1), (6, 2)):
+        for k in range(6):
+            angles.append((atype, base + (k - 1) % 6 + 1, base + k + 1, base + (k + 1) % 6 + 1))
+    # two angles with the same centre atom 14 (each atom still in at most 3 angles, the
+    # documented limit): each must keep a reference of its own
+    angles.append((3, 13, 14, 15))
+    angles.append((3, 15, 14, 16))
+    return dict(x=x, v=v, mol=np.array(mol), type=np.array(typ), bonds=bonds, angles=angles,
+                box=BOX3 if dim == 3 else BOX2, dim=dim)
+
+
+def write_data(path, s):
+    n = len(s["x"])
+    lines = [f"PLANTCELL force-style harness system ({s['dim']}d), by make_references.py", "",
+             f"{n} atoms", "2 atom types", f"{len(s['bonds'])} bonds", "2 bond types",
+             f"{len(s['angles'])} angles", "3 angle types", ""]
+    for (lo, hi), ax in zip(s["box"], "xyz"):
+        lines.append(f"{lo} {hi} {ax}lo {ax}hi")
+    lines += ["", "Masses", ""] + [f"{t} {MASS[t]}" for t in (1, 2)]
+    lines += ["", "Atoms # angle", ""]
+    for i in range(n):
+        xi = s["x"][i]
+        lines.append(f"{i + 1} {s['mol'][i]} {s['type'][i]} {xi[0]!r} {xi[1]!r} {xi[2]!r}")
+    lines += ["", "Velocities", ""]
+    for i in range(n):
+        vi = s["v"][i]
+        lines.append(f"{i + 1} {vi[0]!r} {vi[1]!r} {vi[2]!r}")
+    lines += ["", "Bonds", ""] + [f"{k + 1} {t} {i} {j}" for k, (t, i, j) in enumerate(s["bonds"])]
+    lines += ["", "Angles", ""] + [f"{k + 1} {t} {i} {j} {l}"
+                                   for k, (t, i, j, l) in enumerate(s["angles"])]
+    with open(path, "w") as fp:
+        fp.write("\n".join(lines) + "\n")
+
+
+def minimg(d, box):
+    L = np.array([hi - lo for lo, hi in box])
+    return d - L * np.round(d / L)
+
+
+def special_factors(s):
+    """special_bonds lj factor of each atom pair: shortest bond path 1, 2, 3 (LAMMPS' 1-2, 1-3,
+    1-4 lists), 1.0 otherwise"""
+    n = len(s["x"])
+    adj = [set() for _ in range(n)]
+    for _, i, j in s["bonds"]:
+        adj[i - 1].add(j - 1)
+        adj[j - 1].add(i - 1)
+    fac = np.ones((n, n))
+    for i in range(n):
+        dist = {i: 0}
+        frontier = [i]
+        for level in (1, 2, 3):
+            nxt = []
+            for a in frontier:
+                for b in adj[a]:
+                    if b not in dist:
+                        dist[b] = level
+                        nxt.append(b)
+            frontier = nxt
+        for j, lev in dist.items():
+            if lev > 0:
+                fac[i, j] = SPECIAL[lev]
+    return fac
+
+
+# ---------------------------------------------------------------------------------------------
+# force models: f(x, v, state) -> energy, forces (n, 3), virial [xx yy zz xy xz yz]
+
+def virial_add(W, d, f):
+    W += [d[0] * f[0], d[1] * f[1], d[2] * f[2], d[0] * f[1], d[0] * f[2], d[1] * f[2]]
+
+
+class Pectin:
+    """eqn (22): F = -k (r - T_p) e, U = k/2 (r - T_p)^2"""
+
+    def __init__(self, s, coeff):
+        self.s, self.c = s, coeff
+
+    def __call__(self, x, v):
+        s = self.s
+        E, F, W = 0.0, np.zeros_like(x), np.zeros(6)
+        for t, i, j in s["bonds"]:
+            k, tp = self.c[t]
+            d = minimg(x[i - 1] - x[j - 1], s["box"])
+            r = np.linalg.norm(d)
+            fi = -k * (r - tp) * d / r
+            E += 0.5 * k * (r - tp) ** 2
+            F[i - 1] += fi
+            F[j - 1] -= fi
+            virial_add(W, d, fi)
+        return E, F, W
+
+
+GL_X, GL_W = np.polynomial.legendre.leggauss(48)
+
+
+class Wall:
+    """eqns (2)-(4), (8) of doc/bond_plantcell_wall.rst. state: per bond [L0, Lt0]; Lt0 = 0 is
+    captured (= current length) at the first evaluation with X/X0 < 1."""
+
+    def __init__(self, s, coeff, state, damping="bond"):
+        self.s, self.c, self.damping = s, coeff, damping
+        self.state = {b: list(v) for b, v in state.items()}
+
+    @staticmethod
+    def fe(lam, G, Z0, T0, beta):
+        alpha2 = 0.5 * (beta + np.sqrt(beta * beta - 4.0 * (beta - 1.0) / lam ** 6))
+        return G * Z0 * T0 * (lam - 1.0 / (alpha2 * lam ** 5))
+
+    def ue(self, r, L0, G, Z0, T0, beta):
+        # U^e = int_{L0}^{r} F^e(L/L0) dL, Gauss-Legendre on [L0, r]
+        mid, half = 0.5 * (r + L0), 0.5 * (r - L0)
+        L = mid + half * GL_X
+        return half * np.sum(GL_W * self.fe(L / L0, G, Z0, T0, beta))
+
+    def __call__(self, x, v, energy=True):
+        s = self.s
+        E, F, W = 0.0, np.zeros_like(x), np.zeros(6)
+        for t, i, j in s["bonds"]:
+            c = self.c[t]
+            st = self.state[(i, j)]
+            d = minimg(x[i - 1] - x[j - 1], s["box"])
+            r = np.linalg.norm(d)
+            e = d / r
+            X = c["moisture"]
+            if st[1] == 0.0 and X < 1.0:
+                st[1] = r
+            L0, Lt0 = st
+            tension = self.fe(r / L0, c["G"], c["Z0"], c["T0"], c["beta"])
+            if energy:
+                E += self.ue(r, L0, c["G"], c["Z0"], c["T0"], c["beta"])
+            if Lt0 > 0.0:
+                target = Lt0 * (1.0 - c["a"] / c["b"] * (1.0 - X))
+                tension += c["k_wc"] * (r - target)
+                E += 0.5 * c["k_wc"] * (r - target) ** 2
+            vrel = v[i - 1] - v[j - 1]
+            fi = -tension * e
+            if self.damping == "bond":
+                fi = fi - c["gamma"] * np.dot(vrel, e) * e
+            else:
+                fi = fi - c["gamma"] * vrel
+            F[i - 1] += fi
+            F[j - 1] -= fi
+            virial_add(W, d, fi)
+        return E, F, W
+
+
+def wrap(a):
+    while a > math.pi:
+        a -= 2.0 * math.pi
+    while a <= -math.pi:
+        a += 2.0 * math.pi
+    return a
+
+
+class Bend:
+    """eqn (7) of doc/angle_plantcell_bend.rst: U = -2 k_b ln cos(dphi/2), phi the signed external
+    angle in the x-y plane. coeff[type] = (k_b, reference in degrees or 'capture')."""
+
+    def __init__(self, s, coeff):
+        self.s, self.c = s, coeff
+        self.phi0 = {}
+
+    @staticmethod
+    def phi(x1, x2, x3):
+        a, b = x2[:2] - x1[:2], x3[:2] - x2[:2]
+        return math.atan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1])
+
+    def __call__(self, x, v, energy=True):
+        s = self.s
+        E, F, W = 0.0, np.zeros_like(x), np.zeros(6)
+        for n, (t, i1, i2, i3) in enumerate(s["angles"]):
+            kb, ref = self.c[t]
+            p1, p2, p3 = x[i1 - 1], x[i2 - 1], x[i3 - 1]
+            ph = self.phi(p1, p2, p3)
+            if ref == "capture":
+                if n not in self.phi0:
+                    self.phi0[n] = ph            # the angle's own shape at its first step
+                ph0 = self.phi0[n]
+            else:
+                ph0 = 0.0 if ref == "straight" else math.radians(ref)
+            dphi = wrap(ph - ph0)
+            E += -2.0 * kb * math.log(math.cos(0.5 * dphi))
+            du = kb * math.tan(0.5 * dphi)                    # dU/dphi
+            a, b = p2[:2] - p1[:2], p3[:2] - p2[:2]
+            # dphi/dx1 = (-a_y, a_x)/|a|^2, dphi/dx3 = (-b_y, b_x)/|b|^2, dphi/dx2 = -(sum)
+            g1 = np.array([-a[1], a[0], 0.0]) / np.dot(a, a)
+            g3 = np.array([-b[1], b[0], 0.0]) / np.dot(b, b)
+            f1, f3 = -du * g1, -du * g3
+            F[i1 - 1] += f1
+            F[i3 - 1] += f3
+            F[i2 - 1] -= f1 + f3
+            virial_add(W, p1 - p2, f1)
+            virial_add(W, p3 - p2, f3)
+        return E, F, W
+
+
+class LJ:
+    """eqns (5)-(6), (23) of doc/pair_plantcell_lj.rst; terms[(ti, tj)] = list of
+    (branch, f0, r0, rc, cells)"""
+
+    def __init__(self, s, terms):
+        self.s, self.terms = s, terms
+        self.fac = special_factors(s)
+        self.cut = {k: max(t[3] if t[0] == "attractive" else t[2] for t in ts) if ts else 0.0
+                    for k, ts in terms.items()}
+
+    @staticmethod
+    def term(t, r):
+        branch, f0, r0, rc, _ = t
+        s = r0 / r
+        if branch == "repulsive":
+            if r >= r0:
+                return 0.0, 0.0
+            return f0 * ((s ** 8 - 1) / 8 - (s ** 4 - 1) / 4), f0 * (s ** 8 - s ** 4) / r ** 2
+        sc = r0 / rc
+        if r >= rc:
+            return 0.0, 0.0
+        if r <= r0:
+            return f0 * ((1 - sc ** 8) / 8 - (1 - sc ** 4) / 4), 0.0
+        return (f0 * ((s ** 8 - sc ** 8) / 8 - (s ** 4 - sc ** 4) / 4),
+                f0 * (s ** 8 - s ** 4) / r ** 2)
+
+    def __call__(self, x, v, energy=True):
+        s = self.s
+        n = len(x)
+        E, F, W = 0.0, np.zeros_like(x), np.zeros(6)
+        for i in range(n):
+            for j in range(i + 1, n):
+                key = tuple(sorted((s["type"][i], s["type"][j])))
+                ts = self.terms[key]
+                d = minimg(x[i] - x[j], s["box"])
+                r = np.linalg.norm(d)
+                if not ts or r >= self.cut[key]:
+                    continue
+                rel = "same" if s["mol"][i] == s["mol"][j] else "other"
+                e = fp = 0.0
+                for t in ts:
+                    if t[4] in ("any", rel):
+                        de, df = self.term(t, r)
+                        e += de
+                        fp += df
+                fac = self.fac[i, j]
+                E += fac * e
+                fi = fac * fp * d
+                F[i] += fi
+                F[j] -= fi
+                virial_add(W, d, fi)
+        return E, F, W
+
+
+def check_gradient(model, x, h=1e-6):
+    """central differences of the energy vs the analytic forces, at zero velocity (no damping);
+    captured per-bond/per-angle state is taken at x first and then kept"""
+    import copy
+    v = np.zeros_like(x)
+    m0 = copy.deepcopy(model)
+    _, F, _ = m0(x, v)
+    err = 0.0
+    for i in range(len(x)):
+        for a in range(3):
+            xp, xm = x.copy(), x.copy()
+            xp[i, a] += h
+            xm[i, a] -= h
+            num = -(copy.deepcopy(m0)(xp, v)[0] - copy.deepcopy(m0)(xm, v)[0]) / (2 * h)
+            err = max(err, abs(num - F[i, a]) / max(1.0, abs(F[i, a])))
+    return err
+
+
+def run(model, s):
+    """init (step 0) and after NSTEPS steps of LAMMPS' fix nve (velocity Verlet, ftm2v = 1)"""
+    x, v = s["x"].copy(), s["v"].copy()
+    m = np.array([MASS[t] for t in s["type"]])[:, None]
+    E0, F, W0 = model(x, v)
+    init = (E0, F.copy(), W0)
+    dtf = 0.5 * DT
+    for _ in range(NSTEPS):
+        v = v + dtf * F / m
+        x = x + DT * v
+        E, F, W = model(x, v)          # forces see the half-step velocities
+        v = v + dtf * F / m
+    return init, (E, F, W)
+
+
+# ---------------------------------------------------------------------------------------------
+# the cases
+
+PECTIN = {1: (30.0, 0.95), 2: (50.0, 1.1)}
+WALL = {1: dict(G=2.0, Z0=1.5, T0=0.5, gamma=0.3, k_wc=0.8, beta=0.5, a=0.2, b=0.9, moisture=0.6),
+        2: dict(G=1.0, Z0=1.0, T0=1.2, gamma=0.15, k_wc=1.5, beta=0.2, a=0.3, b=0.8, moisture=1.0)}
+L0_FACTOR = [0.95, 1.04, 0.9, 1.08, 0.97, 1.02]
+BEND = {1: (0.5, 10.0), 2: (0.8, "straight"), 3: (0.3, 170.0)}
+BEND_CAPTURE = {1: (0.5, "capture"), 2: (0.8, "capture"), 3: (0.3, "capture")}
+LJ_TERMS = {(1, 1): [("repulsive", 1.0, 1.1, None, "same"), ("repulsive", 2.0, 0.9, None, "other")],
+            (1, 2): [("repulsive", 0.5, 0.8, None, "same"), ("attractive", 1.0, 0.8, 1.3, "same"),
+                     ("repulsive", 0.05, 2.5, None, "other")],
+            (2, 2): [("repulsive", 0.3, 0.7, None, "any")]}
+
+
+def wall_state(s):
+    """per-bond L0 (short decimals, exact through any data file) and L'0: type 2 preset,
+    type 1 left to capture (X/X0 = 0.6 < 1)"""
+    st = {}
+    for k, (t, i, j) in enumerate(s["bonds"]):
+        r = np.linalg.norm(s["x"][i - 1] - s["x"][j - 1])
+        L0 = round(r * L0_FACTOR[k % 6], 4)
+        Lt0 = round(r * 0.93, 4) if t == 2 else 0.0
+        st[(i, j)] = (L0, Lt0)
+    return st
+
+
+def write_wall_state(path, s, st, both=True):
+    """set commands for the documented per-bond arrays: a copy on both atoms of each bond (as a
+    newton_bond off run keeps it), or on the first atom of the Bonds line only (newton_bond on)"""
+    per_atom = {}
+    for (i, j), (L0, Lt0) in st.items():
+        per_atom.setdefault(i, []).append((j, L0, Lt0))
+        if both:
+            per_atom.setdefault(j, []).append((i, L0, Lt0))
+    where = "both atoms of each bond" if both else "the first atom of each bond only"
+    lines = ["# per-bond state of bond_style plantcell/wall for data.cells3d (make_references.py):",
+             f"# L0 and L'0 (0 = capture at the first step with X/X0 < 1) on {where}"]
+    for a in sorted(per_atom):
+        words = [f"set atom {a}"]
+        for slot, (p, L0, Lt0) in enumerate(per_atom[a], start=1):
+            words.append(f"i2_pcwall_key[{slot}] {p} d2_pcwall_L0[{slot}] {L0!r} "
+                         f"d2_pcwall_Lt0[{slot}] {Lt0!r}")
+        lines.append(" ".join(words))
+    with open(path, "w") as fp:
+        fp.write("\n".join(lines) + "\n")
+
+
+def fmt_coeff_wall(t):
+    c = WALL[t]
+    return (f"{t} {c['G']} {c['Z0']} {c['T0']} {c['gamma']} {c['k_wc']} beta {c['beta']} "
+            f"a {c['a']} b {c['b']} moisture {c['moisture']}")
+
+
+def fmt_bend(t, coeff):
+    kb, ref = coeff[t]
+    return f"{t} {kb}" + ("" if ref == "capture" else f" reference {ref}")
+
+
+def fmt_lj(key):
+    words = [f"{key[0]} {key[1]}"]
+    for b, f0, r0, rc, cells in LJ_TERMS[key]:
+        words.append(f"{b} {f0} {r0}" + (f" {rc}" if b == "attractive" else "") + f" cells {cells}")
+    return " ".join(words)
+
+
+def cases():
+    s3, s2 = system(3), system(2)
+    st = wall_state(s3)
+    # common harness keys: pre_commands select what in.cells does (see README.md)
+    out = {}
+    out["bond-plantcell_pectin"] = dict(
+        kind="bond", style="plantcell/pectin", system=s3, model=Pectin(s3, PECTIN),
+        coeff=[f"{t} {k} {tp}" for t, (k, tp) in PECTIN.items()],
+        prerequisites=["atom angle", "bond plantcell/pectin"],
+        pre=["variable tested index bond"], post=[],
+        equilibrium=[PECTIN[t][1] for t in (1, 2)],
+        extract=["k_pectin 1", "T_p 1"], skip=[],
+        stock=dict(style="harmonic", prerequisite="bond harmonic",
+                   coeff=[f"{t} {0.5 * k!r} {tp}" for t, (k, tp) in PECTIN.items()]),
+        source="stock bond_style harmonic (K = k/2) run by the harness generator")
+    wall_common = dict(
+        kind="bond", system=s3, coeff=[fmt_coeff_wall(t) for t in (1, 2)],
+        prerequisites=["atom angle", "bond plantcell/wall"],
+        post=["comm_modify vel yes",
+              # not in single() (4 atoms of its own) nor after read_restart (state restored
+              # from the restart file; the fix reappears at the next run)
+              'if "$(count(all)) > 4 && ($(is_defined(fix,PLANTCELL_ATOM)) || '
+              '$(is_defined(fix,PLANTCELL_WALL)))" then "include ${input_dir}/wall-state.in"'],
+        # the harness' single() system captures L0 = sqrt(1.5); equilibrium = 1.5 max L0
+        equilibrium=[1.5 * math.sqrt(1.5)] * 2,
+        extract=[f"{n} 1" for n in
+                 ("G", "Z0", "T0", "gamma", "k_wc", "beta", "a", "b", "moisture")],
+        # damping makes the force velocity dependent: no energy derivative (4Feb2025 numdiff)
+        skip=["numdiff"], source="numpy: eqns (2)-(4), (8), velocity Verlet")
+    out["bond-plantcell_wall"] = dict(
+        wall_common, style="plantcell/wall", model=Wall(s3, WALL, st),
+        pre=["variable tested index bond", "variable bond_style index plantcell/wall"])
+    # the state on one atom per bond only (a newton-on run, or its data file): the newton off
+    # stages must find it on either atom
+    owner = dict(wall_common)
+    owner["post"] = [p.replace("wall-state.in", "wall-state-owner.in") for p in wall_common["post"]]
+    out["bond-plantcell_wall_owner"] = dict(
+        owner, style="plantcell/wall", model=Wall(s3, WALL, st),
+        pre=["variable tested index bond", "variable bond_style index plantcell/wall"])
+    out["bond-plantcell_wall_full"] = dict(
+        wall_common, style="plantcell/wall damping full", model=Wall(s3, WALL, st, "full"),
+        pre=["variable tested index bond",
+             "variable bond_style index 'plantcell/wall damping full'"])
+    bend_common = dict(
+        kind="angle", system=s2, prerequisites=["atom angle", "angle plantcell/bend"],
+        post=[], extract=["k_b 1"], skip=[],
+        skip_newer=(["single"], "later LAMMPS: create_atoms single in 2-d needs z = 0, "
+                                "the harness' single() puts atoms at z = 0.4"))
+    out["angle-plantcell_bend"] = dict(
+        bend_common, style="plantcell/bend", model=Bend(s2, BEND),
+        coeff=[fmt_bend(t, BEND) for t in (1, 2, 3)],
+        pre=["variable tested index angle", "variable cells index 2d", "dimension 2",
+             "variable angle_style index plantcell/bend"],
+        equilibrium=[math.pi - (0.0 if BEND[t][1] == "straight" else math.radians(BEND[t][1]))
+                     for t in (1, 2, 3)],
+        source="numpy: eqn (7), gradient checked by central differences, velocity Verlet")
+    out["angle-plantcell_bend_capture"] = dict(
+        bend_common, style="plantcell/bend", model=Bend(s2, BEND_CAPTURE),
+        coeff=[fmt_bend(t, BEND_CAPTURE) for t in (1, 2, 3)],
+        # data stage: drop the written references (29Sep2021 writes them with 6 digits, 4Feb2025
+        # not at all), so the style captures them again at the same positions
+        pre=["variable tested index angle", "variable cells index 2d", "dimension 2",
+             "variable angle_style index plantcell/bend",
+             "variable data_unfix index yes"],
+        equilibrium=[math.pi] * 3,
+        source="numpy: as plantcell_bend, each angle's reference = its own shape at step 0")
+    out["pair-plantcell_lj"] = dict(
+        kind="pair", style="plantcell/lj", system=s3, model=LJ(s3, LJ_TERMS),
+        coeff=[fmt_lj(k) for k in ((1, 1), (1, 2), (2, 2))],
+        prerequisites=["atom angle", "pair plantcell/lj"],
+        pre=["variable tested index pair"], post=[], extract=[], skip=[],
+        source="numpy: eqns (5)-(6), (23), special_bonds 0.5/0.75/1.0, velocity Verlet")
+    return out, s3, s2, st
+
+
+# ---------------------------------------------------------------------------------------------
+# YAML in the layout of the harness' generator
+
+EPSILON = {"bond-plantcell_pectin": 5e-14, "pair-plantcell_lj": 5e-13}
+DEFAULT_EPSILON = 2e-13
+
+
+def block(lines):
+    return "! |\n" + "".join(f"  {l}\n" for l in lines) if lines else '! ""\n'
+
+
+def fblock(F):
+    return "! |2\n" + "".join(f"  {i + 1:3d} {f[0]:23.16e} {f[1]:23.16e} {f[2]:23.16e}\n"
+                              for i, f in enumerate(F))
+
+
+def sblock(W):
+    return "! |2-\n  " + " ".join(f"{w:23.16e}" for w in W) + "\n"
+
+
+def yaml_text(name, c, init, final, version):
+    kind = c["kind"]
+    eps = EPSILON.get(name, DEFAULT_EPSILON)
+    y = ["---\n", f"# reference numbers: {c['source']} (make_references.py)\n"]
+    if c.get("skip_newer"):
+        tests, why = c["skip_newer"]
+        y.append(f"# skip_tests_after_20210929: {' '.join(tests)} ({why})\n")
+    y += [f"lammps_version: {version}\n",
+          f"date_generated: {datetime.date.today().isoformat()}\n",
+          f"epsilon: {eps:g}\n",
+          f"skip_tests: {' '.join(c['skip'])}\n",
+          "prerequisites: " + block(c["prerequisites"]),
+          "pre_commands: " + block(c["pre"]),
+          "post_commands: " + block(c["post"]),
+          "input_file: in.cells\n",
+          f"{kind}_style: {c['style']}\n",
+          f"{kind}_coeff: " + block(c["coeff"])]
+    if kind != "pair":
+        y.append("equilibrium: " + " ".join([str(len(c["equilibrium"]))] +
+                                            [f"{e!r}" for e in c["equilibrium"]]) + "\n")
+    y.append("extract: " + block(c["extract"]))
+    y.append(f"natoms: {len(c['system']['x'])}\n")
+    ekey = ("init_vdwl", "run_vdwl") if kind == "pair" else ("init_energy", "run_energy")
+    y.append(f"{ekey[0]}: {init[0]!r}\n")
+    if kind == "pair":
+        y.append("init_coul: 0\n")
+    y.append("init_stress: " + sblock(init[2]))
+    y.append("init_forces: " + fblock(init[1]))
+    y.append(f"{ekey[1]}: {final[0]!r}\n")
+    if kind == "pair":
+        y.append("run_coul: 0\n")
+    y.append("run_stress: " + sblock(final[2]))
+    y.append("run_forces: " + fblock(final[1]))
+    y.append("...\n")
+    return "".join(y)
+
+
+def stock_reference(name, c, harness, version):
+    """run the stock style through the harness generator; returns init and run tuples"""
+    import yaml
+    stock = c["stock"]
+    with tempfile.TemporaryDirectory() as tmp:
+        spec = dict(c, style=stock["style"], coeff=stock["coeff"],
+                    prerequisites=["atom angle", stock["prerequisite"]])
+        dummy = (0.0, np.zeros_like(c["system"]["x"]), np.zeros(6))
+        src = os.path.join(tmp, "stock.yaml")
+        with open(src, "w") as fp:
+            fp.write(yaml_text(name, spec, dummy, dummy, version))
+        out = os.path.join(tmp, "generated.yaml")
+        exe = os.path.join(harness, f"test_{c['kind']}_style")
+        subprocess.run([exe, src, "-g", out], cwd=tmp, check=True, stdout=subprocess.DEVNULL)
+        with open(out) as fp:
+            g = yaml.safe_load(fp)
+
+    def forces(text):
+        rows = [list(map(float, l.split()[1:])) for l in text.strip().splitlines()]
+        return np.array(rows)
+
+    def stress(text):
+        return np.array(list(map(float, text.split())))
+
+    init = (float(g["init_energy"]), forces(g["init_forces"]), stress(g["init_stress"]))
+    final = (float(g["run_energy"]), forces(g["run_forces"]), stress(g["run_stress"]))
+    return init, final
+
+
+def compare(a, b):
+    """largest relative deviation (harness rule: relative to the smaller magnitude)"""
+    a, b = np.atleast_1d(np.asarray(a, float)), np.atleast_1d(np.asarray(b, float))
+    div = np.minimum(np.abs(a), np.abs(b))
+    diff = np.abs(a - b)
+    err = np.where(div == 0.0, diff, diff / np.where(div == 0.0, 1.0, div))
+    return float(err.max())
+
+
+def lammps_version():
+    tree = os.environ.get("PLANTCELL_LAMMPS_TREE", "")
+    vh = os.path.join(tree, "src", "version.h")
+    if tree and os.path.exists(vh):
+        for line in open(vh):
+            if "LAMMPS_VERSION " in line:
+                return line.split('"')[1]
+    return "29 Sep 2021"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    ap.add_argument("mode", choices=["write", "check"])
+    ap.add_argument("--harness", help="folder with test_bond_style (build/tests/force-styles)")
+    args = ap.parse_args()
+
+    all_cases, s3, s2, st = cases()
+    version = lammps_version()
+    if args.mode == "write":
+        write_data(os.path.join(HERE, "data.cells3d"), s3)
+        write_data(os.path.join(HERE, "data.cells2d"), s2)
+        write_wall_state(os.path.join(HERE, "wall-state.in"), s3, st)
+        write_wall_state(os.path.join(HERE, "wall-state-owner.in"), s3, st, both=False)
+
+    bad = 0
+    for name, c in all_cases.items():
+        import copy
+        gerr = check_gradient(c["model"], c["system"]["x"])
+        assert gerr < 1e-6, f"{name}: forces are not the gradient of the energy ({gerr:g})"
+        print(f"{name}: analytic forces vs central differences of the energy: {gerr:.1e}")
+        init, final = run(copy.deepcopy(c["model"]), c["system"])
+        if "stock" in c:
+            if not args.harness:
+                sys.exit(f"{name}: needs --harness (the stock reference runs the harness)")
+            s_init, s_final = stock_reference(name, c, args.harness, version)
+            dev = max(compare(init[0], s_init[0]), compare(init[1], s_init[1]),
+                      compare(final[1], s_final[1]), compare(final[0], s_final[0]))
+            print(f"{name}: numpy model vs stock style: max rel. deviation {dev:.2e}")
+            assert dev < 1e-10
+            init, final = s_init, s_final
+        path = os.path.join(HERE, name + ".yaml")
+        if args.mode == "write":
+            with open(path, "w") as fp:
+                fp.write(yaml_text(name, c, init, final, version))
+            print(f"wrote {path}: init energy {init[0]:.10g}, run energy {final[0]:.10g}, "
+                  f"max |F| {np.abs(init[1]).max():.3g}")
+        else:
+            import yaml
+            with open(path) as fp:
+                y = yaml.safe_load(fp)
+            ek = "vdwl" if c["kind"] == "pair" else "energy"
+            rows = lambda t: np.array([list(map(float, l.split()[1:]))
+                                       for l in t.strip().splitlines()])
+            dev = max(compare(y[f"init_{ek}"], init[0]), compare(y[f"run_{ek}"], final[0]),
+                      compare(rows(y["init_forces"]), init[1]),
+                      compare(rows(y["run_forces"]), final[1]),
+                      compare(np.array(y["init_stress"].split(), float), init[2]),
+                      compare(np.array(y["run_stress"].split(), float), final[2]))
+            ok = dev <= float(y["epsilon"])
+            bad += not ok
+            print(f"{name}: YAML vs recomputed reference: {dev:.2e} (epsilon {y['epsilon']}) "
+                  f"{'ok' if ok else 'MISMATCH'}")
+    sys.exit(1 if bad else 0)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,145 @@
+"""Restart is part of the design: fix plantcell/fluid, plantcell/osmosis and plantcell/drying
+each write and read what they own, so a tissue7 schedule continued from a restart file
+written anywhere (inside a settling phase, after it, at a state boundary, in the last state)
+ends every state as the uninterrupted run does, and its per-state table has every row once;
+``run N`` twice equals ``run 2N``; and write_data -> read_data in the middle of a schedule
+continues it.
+
+Schedule: 7 cells, 48 wall particles per cell, X/X0 = 1.0, 0.8, 0.6 with 1000 steps of 3 ns
+per state (settling 250 steps, contraction ramp 250 steps).
+"""
+
+import csv
+
+import pytest
+
+from plantcell import testing as pt
+from plantcell.scenes import cell as cs
+
+STEPS = 1000
+STATES = "1.0 0.8 0.6"
+TOTAL = 3 * STEPS
+
+
+def fixes(csv_path):
+    """The schedule's fixes and settings (re-issued after read_restart). The skin (2 um, a
+    step moves a particle < 0.02 um) is large enough that no list misses a pair: with a stale
+    list missing pairs, two runs that rebuild their lists at different steps differ by the
+    missed pairs, not by round-off."""
+    return f"""
+comm_modify vel yes
+neighbor 2e-6 bin
+fix fluid all plantcell/fluid wall 1 fluid 2 turgor 200e3 height 1e-4
+fix osmosis all plantcell/osmosis permeability 2.5e-6
+fix drying all plantcell/drying states {STATES} steps {STEPS} internal pc_internal output {csv_path}
+fix nve all nve
+fix 2d all enforce2d
+timestep 3e-9
+"""
+
+
+def rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def assert_same_table(got, ref, rel):
+    """Same rows (state by state), every number within rel; centroids (0 for the centre cell
+    up to round-off) within rel of the cell size (1e-4 m)."""
+    assert [r["state"] for r in got] == [r["state"] for r in ref]
+    for rg, rr in zip(got, ref):
+        for key in rr:
+            floor = rel * 1e-4 if key in ("cx", "cy") else 1e-300
+            assert float(rg[key]) == pytest.approx(float(rr[key]), rel=rel, abs=floor), \
+                (rr["state"], key)
+
+
+@pytest.fixture(scope="module")
+def tissue(tmp_path_factory):
+    """The data file and the uninterrupted run's tables."""
+    tmp = tmp_path_factory.mktemp("restart")
+    data, _ = cs.make_cell(tmp, n_wall=48, rings=1)
+    lmp = pt.new_lammps()
+    try:
+        pt.run_commands(lmp, cs.read_tissue_commands(data) + fixes(tmp / "ref.csv"))
+        lmp.command(f"run {TOTAL} post no")
+    finally:
+        lmp.close()
+    return data, tmp, rows(tmp / "ref.csv"), rows(str(tmp / "ref.csv") + ".cells")
+
+
+@pytest.mark.parametrize("stop", [100, 400, STEPS, 2 * STEPS + 600],
+                         ids=["inside-settling", "after-settling", "state-boundary", "last-state"])
+def test_restart_continues_the_schedule(tissue, stop):
+    data, tmp, ref, ref_cells = tissue
+    out = tmp / f"stop{stop}.csv"
+    restart = tmp / f"stop{stop}.restart"
+    lmp = pt.new_lammps()
+    try:
+        pt.run_commands(lmp, cs.read_tissue_commands(data) + fixes(out))
+        lmp.command(f"run {stop} post no")
+        lmp.command(f"write_restart {restart}")
+        lmp.command(f"run {STEPS // 4} post no")    # rows written after the restart file...
+    finally:
+        lmp.close()
+    lmp = pt.new_lammps()
+    try:
+        lmp.command(f"read_restart {restart}")
+        # hybrid pair and bond styles keep no coefficients in restart files: re-read them
+        pt.run_commands(lmp, "variable pot getenv LAMMPS_POTENTIALS\n"
+                        "include ${pot}/apple.plantcell\n"
+                        f"include {data}.coeffs\n" + fixes(out))
+        lmp.command(f"run {TOTAL - stop} post no")
+    finally:
+        lmp.close()
+    # ... are dropped on resume: every state once, values as the uninterrupted run's
+    assert_same_table(rows(out), ref, rel=1e-8)
+    assert_same_table(rows(str(out) + ".cells"), ref_cells, rel=1e-8)
+
+
+def test_two_runs_equal_one(tissue):
+    """run N + run N = run 2N, to the round-off of the neighbour-list rebuild at the second
+    run's setup (the schedule's values for a step depend on the step alone)."""
+    data, tmp, ref, ref_cells = tissue
+    out = tmp / "split.csv"
+    lmp = pt.new_lammps()
+    try:
+        pt.run_commands(lmp, cs.read_tissue_commands(data) + fixes(out))
+        lmp.command(f"run {TOTAL // 2} post no")
+        lmp.command(f"run {TOTAL // 2} post no")
+    finally:
+        lmp.close()
+    assert_same_table(rows(out), ref, rel=1e-8)
+    assert_same_table(rows(str(out) + ".cells"), ref_cells, rel=1e-8)
+
+
+def test_data_file_mid_schedule_continues(tissue):
+    """write_data inside state 2, read_data into a fresh instance, continue: the schedule
+    restarts there (a data file holds no schedule), the run completes without a leak and the
+    per-atom fluid state (rho*, masses) comes back through the data file's fix section."""
+    data, tmp, _, _ = tissue
+    mid = tmp / "mid.data"
+    lmp = pt.new_lammps()
+    try:
+        pt.run_commands(lmp, cs.read_tissue_commands(data) + fixes(tmp / "mid.csv"))
+        lmp.command(f"run {STEPS + 150} post no")
+        lmp.command(f"write_data {mid}")
+        n = lmp.extract_global("nlocal")
+        rho_before = sorted(lmp.numpy.extract_atom("d_pc_rhostar")[:n])
+    finally:
+        lmp.close()
+    lmp = pt.new_lammps()
+    try:
+        text = cs.read_tissue_commands(data).replace(
+            f"read_data {data}", f"read_data {mid} fix PLANTCELL_ATOM NULL PLANTCELL_ATOM")
+        pt.run_commands(lmp, text + fixes(tmp / "cont.csv"))
+        lmp.command("run 0 post no")
+        n = lmp.extract_global("nlocal")
+        rho_after = sorted(lmp.numpy.extract_atom("d_pc_rhostar")[:n])
+        # 29Sep2021 writes the values with 6 digits (%g)
+        assert rho_after == pytest.approx(rho_before, rel=1e-5)
+        lmp.command(f"run {STEPS} post no")
+        assert lmp.extract_fix("fluid", 0, 1, 1) == 0     # no leak
+    finally:
+        lmp.close()
+    assert [r["state"] for r in rows(tmp / "cont.csv")] == ["1"]

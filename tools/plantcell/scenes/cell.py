@@ -1,0 +1,96 @@
+"""Cell and tissue scenes for the fluid/wall/tissue tests and the benchmarks: the tissue
+builder's data, the single-cell example deck and the shared drying recipe
+(examples/common/drying.in)."""
+
+import math
+import pathlib
+
+from .. import testing as pt
+from .. import tissue
+from . import wall as scenes
+
+ROOT = pt.source_root()
+DECK = ROOT / "examples" / "single-cell" / "in.single-cell"
+
+
+def make_cell(tmp_path, n_wall=48, rings=0):
+    """Build a data file (+ .coeffs) for a tissue; returns its path."""
+    t = tissue.build(rings=rings, n_wall=n_wall)
+    data = pathlib.Path(tmp_path) / f"cell{n_wall}.data"
+    tissue.write_data(t, data)
+    tissue.write_coefficients(t, str(data) + ".coeffs")
+    return data, t
+
+
+def read_tissue_commands(data):
+    """Commands that read a builder's data file with the PLANTCELL styles, in SI units."""
+    return scenes.header_commands(scenes.SI) + f"""
+variable pot getenv LAMMPS_POTENTIALS
+include ${{pot}}/apple.plantcell
+pair_style hybrid/overlay plantcell/sph plantcell/lj
+bond_style hybrid plantcell/wall plantcell/pectin
+angle_style plantcell/bend
+read_data {data} extra/special/per/atom 16
+include {data}.coeffs
+"""
+
+
+def drying_deck(water="turgor", steps=6000, dt=4e-9):
+    """The 7-cell tissue (48 wall particles per cell) dried 1.0 -> 0.6 by
+    examples/common/drying.in, no pictures; writes t7.csv, t7.csv.cells and t7.dump."""
+    deck = (ROOT / "examples" / "common" / "drying.in").read_text()
+    return ("variable name index t7\nvariable rings index 1\nvariable nwall index 48\n"
+            f"variable dt index {dt!r}\nvariable steps index {steps}\n"
+            "variable states index \"1.0 0.6\"\nvariable nstates index 2\n"
+            f"variable images index no\nvariable water index {water}\n" + deck)
+
+
+def run_cell(lmp, data, steps, dt, extra_vars=None):
+    """Run the single-cell example deck in an instance (variables passed as index values)."""
+    vars_ = dict(data=str(data), steps=str(steps), dt=repr(dt))
+    vars_.update(extra_vars or {})
+    for k, v in vars_.items():
+        lmp.command(f"variable {k} index {v}")
+    lmp.file(str(DECK))
+
+
+# per-cell values of the decks' fixes: name -> (fix ID, column of its per-cell array), as in
+# doc/fix_plantcell_fluid.rst and doc/fix_plantcell_osmosis.rst
+CELL_VALUES = {
+    "area": ("fluid", 0), "perimeter": ("fluid", 1), "diameter": ("fluid", 2), "Z": ("fluid", 3),
+    "D/D0": ("fluid", 4), "nfluid": ("fluid", 5), "mfluid": ("fluid", 6), "P_mean": ("fluid", 7),
+    "A_c": ("osmosis", 0), "Pi": ("osmosis", 1), "exchanged": ("osmosis", 2),
+}
+
+
+def registry(lmp, name, cell=1):
+    """A per-cell value by name (see CELL_VALUES) of a 1-based cell."""
+    fix_id, column = CELL_VALUES[name]
+    return lmp.extract_fix(fix_id, 0, 2, cell - 1, column)
+
+
+def hoop_prediction(n_wall, p, z0=100e-6, g=18e6, t0=6e-6, d0=150e-6, beta=0.5):
+    """Equivalent diameter sqrt(4A/pi) of a regular n-gon wall whose tension balances the
+    pressure p: F^e(lambda) = p Z(lambda) R cos(pi/N), with Z = alpha lambda Z0 (eqn 18),
+    R = lambda L0 / (2 sin(pi/N)) and L0 the builder's hexagon spacing."""
+    side = tissue.hexagon_side(d0)
+    l0 = 6 * side / n_wall
+
+    def alpha(lam):
+        return math.sqrt(0.5 * (beta + math.sqrt(beta * beta - 4 * (beta - 1) / lam ** 6)))
+
+    def residual(lam):
+        fe = g * z0 * t0 * (lam - 1 / (alpha(lam) ** 2 * lam ** 5))
+        r = lam * l0 / (2 * math.sin(math.pi / n_wall))
+        return fe - p * alpha(lam) * lam * z0 * r * math.cos(math.pi / n_wall)
+    lo, hi = 1.0, 1.5
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if residual(mid) > 0:
+            hi = mid
+        else:
+            lo = mid
+    lam = 0.5 * (lo + hi)
+    r = lam * l0 / (2 * math.sin(math.pi / n_wall))
+    area = 0.5 * n_wall * r * r * math.sin(2 * math.pi / n_wall)
+    return math.sqrt(4 * area / math.pi), lam
