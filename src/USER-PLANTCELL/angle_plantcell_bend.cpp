@@ -154,9 +154,14 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
     double dphi = phi - phi0;    // wrapped to (-pi, pi]
     if (dphi > MY_PI) dphi -= 2.0 * MY_PI;
     if (dphi <= -MY_PI) dphi += 2.0 * MY_PI;
-    if (fabs(dphi) > FOLD_LIMIT * MY_PI)
-      error->one(FLERR, "{}: wall folded at atom {} step {} (angle change {:.4g} deg)", STYLE,
-                 atom->tag[i2], update->ntimestep, dphi * 180.0 / MY_PI);
+    if (fabs(dphi) > FOLD_LIMIT * MY_PI) {
+      const std::string why =
+          fmt::format("{}: wall folded at atom {} (cell {}) step {} (angle change {:.4g} deg)",
+                      STYLE, atom->tag[i2], atom->molecule[i2], update->ntimestep,
+                      dphi * 180.0 / MY_PI);
+      if (!cells) error->one(FLERR, why);
+      cells->report_failure(why);    // raised on all ranks by fix plantcell/fluid
+    }
 
     // eqn (7): dU/dphi = k_b tan(dphi/2); |F| on an end particle = k_b tan(dphi/2) / L
     const double dudphi = k_b[type] * tan(0.5 * dphi);

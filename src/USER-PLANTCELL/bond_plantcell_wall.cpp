@@ -15,6 +15,7 @@
 #include "error.h"
 #include "fix_plantcell_fluid.h"
 #include "plantcell_registry.h"
+#include "plantcell_stability.h"
 #include "plantcell_wall_law.h"
 #include "force.h"
 #include "memory.h"
@@ -199,9 +200,18 @@ void BondPlantCellWall::compute(int eflag, int vflag)
     const double delz = x[i1][2] - x[i2][2];
     const double rsq = delx * delx + dely * dely + delz * delz;
     const double r = sqrt(rsq);
-    if (r <= 0.0)
-      error->one(FLERR, "{}: wall particles {} and {} coincide (bond length 0) at step {}", STYLE,
-                 atom->tag[i1], atom->tag[i2], update->ntimestep);
+    if (r <= 0.0 || atom->molecule[i1] != atom->molecule[i2]) {
+      const std::string why =
+          (r <= 0.0) ? fmt::format("{}: wall particles {} and {} coincide (bond length 0) at step "
+                                   "{}", STYLE, atom->tag[i1], atom->tag[i2], update->ntimestep)
+                     : fmt::format("{}: bond {}-{} joins cells {} and {}: a wall bond stays "
+                                   "inside one cell (cells are joined by plantcell/pectin)",
+                                   STYLE, atom->tag[i1], atom->tag[i2], atom->molecule[i1],
+                                   atom->molecule[i2]);
+      if (!cells) error->one(FLERR, why);
+      cells->report_failure(why);    // raised on all ranks by fix plantcell/fluid
+      continue;
+    }
 
     double l0, lt0;
     const double x_moist = moisture_of(i1, type);
@@ -517,4 +527,53 @@ void *BondPlantCellWall::extract(const char *str, int &dim)
   if (strcmp(str, "b") == 0) return (void *) b_wc;
   if (strcmp(str, "moisture") == 0) return (void *) moisture;
   return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double BondPlantCellWall::stable_dt()
+{
+  double dt = HUGE_VAL;
+  if (allocated) {
+    store->fetch();
+    int **bondlist = neighbor->bondlist;
+    const int nbondlist = force->bond ? neighbor->nbondlist : 0;
+    for (int n = 0; n < nbondlist; n++) {
+      const int i1 = bondlist[n][0], i2 = bondlist[n][1], type = bondlist[n][2];
+      if (type < 1 || type > atom->nbondtypes || !setflag[type]) continue;
+      const int s = store->find(i1, atom->tag[i2]);
+      double l0 = (s >= 0) ? store->value(i1, s, L0) : 0.0;
+      if (l0 <= 0.0) {
+        const double dx = atom->x[i1][0] - atom->x[i2][0], dy = atom->x[i1][1] - atom->x[i2][1];
+        l0 = sqrt(dx * dx + dy * dy);
+      }
+      if (l0 <= 0.0) continue;
+      const double m1 = atom->rmass ? atom->rmass[i1] : atom->mass[atom->type[i1]];
+      const double m2 = atom->rmass ? atom->rmass[i2] : atom->mass[atom->type[i2]];
+      const double k = 4.0 * g_mod[type] * z0[type] * t0[type] / l0 + k_wc[type];
+      dt = MIN(dt, PlantCellStability::spring(MIN(m1, m2), k));
+    }
+  }
+  double all = HUGE_VAL;
+  MPI_Allreduce(&dt, &all, 1, MPI_DOUBLE, MPI_MIN, world);
+  return all;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double BondPlantCellWall::max_turgor(double r0) const
+{
+  double pmax = HUGE_VAL;
+  for (int t = 1; t <= atom->nbondtypes; t++) {
+    if (!setflag[t] || r0 <= 0.0) continue;
+    double fmax = 0.0;
+    for (int k = 1; k <= 400; k++) {    // lambda in (1, 5]: the maximum lies near 1.5-2.5
+      const double lambda = 1.0 + 0.01 * k;
+      const double a = alpha(lambda, beta[t]);
+      const double l5 = lambda * lambda * lambda * lambda * lambda;
+      fmax = MAX(fmax, (lambda - 1.0 / (a * a * l5)) / (a * lambda * lambda));
+    }
+    pmax = MIN(pmax, g_mod[t] * t0[t] * fmax / r0);
+  }
+  return pmax;
 }

@@ -39,6 +39,13 @@ class BondPlantCellWall : public Bond {
   static double alpha(double lambda, double beta);
   double stiff_force(int type, double lambda) const;
   double stiff_energy(int type, double lambda, double l0) const;
+  // the wall's time-step bound sqrt(m/k) over all wall elements at their current masses,
+  // k = 4 G Z0 T0 / L0 + k_wc (collective; HUGE_VAL without elements)
+  double stable_dt();
+  // the largest pressure a free cell of fresh radius r0 can hold: the hoop balance
+  // F^e(lambda) = P Z R with Z = alpha lambda Z0 (eqn 18) and R = lambda r0 has a solution only
+  // for P <= G T0 max_lambda [lambda - 1/(alpha^2 lambda^5)] / (alpha lambda^2 r0)
+  double max_turgor(double r0) const;
 
  protected:
   enum { DAMP_BOND, DAMP_FULL };

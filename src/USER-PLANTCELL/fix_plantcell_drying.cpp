@@ -447,8 +447,9 @@ void FixPlantCellDrying::end_state()
     }
   }
   if (leaks > 0 || intrusions > 0)
-    error->all(FLERR, "{}: state {}: {} fluid leak(s), {} wall particle(s) inside other cells",
-               STYLE, state + 1, leaks, intrusions);
+    PlantCellUtils::stop(FLERR, lmp,
+                         fmt::format("{}: state {}: {} fluid leak(s), {} wall particle(s) inside "
+                                     "other cells", STYLE, state + 1, leaks, intrusions));
 }
 
 /* ----------------------------------------------------------------------

@@ -22,6 +22,8 @@
 #include "memory.h"
 #include "modify.h"
 #include "pair.h"
+#include "bond_plantcell_wall.h"
+#include "pair_plantcell_sph.h"
 #include "plantcell_atom_store.h"
 #include "plantcell_compat.h"
 #include "plantcell_health.h"
@@ -109,7 +111,12 @@ FixPlantCellFluid::FixPlantCellFluid(LAMMPS *_lmp, int narg, char **arg) :
 
   registry = new PlantCellRegistry(z0, turgor);
   geometry = new PlantCellWallGeometry(lmp, STYLE, wtype, ftype, beta);
-  checks = new PlantCellHealth(lmp, STYLE, geometry, density_tol);
+  checks = new PlantCellHealth(
+      lmp, STYLE, geometry, density_tol, [this]() { return bounds(); },
+      [this](double r0) {
+        auto wall = dynamic_cast<BondPlantCellWall *>(force->bond_match("plantcell/wall"));
+        return wall ? wall->max_turgor(r0) : HUGE_VAL;
+      });
   ncell_grow();
 
   restart_global = 1;
@@ -294,8 +301,25 @@ void FixPlantCellFluid::reset_dt()
 
 /* ---------------------------------------------------------------------- */
 
+PlantCellStability::Bounds FixPlantCellFluid::bounds()
+{
+  PlantCellStability::Bounds b;
+  auto sph = dynamic_cast<PairPlantCellSPH *>(force->pair_match("plantcell/sph", 0, 0));
+  if (sph) sph->stable_dt(b.fluid, b.viscous);
+  auto wall = dynamic_cast<BondPlantCellWall *>(force->bond_match("plantcell/wall"));
+  if (wall) b.wall = wall->stable_dt();
+  return b;
+}
+
+/* ---------------------------------------------------------------------- */
+
 void FixPlantCellFluid::setup(int /*vflag*/)
 {
+  const PlantCellStability::Bounds b = bounds();
+  if (comm->me == 0)
+    utils::logmesg(lmp, "{}: time step {:.4g}; its bounds now: fluid CFL {:.4g}, viscous {:.4g}, "
+                   "wall {:.4g} (the {} binds)\n", STYLE, update->dt, b.fluid, b.viscous, b.wall,
+                   b.binding());
   if (swapped) swap_force_state();    // back to the state at the end of the step
   end_of_step();
 }
@@ -336,14 +360,16 @@ void FixPlantCellFluid::fill_masses(bool required)
   if (!atom->rmass_flag) return;
   double *rmass = atom->rmass;
   int *type = atom->type;
+  std::string missing;
   for (int i = 0; i < atom->nlocal; i++) {
     if (rmass[i] > 0.0) continue;
     if (atom->mass && atom->mass_setflag[type[i]] && atom->mass[type[i]] > 0.0)
       rmass[i] = atom->mass[type[i]];
-    else if (required)
-      error->one(FLERR, "{}: atom {} has no mass: set it per type ('mass') or per atom", STYLE,
-                 atom->tag[i]);
+    else if (required && missing.empty())
+      missing = fmt::format("{}: atom {} (type {}) has no mass: set it per type ('mass') or per "
+                            "atom", STYLE, atom->tag[i], type[i]);
   }
+  if (required) PlantCellUtils::error_if_any(FLERR, lmp, missing);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -412,8 +438,9 @@ void FixPlantCellFluid::end_of_step()
   if (check_every > 0 && update->ntimestep % check_every == 0) {
     leaks_last = checks->count_leaks(registry->ncell());
     if (leaks_last > 0)
-      error->all(FLERR, "{}: leak: {} fluid particle(s) outside their cell wall at step {}", STYLE,
-                 leaks_last, update->ntimestep);
+      PlantCellUtils::stop(FLERR, lmp,
+                           fmt::format("{}: leak: {} fluid particle(s) outside their cell wall "
+                                       "at step {}", STYLE, leaks_last, update->ntimestep));
   }
 }
 

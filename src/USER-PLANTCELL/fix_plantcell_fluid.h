@@ -15,6 +15,7 @@ FixStyle(plantcell/fluid,FixPlantCellFluid);
 #define LMP_FIX_PLANTCELL_FLUID_H
 
 #include "fix.h"
+#include "plantcell_stability.h"
 
 #include <vector>
 
@@ -69,6 +70,7 @@ class FixPlantCellFluid : public Fix {
   double density_rms() const { return rms_density; }
   double density_deviation() const { return max_deviation; }
   int ncell_grow();    // grow the registry to the largest molecule ID; returns the count
+  struct PlantCellStability::Bounds bounds();    // time-step bounds now (collective)
 
   // per-cell array columns
   enum { COL_AREA, COL_PERIMETER, COL_DIAMETER, COL_Z, COL_DRATIO, COL_NFLUID, COL_MFLUID,

@@ -10,6 +10,10 @@
 
 #include "pair_plantcell_lj.h"
 
+#include "fix_plantcell_fluid.h"
+#include "plantcell_registry.h"
+#include "update.h"
+
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -30,7 +34,8 @@ static const char *const CELLS_NAME[] = {"any", "same", "other"};
 /* ---------------------------------------------------------------------- */
 
 PairPlantCellLJ::PairPlantCellLJ(LAMMPS *_lmp) :
-    Pair(_lmp), nterm(nullptr), term(nullptr), cut(nullptr)
+    Pair(_lmp), nterm(nullptr), term(nullptr), cut(nullptr), start_checked(-1),
+    closest_start(HUGE_VAL)
 {
   writedata = 1;
   single_enable = 1;
@@ -96,6 +101,9 @@ void PairPlantCellLJ::compute(int eflag, int vflag)
   int *ilist = list->ilist;
   int *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+  // the first forces of the first run: are cells already inside each other's repulsion?
+  const bool first = (start_checked < 0 && update->ntimestep == 0);    // a fresh tissue
+  if (start_checked < 0) start_checked = update->ntimestep;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -124,6 +132,8 @@ void PairPlantCellLJ::compute(int eflag, int vflag)
       for (int k = 0; k < nt; k++) {
         const Term &t = term[itype][jtype][k];
         if (t.cells != CELLS_ANY && t.cells != rel) continue;
+        if (first && rel == CELLS_OTHER && t.branch == REPULSIVE && r < t.r0)
+          check_start(i, j, t, r);
         double e;
         fpair += term_force(t, r, e);
         evdwl += e;
@@ -410,4 +420,29 @@ double PairPlantCellLJ::single(int i, int j, int itype, int jtype, double rsq,
   }
   fforce = factor_lj * fsum;
   return factor_lj * esum;
+}
+
+/* ----------------------------------------------------------------------
+   at the first force evaluation: a cell-cell repulsion already active (r < 0.9 r0) means the
+   tissue starts with its cells in contact, usually a wall resolution too coarse for the pectin
+   gap; reported through the registry of fix plantcell/fluid (raised on all ranks) or here
+------------------------------------------------------------------------- */
+
+void PairPlantCellLJ::check_start(int i, int j, const Term &t, double r)
+{
+  if (r >= 0.9 * t.r0 || r / t.r0 >= closest_start) return;
+  closest_start = r / t.r0;
+  const std::string why = fmt::format(
+      "{}: at the first step, wall particles {} (cell {}) and {} (cell {}) are {:.4g} apart, "
+      "inside the cell-cell repulsion range r0 = {:.4g}: the cells start in contact (a wall "
+      "resolution too coarse for the pectin gap, or overlapping cells); use more wall particles "
+      "per cell or a larger gap",
+      STYLE, atom->tag[i], atom->molecule ? atom->molecule[i] : 0, atom->tag[j],
+      atom->molecule ? atom->molecule[j] : 0, r, t.r0);
+  auto fluid = dynamic_cast<FixPlantCellFluid *>(
+      PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  if (fluid)
+    fluid->cells().report_failure(why);
+  else
+    error->one(FLERR, why);
 }

@@ -50,6 +50,9 @@ class PairPlantCellLJ : public Pair {
   int **nterm;     // number of terms per type pair (0 = no interaction)
   Term ***term;    // term[i][j][k]
   double **cut;
+  bigint start_checked;    // the first step whose forces were checked for cells in contact
+  double closest_start;    // smallest r / r0 of a cell-cell repulsion at that step
+  void check_start(int i, int j, const Term &t, double r);
 
   void allocate();
   // one coefficient line; both_types: "I J terms" (PairIJ Coeffs), else "I terms" (Pair Coeffs)

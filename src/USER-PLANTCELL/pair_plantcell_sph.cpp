@@ -23,6 +23,7 @@
 #include "plantcell_compat.h"
 #include "plantcell_registry.h"
 #include "plantcell_sph_kernel.h"
+#include "plantcell_stability.h"
 #include "plantcell_utils.h"
 
 #include <cmath>
@@ -482,4 +483,23 @@ void PairPlantCellSPH::unpack_reverse_comm(int n, int *list, double *buf)
 double PairPlantCellSPH::memory_usage()
 {
   return Pair::memory_usage() + 4.0 * nmax * sizeof(double);
+}
+
+/* ----------------------------------------------------------------------
+   time-step bounds of the fluid at its smallest current smoothing length h = h0 D/D0
+------------------------------------------------------------------------- */
+
+void PairPlantCellSPH::stable_dt(double &dt_fluid, double &dt_viscous) const
+{
+  dt_fluid = dt_viscous = HUGE_VAL;
+  if (!fluid) return;
+  const int ft = fluid->fluid_type();
+  const auto &g = fluid->cells().geometry();
+  double ratio = HUGE_VAL;
+  for (int c = 1; c <= fluid->cells().ncell(); c++)
+    if (g.nfluid[c] > 0) ratio = MIN(ratio, g.d_ratio[c]);
+  if (ratio == HUGE_VAL) return;
+  const double h = h0[ft][ft] * ratio;
+  dt_fluid = PlantCellStability::cfl(h, PlantCellStability::sound_speed(k_mod[ft][ft], rho0[ft][ft]));
+  dt_viscous = PlantCellStability::viscous(h, mu[ft][ft], rho0[ft][ft]);
 }

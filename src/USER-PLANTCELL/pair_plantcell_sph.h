@@ -37,6 +37,9 @@ class PairPlantCellSPH : public Pair {
   void unpack_reverse_comm(int, int *, double *) override;
   double memory_usage() override;
 
+  // fluid CFL and viscous bounds of the time step at the smallest current h (collective)
+  void stable_dt(double &dt_fluid, double &dt_viscous) const;
+
  protected:
   double **rho0, **k_mod, **mu, **h0, **hmax;    // per type pair (fluid-fluid)
   int **visc_corrected;                          // Laplacian renormalization on/off

@@ -11,6 +11,7 @@
 #include "domain.h"
 #include "error.h"
 #include "plantcell_registry.h"
+#include "plantcell_utils.h"
 #include "update.h"
 
 #include <cmath>
@@ -20,10 +21,53 @@ using namespace LAMMPS_NS;
 /* ---------------------------------------------------------------------- */
 
 PlantCellHealth::PlantCellHealth(LAMMPS *_lmp, const char *_style,
-                                 PlantCellWallGeometry *_geometry, double _tol) :
+                                 PlantCellWallGeometry *_geometry, double _tol,
+                                 std::function<PlantCellStability::Bounds()> _bounds,
+                                 std::function<double(double)> _turgor_max) :
     Pointers(_lmp),
-    style(_style), geom(_geometry), density_tol(_tol)
+    style(_style), geom(_geometry), density_tol(_tol), bounds(std::move(_bounds)),
+    turgor_max(std::move(_turgor_max))
 {
+}
+
+/* ----------------------------------------------------------------------
+   what most likely made the fluid fail, judged from the numbers: the time step against its
+   bounds at the current wall mass, then the wall stretch (turgor too high for the wall)
+------------------------------------------------------------------------- */
+
+std::string PlantCellHealth::likely_cause(const PlantCellRegistry &cells)
+{
+  const PlantCellStability::Bounds b = bounds();
+  const double dt = update->dt;
+  if (dt > b.smallest())
+    return fmt::format("the time step {:.4g} exceeds the {:.4g} bound of the {}: reduce dt "
+                       "(bounds: fluid {:.3g}, viscous {:.3g}, wall {:.3g})",
+                       dt, b.smallest(), b.binding(), b.fluid, b.viscous, b.wall);
+  const auto &g = cells.geometry();
+  double stretch = 0.0;
+  int cell = 0;
+  for (int c = 1; c <= cells.ncell(); c++)
+    if (g.perimeter0[c] > 0.0 && g.perimeter[c] / g.perimeter0[c] > stretch) {
+      stretch = g.perimeter[c] / g.perimeter0[c];
+      cell = c;
+    }
+  for (int c = 1; c <= cells.ncell(); c++) {
+    if (g.diameter0[c] <= 0.0 || g.nfluid[c] == 0) continue;
+    const double pmax = turgor_max(0.5 * g.diameter0[c]);
+    if (cells.schedule().turgor[c] > pmax)
+      return fmt::format("cell {}'s turgor P_T = {:.4g} is above {:.4g}, the largest pressure "
+                         "its wall holds (hoop balance of eqns 2, 3 and 18): the turgor is too "
+                         "high for the wall, the cell swells without bound", c,
+                         cells.schedule().turgor[c], pmax);
+  }
+  if (stretch > 1.5)
+    return fmt::format("cell {}'s wall is stretched {:.3g} x (perimeter / fresh perimeter): the "
+                       "turgor P_T = {:.4g} is too high for the wall", cell, stretch,
+                       cells.schedule().turgor[cell]);
+  return fmt::format("dt = {:.4g} is within its bounds (fluid {:.3g}, viscous {:.3g}, wall "
+                     "{:.3g}) and no wall is overstretched: most likely fluid crossing a wall "
+                     "(a leak) or cells that start in contact (a wall resolution too coarse "
+                     "for the pectin gap)", dt, b.fluid, b.viscous, b.wall);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -31,19 +75,25 @@ PlantCellHealth::PlantCellHealth(LAMMPS *_lmp, const char *_style,
 void PlantCellHealth::check_step(const PlantCellWallGeometry::Deviation &dev,
                                  const PlantCellRegistry &cells)
 {
-  if (dev.value >= 1e300)
-    error->all(FLERR, "{}: non-finite value at atom {} step {}: unstable, reduce the time step",
-               style, dev.tag, update->ntimestep);
+  if (dev.value >= PlantCellWallGeometry::FAILURE)    // a style's failure, on rank dev.tag
+    PlantCellUtils::error_if_any(FLERR, lmp, cells.failure());
+  if (dev.value >= PlantCellWallGeometry::NONFINITE)
+    PlantCellUtils::stop(FLERR, lmp,
+                         fmt::format("{}: non-finite position, velocity or density at atom {} "
+                                     "step {}: {}", style, dev.tag, update->ntimestep,
+                                     likely_cause(cells)));
   if (dev.value > density_tol)
-    error->all(FLERR,
-               "{}: density off by {:.3g} % at atom {} step {} (limit {:.3g} %): dt > CFL or leak",
-               style, 100.0 * dev.value, dev.tag, update->ntimestep, 100.0 * density_tol);
+    PlantCellUtils::stop(FLERR, lmp,
+                         fmt::format("{}: density off by {:.3g} % at atom {} step {} (limit "
+                                     "{:.3g} %): {}", style, 100.0 * dev.value, dev.tag,
+                                     update->ntimestep, 100.0 * density_tol, likely_cause(cells)));
   const auto &g = cells.geometry();
   for (int c = 1; c <= cells.ncell(); c++)
     if (g.perimeter[c] > 0.0 && g.area[c] <= 0.0)
-      error->all(FLERR, "{}: cell {} wall area {} <= 0 at step {}: wall IDs must run "
-                 "counter-clockwise, or the wall folded over",
-                 style, c, g.area[c], update->ntimestep);
+      PlantCellUtils::stop(FLERR, lmp,
+                           fmt::format("{}: cell {} wall area {} <= 0 at step {}: wall IDs must "
+                                       "run counter-clockwise, or the wall folded over", style,
+                                       c, g.area[c], update->ntimestep));
 }
 
 /* ----------------------------------------------------------------------

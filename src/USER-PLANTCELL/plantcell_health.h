@@ -13,7 +13,10 @@
 #ifndef LMP_PLANTCELL_HEALTH_H
 #define LMP_PLANTCELL_HEALTH_H
 
+#include "plantcell_stability.h"
 #include "plantcell_wall_geometry.h"
+
+#include <functional>
 
 #include <vector>
 
@@ -21,8 +24,11 @@ namespace LAMMPS_NS {
 
 class PlantCellHealth : protected Pointers {
  public:
+  // bounds: the time-step bounds now (collective), to judge whether dt is the cause
+  // turgor_max(r0): the largest turgor a free cell of fresh radius r0 holds (HUGE_VAL: any)
   PlantCellHealth(class LAMMPS *, const char *style, PlantCellWallGeometry *geometry,
-                  double density_tolerance);
+                  double density_tolerance, std::function<PlantCellStability::Bounds()> bounds,
+                  std::function<double(double)> turgor_max);
 
   // every step, after the reduction: stop on a non-finite value, a density outside
   // rho0 (1 +- tolerance) or a wall polygon with no area
@@ -37,6 +43,9 @@ class PlantCellHealth : protected Pointers {
   const char *style;
   PlantCellWallGeometry *geom;
   double density_tol;
+  std::function<PlantCellStability::Bounds()> bounds;
+  std::function<double(double)> turgor_max;
+  std::string likely_cause(const PlantCellRegistry &cells);
   static bool inside_polygon(const double *p, const std::vector<double> &all,
                              const std::vector<int> &edges);
 };

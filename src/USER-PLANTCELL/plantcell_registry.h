@@ -15,6 +15,7 @@
 #ifndef LMP_PLANTCELL_REGISTRY_H
 #define LMP_PLANTCELL_REGISTRY_H
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -68,11 +69,22 @@ class PlantCellRegistry {
     return sched_.fresh.empty() ? 0.0 : sched_.fresh[NQ * c + Q_FLUID_MASS];
   }
 
+  // A failure a style found on this rank inside its compute (a folded wall, coinciding
+  // particles, ...): reported here instead of error->one, so that fix plantcell/fluid raises
+  // it on all ranks at its next check, with the message in the log; the first one is kept.
+  void report_failure(const std::string &message) const
+  {
+    if (failure_.empty()) failure_ = message;
+  }
+  const std::string &failure() const { return failure_; }
+  void clear_failure() const { failure_.clear(); }
+
  private:
   int n_ = 0;
   double z0_, turgor0_;
   Geometry geom_;
   Schedule sched_;
+  mutable std::string failure_;
 };
 
 }    // namespace LAMMPS_NS

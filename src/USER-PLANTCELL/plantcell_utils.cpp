@@ -6,6 +6,7 @@
 #include "plantcell_utils.h"
 
 #include "error.h"
+#include "lammps.h"
 #include "fix.h"
 #include "modify.h"
 
@@ -55,4 +56,44 @@ Fix *PlantCellUtils::find_fix_style(Modify *modify, const char *style)
   for (int i = 0; i < modify->nfix; i++)
     if (strcmp(modify->fix[i]->style, style) == 0) return modify->fix[i];
   return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PlantCellUtils::error_if_any(const char *file, int line, LAMMPS *lmp,
+                                  const std::string &message)
+{
+  MPI_Comm world = lmp->world;
+  int me, nprocs;
+  MPI_Comm_rank(world, &me);
+  MPI_Comm_size(world, &nprocs);
+  const int mine = message.empty() ? nprocs : me;
+  int first = nprocs;
+  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, world);
+  if (first == nprocs) return;
+  int n = (me == first) ? (int) message.size() : 0;
+  MPI_Bcast(&n, 1, MPI_INT, first, world);
+  std::string text(n, ' ');
+  if (me == first) text = message;
+  MPI_Bcast(&text[0], n, MPI_CHAR, first, world);
+  stop(file, line, lmp, text);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PlantCellUtils::stop(const char *file, int line, LAMMPS *lmp, const std::string &message)
+{
+  int me;
+  MPI_Comm_rank(lmp->world, &me);
+  if (me == 0) {
+    const std::string text = "PLANTCELL stops the run: " + message + "\n";
+    if (lmp->logfile) {
+      fputs(text.c_str(), lmp->logfile);
+      fflush(lmp->logfile);
+    }
+    if (lmp->screen) fflush(lmp->screen);
+  }
+  MPI_Barrier(lmp->world);
+  lmp->error->all(file, line, message);
+  throw;    // not reached: error->all does not return
 }

@@ -11,6 +11,8 @@
 
 #include "pointers.h"
 
+#include <mpi.h>
+
 #include <string>
 
 namespace LAMMPS_NS {
@@ -32,6 +34,16 @@ namespace PlantCellUtils {
   // The fix whose style is exactly `style` (the first one), or nullptr. Written with the
   // members every LAMMPS version has (find_fix_by_style() is gone from newer ones).
   Fix *find_fix_style(Modify *modify, const char *style);
+
+  // Collective: if any rank has a non-empty message, every rank stops with error->all and the
+  // message of the lowest such rank (so that it reaches the log, which rank 0 writes).
+  void error_if_any(const char *file, int line, class LAMMPS *lmp, const std::string &message);
+
+  // Collective stop of a run that failed: rank 0 writes the message to the log and the screen
+  // and flushes them before error->all, so that it is in log.lammps even when an MPI launcher
+  // ends the ranks as soon as the first one exits (screen output redirected to a file).
+  [[noreturn]] void stop(const char *file, int line, class LAMMPS *lmp,
+                         const std::string &message);
 
 }    // namespace PlantCellUtils
 }    // namespace LAMMPS_NS

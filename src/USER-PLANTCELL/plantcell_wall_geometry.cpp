@@ -15,6 +15,7 @@
 #include "neighbor.h"
 #include "plantcell_polygon.h"
 #include "plantcell_registry.h"
+#include "plantcell_utils.h"
 #include "plantcell_wall_law.h"
 
 #include <cmath>
@@ -77,7 +78,7 @@ void PlantCellWallGeometry::init(int ncell)
    increasing atom ID, closing from the last to the first.
 ------------------------------------------------------------------------- */
 
-bool PlantCellWallGeometry::wall_edge(int n, tagint &c, double *pq) const
+bool PlantCellWallGeometry::wall_edge(int n, tagint &c, double *pq)
 {
   int **bondlist = neighbor->bondlist;
   const int i0 = bondlist[n][0], i1 = bondlist[n][1];    // i0 is local
@@ -96,9 +97,13 @@ bool PlantCellWallGeometry::wall_edge(int n, tagint &c, double *pq) const
     forward = true;
   else if (ta == tag_min[c] && tb == tag_max[c])
     forward = false;
-  else
-    error->one(FLERR, "{}: wall bond {}-{} of cell {} does not join consecutive wall particles",
-               style, ta, tb, c);
+  else {
+    if (bad_edge.empty())
+      bad_edge = fmt::format("{}: wall bond {}-{} of cell {} does not join consecutive wall "
+                             "particles (a cell's wall particles have consecutive IDs, "
+                             "counter-clockwise)", style, ta, tb, c);
+    return false;
+  }
   double u0[3];
   domain->unmap(atom->x[i0], atom->image[i0], u0);
   double **x = atom->x;
@@ -148,11 +153,17 @@ PlantCellWallGeometry::Deviation PlantCellWallGeometry::update(PlantCellRegistry
     sums[SUM_NFLUID * n1 + m] += 1.0;
     sums[SUM_MFLUID * n1 + m] += atom->rmass[i];
     double d = fabs(rhostar[i] * inv_zrho0[m] - 1.0);    // |rho/rho0 - 1|
-    if (!std::isfinite(d) || !std::isfinite(x[i][0]) || !std::isfinite(atom->v[i][0])) d = 1e300;
+    if (!std::isfinite(d) || !std::isfinite(x[i][0]) || !std::isfinite(atom->v[i][0]))
+      d = NONFINITE;
     if (d > dev.value) {
       dev.value = d;
       dev.tag = tag[i];
     }
+  }
+  if (!bad_edge.empty()) cells.report_failure(bad_edge);
+  if (!cells.failure().empty()) {    // a style's failure on this rank: tell every rank
+    dev.value = FAILURE;
+    dev.tag = comm->me;
   }
   MPI_Allreduce(MPI_IN_PLACE, sums.data(), NSUM * n1, MPI_DOUBLE, MPI_SUM, world);
   struct {
@@ -209,4 +220,5 @@ void PlantCellWallGeometry::gather_edges(std::vector<double> &all)
   all.assign(displs[nprocs - 1] + counts[nprocs - 1], 0.0);
   MPI_Allgatherv(edges.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
                  MPI_DOUBLE, world);
+  PlantCellUtils::error_if_any(FLERR, lmp, bad_edge);
 }

@@ -19,6 +19,7 @@
 
 #include "pointers.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -29,7 +30,9 @@ class PlantCellWallGeometry : protected Pointers {
   PlantCellWallGeometry(class LAMMPS *, const char *style, int wall_type, int fluid_type,
                         double beta);
 
-  // the largest |rho/rho0 - 1| over the fluid (1e300 for a non-finite value) and its atom
+  // the largest |rho/rho0 - 1| over the fluid and its atom; NONFINITE: a non-finite value
+  // at that atom; FAILURE: a style reported a failure on rank `tag` (registry failure())
+  static constexpr double NONFINITE = 1e300, FAILURE = 2e300;
   struct Deviation {
     double value;
     tagint tag;
@@ -51,7 +54,8 @@ class PlantCellWallGeometry : protected Pointers {
   double beta;
   std::vector<tagint> tag_min, tag_max;    // wall atom ID range per cell
   std::vector<double> sums;
-  bool wall_edge(int n, tagint &c, double *pq) const;
+  bool wall_edge(int n, tagint &c, double *pq);
+  std::string bad_edge;    // a wall bond that does not join consecutive particles
 };
 
 }    // namespace LAMMPS_NS

@@ -22,13 +22,14 @@ TOTAL = 3 * STEPS
 
 
 def fixes(csv_path):
-    """The schedule's fixes and settings (re-issued after read_restart). The skin (2 um, a
-    step moves a particle < 0.02 um) is large enough that no list misses a pair: with a stale
-    list missing pairs, two runs that rebuild their lists at different steps differ by the
-    missed pairs, not by round-off."""
+    """The schedule's fixes and settings (re-issued after read_restart). The lists are rebuilt
+    as soon as a particle moved half the skin, so no list misses a pair: with stale lists that
+    miss pairs (LAMMPS' default delay of 10 steps), two runs that rebuild at different steps
+    differ by the missed pairs, not by round-off."""
     return f"""
 comm_modify vel yes
-neighbor 2e-6 bin
+neighbor 1e-6 bin
+neigh_modify delay 0 every 1 check yes
 fix fluid all plantcell/fluid wall 1 fluid 2 turgor 200e3 height 1e-4
 fix osmosis all plantcell/osmosis permeability 2.5e-6
 fix drying all plantcell/drying states {STATES} steps {STEPS} internal pc_internal output {csv_path}
@@ -54,70 +55,65 @@ def assert_same_table(got, ref, rel):
                 (rr["state"], key)
 
 
+def assert_same_tables(out, ref, rel=1e-8):
+    """The per-state table ``out`` and its per-cell table (``out``.cells) equal the reference
+    pair ``ref``."""
+    assert_same_table(rows(out), ref[0], rel)
+    assert_same_table(rows(str(out) + ".cells"), ref[1], rel)
+
+
+def run_fresh(text, *commands):
+    """Input text, then each command, in a fresh instance that is closed afterwards."""
+    lmp = pt.new_lammps()
+    try:
+        pt.run_commands(lmp, text)
+        for command in commands:
+            lmp.command(command)
+    finally:
+        lmp.close()
+
+
 @pytest.fixture(scope="module")
 def tissue(tmp_path_factory):
     """The data file and the uninterrupted run's tables."""
     tmp = tmp_path_factory.mktemp("restart")
     data, _ = cs.make_cell(tmp, n_wall=48, rings=1)
-    lmp = pt.new_lammps()
-    try:
-        pt.run_commands(lmp, cs.read_tissue_commands(data) + fixes(tmp / "ref.csv"))
-        lmp.command(f"run {TOTAL} post no")
-    finally:
-        lmp.close()
-    return data, tmp, rows(tmp / "ref.csv"), rows(str(tmp / "ref.csv") + ".cells")
+    run_fresh(cs.read_tissue_commands(data) + fixes(tmp / "ref.csv"), f"run {TOTAL} post no")
+    return data, tmp, (rows(tmp / "ref.csv"), rows(str(tmp / "ref.csv") + ".cells"))
 
 
 @pytest.mark.parametrize("stop", [100, 400, STEPS, 2 * STEPS + 600],
                          ids=["inside-settling", "after-settling", "state-boundary", "last-state"])
 def test_restart_continues_the_schedule(tissue, stop):
-    data, tmp, ref, ref_cells = tissue
+    data, tmp, ref = tissue
     out = tmp / f"stop{stop}.csv"
     restart = tmp / f"stop{stop}.restart"
-    lmp = pt.new_lammps()
-    try:
-        pt.run_commands(lmp, cs.read_tissue_commands(data) + fixes(out))
-        lmp.command(f"run {stop} post no")
-        lmp.command(f"write_restart {restart}")
-        lmp.command(f"run {STEPS // 4} post no")    # rows written after the restart file...
-    finally:
-        lmp.close()
-    lmp = pt.new_lammps()
-    try:
-        lmp.command(f"read_restart {restart}")
-        # hybrid pair and bond styles keep no coefficients in restart files: re-read them
-        pt.run_commands(lmp, "variable pot getenv LAMMPS_POTENTIALS\n"
-                        "include ${pot}/apple.plantcell\n"
-                        f"include {data}.coeffs\n" + fixes(out))
-        lmp.command(f"run {TOTAL - stop} post no")
-    finally:
-        lmp.close()
+    # rows written after the restart file...
+    run_fresh(cs.read_tissue_commands(data) + fixes(out), f"run {stop} post no",
+              f"write_restart {restart}", f"run {STEPS // 4} post no")
+    # hybrid pair and bond styles keep no coefficients in restart files: re-read them
+    run_fresh(f"read_restart {restart}\nvariable pot getenv LAMMPS_POTENTIALS\n"
+              f"include ${{pot}}/apple.plantcell\ninclude {data}.coeffs\n" + fixes(out),
+              f"run {TOTAL - stop} post no")
     # ... are dropped on resume: every state once, values as the uninterrupted run's
-    assert_same_table(rows(out), ref, rel=1e-8)
-    assert_same_table(rows(str(out) + ".cells"), ref_cells, rel=1e-8)
+    assert_same_tables(out, ref)
 
 
 def test_two_runs_equal_one(tissue):
     """run N + run N = run 2N, to the round-off of the neighbour-list rebuild at the second
     run's setup (the schedule's values for a step depend on the step alone)."""
-    data, tmp, ref, ref_cells = tissue
+    data, tmp, ref = tissue
     out = tmp / "split.csv"
-    lmp = pt.new_lammps()
-    try:
-        pt.run_commands(lmp, cs.read_tissue_commands(data) + fixes(out))
-        lmp.command(f"run {TOTAL // 2} post no")
-        lmp.command(f"run {TOTAL // 2} post no")
-    finally:
-        lmp.close()
-    assert_same_table(rows(out), ref, rel=1e-8)
-    assert_same_table(rows(str(out) + ".cells"), ref_cells, rel=1e-8)
+    run_fresh(cs.read_tissue_commands(data) + fixes(out), f"run {TOTAL // 2} post no",
+              f"run {TOTAL // 2} post no")
+    assert_same_tables(out, ref)
 
 
 def test_data_file_mid_schedule_continues(tissue):
     """write_data inside state 2, read_data into a fresh instance, continue: the schedule
     restarts there (a data file holds no schedule), the run completes without a leak and the
     per-atom fluid state (rho*, masses) comes back through the data file's fix section."""
-    data, tmp, _, _ = tissue
+    data, tmp, _ = tissue
     mid = tmp / "mid.data"
     lmp = pt.new_lammps()
     try:

@@ -1,0 +1,103 @@
+"""A run that goes wrong stops with its true cause named, before any NaN, at 1 and 2 ranks,
+and the message is in log.lammps when the screen output goes to a file.
+
+The 7-cell tissue (48 wall particles per cell unless stated) under `mpirun lmp`, one case per
+cause: a time step above the fluid's CFL bound, a turgor too high for the wall, a wall bond
+across two cells, a tissue too coarse for its pectin gap (cells start in contact), and a
+blown-up fluid density.
+"""
+
+import os
+import pathlib
+import subprocess
+
+import pytest
+
+from plantcell import testing as pt
+from plantcell.scenes import cell as cs
+
+pytestmark = pytest.mark.mpi
+
+FIXES = """
+comm_modify vel yes
+neighbor 1e-6 bin
+neigh_modify delay 0 every 1 check yes
+fix fluid all plantcell/fluid wall 1 fluid 2 turgor {turgor} height 1e-4
+fix osmosis all plantcell/osmosis permeability 2.5e-6
+fix nve all nve
+fix 2d all enforce2d
+timestep {dt}
+thermo 50
+run {steps}
+"""
+
+
+def run_failing(tmp_path, nprocs, n_wall=48, turgor=200e3, dt=3e-9, steps=2000, extra=""):
+    """Run the deck with screen output to a file; return (log text, screen text)."""
+    data, _ = cs.make_cell(tmp_path, n_wall=n_wall, rings=1)
+    deck = (cs.read_tissue_commands(data).replace("extra/special", "extra/bond/per/atom 2 extra/special")
+            + extra + FIXES.format(turgor=repr(turgor), dt=repr(dt), steps=steps))
+    wd = pathlib.Path(tmp_path) / f"np{nprocs}"
+    wd.mkdir(exist_ok=True)
+    (wd / "in.deck").write_text(deck)
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_rmaps_base_oversubscribe="1")
+    with open(wd / "screen.txt", "w") as screen:
+        proc = subprocess.run(["mpirun", "-np", str(nprocs), pt.lmp_executable(), "-in", "in.deck",
+                               "-log", "log.lammps", "-nocite"], cwd=wd, env=env, stdout=screen,
+                              stderr=subprocess.STDOUT, timeout=600)
+    assert proc.returncode != 0, "the run should have stopped"
+    return (wd / "log.lammps").read_text(), (wd / "screen.txt").read_text()
+
+
+def assert_stopped(log, *phrases):
+    errors = [line for line in log.splitlines() if line.startswith("ERROR")]
+    assert errors, "no ERROR line in log.lammps"
+    for p in phrases:
+        assert p in errors[0], (p, errors[0])
+    # stopped before NaN reached the output: no thermo value is nan or inf
+    assert "nan" not in log.lower().replace("plantcell", "") and " inf " not in log
+
+
+NPROCS = [1, 2]
+
+
+@pytest.mark.parametrize("nprocs", NPROCS)
+def test_time_step_too_large(tmp_path, nprocs):
+    log, _ = run_failing(tmp_path, nprocs, dt=2e-8)
+    assert_stopped(log, "Fix plantcell/fluid:", "the time step 2e-08 exceeds", "bound of the fluid")
+
+
+@pytest.mark.parametrize("nprocs", NPROCS)
+def test_turgor_too_high(tmp_path, nprocs):
+    log, _ = run_failing(tmp_path, nprocs, turgor=50e6, dt=1e-9, steps=20000)
+    assert_stopped(log, "Fix plantcell/fluid:", "too high for the wall")
+
+
+def pectin_pair(n_wall=48):
+    """Two wall particles of neighbouring cells that a pectin spring (bond type 2) joins."""
+    t = cs.tissue.build(rings=1, n_wall=n_wall)
+    btype, a, b = next(bond for bond in t.bonds if bond[0] == 2)
+    return a, b, t.molecules[a - 1], t.molecules[b - 1]
+
+
+@pytest.mark.parametrize("nprocs", NPROCS)
+def test_wall_bond_across_cells(tmp_path, nprocs):
+    # a plantcell/wall bond (type 1) across the pectin gap, between two cells
+    a, b, ca, cb = pectin_pair()
+    log, _ = run_failing(tmp_path, nprocs, extra=f"create_bonds single/bond 1 {a} {b} special no\n")
+    assert_stopped(log, "Bond plantcell/wall:", f"joins cells {ca} and {cb}")
+
+
+@pytest.mark.parametrize("nprocs", NPROCS)
+def test_tissue_too_coarse(tmp_path, nprocs):
+    log, _ = run_failing(tmp_path, nprocs, n_wall=24)
+    assert_stopped(log, "Pair plantcell/lj:", "the cells start in contact")
+
+
+@pytest.mark.parametrize("nprocs", NPROCS)
+def test_density_blown_up(tmp_path, nprocs):
+    # one fluid particle (the first of cell 1, atom 49 is wall of cell 2: use the last atom)
+    extra = "variable last equal count(all)\nset atom ${last} d_pc_rhostar 0.2\n"
+    log, _ = run_failing(tmp_path, nprocs, extra=extra)
+    assert_stopped(log, "Fix plantcell/fluid:", "density off by", "at atom")
