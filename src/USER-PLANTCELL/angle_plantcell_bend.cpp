@@ -161,6 +161,7 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
                       dphi * 180.0 / MY_PI);
       if (!cells) error->one(FLERR, why);
       cells->report_failure(why);    // raised on all ranks by fix plantcell/fluid
+      continue;                      // no force from a nearly singular angle meanwhile
     }
 
     // eqn (7): dU/dphi = k_b tan(dphi/2); |F| on an end particle = k_b tan(dphi/2) / L

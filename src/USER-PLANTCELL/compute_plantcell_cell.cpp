@@ -7,7 +7,7 @@
    compute plantcell/cell: per-cell geometry from the cell's wall polygon (Karunasena et al.
    2014, section 2.5 and Fig. 13): area, diameter, perimeter, roundness, elongation,
    compactness, moisture; and means over the internal cells normalized by the fresh state.
-   The polygon sums are the ones fix plantcell/drying reduces every step: no second pass.
+   The polygon sums are the ones fix plantcell/fluid reduces every step: no second pass.
 ------------------------------------------------------------------------- */
 
 #include "compute_plantcell_cell.h"
@@ -33,6 +33,9 @@ ComputePlantCellCell::ComputePlantCellCell(LAMMPS *_lmp, int narg, char **arg) :
 {
   if (narg != 3)
     error->all(FLERR, "{}: takes no arguments after the style, got '{}'", STYLE, arg[3]);
+  if (igroup != 0)
+    error->all(FLERR, "{}: measures every cell (the internal ones: fix plantcell/drying "
+               "'internal'): use group 'all', got '{}'", STYLE, arg[1]);
   vector_flag = 1;
   size_vector = NVEC;
   extvector = 0;

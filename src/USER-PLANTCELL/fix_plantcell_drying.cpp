@@ -120,6 +120,9 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
     iarg += 2;
   }
   if (states.empty()) error->all(FLERR, "{}: keyword 'states' (the X/X0 list) is required", STYLE);
+  if (igroup != 0)
+    error->all(FLERR, "{}: dries every cell (choose the averaged ones with 'internal'): use "
+               "group 'all', got '{}'", STYLE, arg[1]);
   if (steps_per_state == 0)
     error->all(FLERR, "{}: keyword 'states' needs 'steps' (steps per state)", STYLE);
   fluid = dynamic_cast<FixPlantCellFluid *>(
@@ -160,9 +163,11 @@ void FixPlantCellDrying::init()
   if (fluid->wall_type() == 0)
     error->all(FLERR, "{}: a moisture schedule needs the wall atom type: fix plantcell/fluid "
                "... wall Tw", STYLE);
-  if (!atom->rmass_flag && scale_wall_mass)
-    error->all(FLERR, "{}: scaling the wall mass needs per-atom masses: define pair_style "
-               "plantcell/sph first, or 'wall_mass fixed'", STYLE);
+  const int wtype = fluid->wall_type();
+  if (scale_wall_mass && (!atom->rmass_flag || !atom->mass || !atom->mass_setflag[wtype]))
+    error->all(FLERR, "{}: 'wall_mass scale' scales the wall type {}'s per-type mass into the "
+               "per-atom masses: set 'mass {} ...' (and per-atom masses, e.g. pair_style "
+               "plantcell/sph), or use 'wall_mass fixed'", STYLE, wtype, wtype);
   if (water_mass) {
     auto osm = dynamic_cast<FixPlantCellOsmosis *>(
         PlantCellUtils::find_fix_style(modify, "plantcell/osmosis"));

@@ -108,6 +108,9 @@ FixPlantCellFluid::FixPlantCellFluid(LAMMPS *_lmp, int narg, char **arg) :
                STYLE);
   if (domain->dimension != 2)
     error->all(FLERR, "{}: the cell model is 2-d: use 'dimension 2'", STYLE);
+  if (igroup != 0)
+    error->all(FLERR, "{}: acts on every atom of its types: use group 'all', got '{}'", STYLE,
+               arg[1]);
 
   registry = new PlantCellRegistry(z0, turgor);
   geometry = new PlantCellWallGeometry(lmp, STYLE, wtype, ftype, beta);
@@ -263,6 +266,23 @@ void FixPlantCellFluid::init()
   }
   dtf = 0.5 * update->dt;
   geometry->init(ncell);
+
+  // the cell height law is given twice (here for the cell, to bond plantcell/wall per element):
+  // they must agree, or eqn (18) and eqn (3) describe different cells
+  auto wall = force->bond_match("plantcell/wall");
+  if (wall) {
+    int dim = 0;
+    auto z0_wall = static_cast<double *>(wall->extract("Z0", dim));
+    auto beta_wall = static_cast<double *>(wall->extract("beta", dim));
+    for (int t = 1; z0_wall && beta_wall && t <= atom->nbondtypes; t++) {
+      if (!wall->setflag || !wall->setflag[t]) continue;    // not a plantcell/wall type
+      if (fabs(z0_wall[t] - registry->z0()) > 1e-12 * registry->z0() ||
+          fabs(beta_wall[t] - beta) > 1e-12)
+        error->all(FLERR, "{}: height {} and beta {} differ from bond plantcell/wall type {}'s "
+                   "Z0 {} and beta {}: give the same cell", STYLE, registry->z0(), beta, t,
+                   z0_wall[t], beta_wall[t]);
+    }
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -537,7 +557,8 @@ double FixPlantCellFluid::compute_array(int i, int j)
 
 /* ----------------------------------------------------------------------
    global restart: per cell the fresh perimeter and diameter and the reference point of the
-   polygon sums (the per-atom state is in fix property/atom PLANTCELL_FLUID)
+   polygon sums, the step of the last force evaluation (the per-atom state is in fix
+   property/atom PLANTCELL_ATOM)
 ------------------------------------------------------------------------- */
 
 void FixPlantCellFluid::write_restart(FILE *fp)

@@ -65,6 +65,8 @@ FixPlantCellOsmosis::FixPlantCellOsmosis(LAMMPS *_lmp, int narg, char **arg) :
     iarg += 2;
   }
   if (std::isnan(l_p0)) error->all(FLERR, "{}: keyword 'permeability' (L_p) is required", STYLE);
+  if (igroup != 0)
+    error->all(FLERR, "{}: acts on every cell: use group 'all', got '{}'", STYLE, arg[1]);
   fluid = dynamic_cast<FixPlantCellFluid *>(
       PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
   if (!fluid) error->all(FLERR, "{}: needs fix plantcell/fluid, defined first", STYLE);

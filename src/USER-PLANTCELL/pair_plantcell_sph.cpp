@@ -99,6 +99,13 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
   const double *zc = cells.geometry().z.data();
   const double *d_ratio = cells.geometry().d_ratio.data();    // D/D0, eqn (13)
   const double *pt = cells.schedule().turgor.data();
+  // the cutoff holds kernels up to h = hmax h0: a cell that swelled further would lose pairs
+  for (int c = 1; c <= cells.ncell(); c++)
+    if (d_ratio[c] > hmax[ftype][ftype] && cells.geometry().nfluid[c] > 0)
+      PlantCellUtils::stop(FLERR, lmp,
+                           fmt::format("{}: cell {} swelled to D/D0 = {:.4g} > hmax = {:.4g}: its "
+                                       "kernel reaches past the cutoff; raise hmax in pair_coeff",
+                                       STYLE, c, d_ratio[c], hmax[ftype][ftype]));
   // per atom once: rho = rho*/Z (eqn 15) and P/rho^2 with P from eqn (14)
   const double rho_ref = rho0[ftype][ftype], kk = k_mod[ftype][ftype];
   const int corrected = visc_corrected[ftype][ftype];
@@ -162,7 +169,7 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
       fyi += fy;
       fzi += fz;
 
-      // eqn (16) with the neighbour's mass (README erratum 8): d rho*_i/dt = sum m_j v_ij.grad_i W
+      // eqn (16) with the neighbour's mass (doc/errata.rst, E8): d rho*_i/dt = sum m_j v_ij.grad_i W
       const double vdotgrad = (dvx * delx + dvy * dely + dvz * delz) * wr;
       drhoi += mj * vdotgrad;
       // tr(M_i) = sum_j V_j r dW/dr: -2 for an exact Laplacian in 2-d
