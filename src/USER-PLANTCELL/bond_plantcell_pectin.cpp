@@ -100,6 +100,15 @@ void BondPlantCellPectin::allocate()
 }
 
 /* ----------------------------------------------------------------------
+   bond_style plantcell/pectin takes no arguments
+------------------------------------------------------------------------- */
+
+void BondPlantCellPectin::settings(int narg, char **arg)
+{
+  if (narg != 0) error->all(FLERR, "{}: takes no arguments, got '{}'", STYLE, arg[0]);
+}
+
+/* ----------------------------------------------------------------------
    bond_coeff N k_pectin T_p
 ------------------------------------------------------------------------- */
 

@@ -23,6 +23,7 @@ class BondPlantCellPectin : public Bond {
   BondPlantCellPectin(class LAMMPS *);
   ~BondPlantCellPectin() override;
   void compute(int, int) override;
+  void settings(int, char **) override;
   void coeff(int, char **) override;
   void init_style() override;
   double equilibrium_distance(int) override;

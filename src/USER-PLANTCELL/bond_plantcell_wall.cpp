@@ -324,7 +324,9 @@ void BondPlantCellWall::settings(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
-   bond_coeff N G Z0 T0 gamma k_wc [beta B] [a A] [b B] [moisture X]
+   bond_coeff N G Z0 T0 gamma k_wc [beta B] [a A] [b B] [moisture X] [damping bond|full]
+   (damping is the style's setting; it is a coefficient keyword too because bond_style hybrid
+   passes only numbers to its sub-styles' settings)
 ------------------------------------------------------------------------- */
 
 void BondPlantCellWall::coeff(int narg, char **arg)
@@ -361,8 +363,16 @@ void BondPlantCellWall::coeff(int narg, char **arg)
       b_one = numeric(FLERR, error, STYLE, "b", arg[iarg + 1]);
     else if (strcmp(key, "moisture") == 0)
       x_one = numeric(FLERR, error, STYLE, "moisture", arg[iarg + 1]);
-    else
-      error->all(FLERR, "{}: unknown keyword '{}' (expected: beta, a, b, moisture)", STYLE, key);
+    else if (strcmp(key, "damping") == 0) {
+      if (strcmp(arg[iarg + 1], "bond") == 0)
+        damping = DAMP_BOND;
+      else if (strcmp(arg[iarg + 1], "full") == 0)
+        damping = DAMP_FULL;
+      else
+        error->all(FLERR, "{}: damping must be bond or full, got '{}'", STYLE, arg[iarg + 1]);
+    } else
+      error->all(FLERR, "{}: unknown keyword '{}' (expected: beta, a, b, moisture, damping)",
+                 STYLE, key);
   }
   if (beta_one < 0.0 || beta_one > 1.0)
     error->all(FLERR, "{}: beta must be in [0, 1], got {}", STYLE, beta_one);
@@ -475,8 +485,9 @@ void BondPlantCellWall::read_restart_settings(FILE *fp)
 void BondPlantCellWall::write_data(FILE *fp)
 {
   for (int i = 1; i <= atom->nbondtypes; i++)
-    fmt::print(fp, "{} {} {} {} {} {} beta {} a {} b {} moisture {}\n", i, g_mod[i], z0[i], t0[i],
-               gamma[i], k_wc[i], beta[i], a_wc[i], b_wc[i], moisture[i]);
+    fmt::print(fp, "{} {} {} {} {} {} beta {} a {} b {} moisture {} damping {}\n", i, g_mod[i],
+               z0[i], t0[i], gamma[i], k_wc[i], beta[i], a_wc[i], b_wc[i], moisture[i],
+               damping == DAMP_FULL ? "full" : "bond");
 }
 
 /* ----------------------------------------------------------------------

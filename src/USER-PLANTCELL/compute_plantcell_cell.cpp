@@ -34,8 +34,8 @@ ComputePlantCellCell::ComputePlantCellCell(LAMMPS *_lmp, int narg, char **arg) :
   if (narg != 3)
     error->all(FLERR, "{}: takes no arguments after the style, got '{}'", STYLE, arg[3]);
   if (igroup != 0)
-    error->all(FLERR, "{}: measures every cell (the internal ones: fix plantcell/drying "
-               "'internal'): use group 'all', got '{}'", STYLE, arg[1]);
+    error->all(FLERR, "{}: use group 'all', got '{}' (it measures every cell; the internal ones "
+               "are fix plantcell/drying's 'internal')", STYLE, arg[1]);
   vector_flag = 1;
   size_vector = NVEC;
   extvector = 0;

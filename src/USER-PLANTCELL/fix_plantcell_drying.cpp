@@ -81,6 +81,10 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
         const double x = numeric(FLERR, error, STYLE, "states", arg[k]);
         if (!(x > 0.0 && x <= 1.0))
           error->all(FLERR, "{}: moisture state X/X0 must be in (0, 1], got {}", STYLE, x);
+        // rewetting is not modelled: L'0 and eqn (8) describe a wall that dries
+        if (!states.empty() && x > states.back())
+          error->all(FLERR, "{}: states must not increase, got {} after {} (rewetting is not "
+                     "modelled)", STYLE, x, states.back());
         states.push_back(x);
         k++;
       }
@@ -121,8 +125,8 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
   }
   if (states.empty()) error->all(FLERR, "{}: keyword 'states' (the X/X0 list) is required", STYLE);
   if (igroup != 0)
-    error->all(FLERR, "{}: dries every cell (choose the averaged ones with 'internal'): use "
-               "group 'all', got '{}'", STYLE, arg[1]);
+    error->all(FLERR, "{}: use group 'all', got '{}' (it dries every cell; choose the averaged "
+               "ones with 'internal')", STYLE, arg[1]);
   if (steps_per_state == 0)
     error->all(FLERR, "{}: keyword 'states' needs 'steps' (steps per state)", STYLE);
   fluid = dynamic_cast<FixPlantCellFluid *>(

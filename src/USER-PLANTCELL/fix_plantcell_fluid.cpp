@@ -109,8 +109,13 @@ FixPlantCellFluid::FixPlantCellFluid(LAMMPS *_lmp, int narg, char **arg) :
   if (domain->dimension != 2)
     error->all(FLERR, "{}: the cell model is 2-d: use 'dimension 2'", STYLE);
   if (igroup != 0)
-    error->all(FLERR, "{}: acts on every atom of its types: use group 'all', got '{}'", STYLE,
+    error->all(FLERR, "{}: use group 'all', got '{}' (it acts on every atom of its types)", STYLE,
                arg[1]);
+  // the parameter files and the tests exist for these (the styles hold no unit constants)
+  const std::string units = update->unit_style;
+  if (units != "si" && units != "micro")
+    error->all(FLERR, "{}: units {} are not supported: PLANTCELL's parameter files and tests "
+               "are for 'units si' and 'units micro'", STYLE, units);
 
   registry = new PlantCellRegistry(z0, turgor);
   geometry = new PlantCellWallGeometry(lmp, STYLE, wtype, ftype, beta);
@@ -252,6 +257,30 @@ void FixPlantCellFluid::init()
                "them", STYLE);
   if (nf_all > 0 && !sph)
     error->all(FLERR, "{}: fluid atoms of type {} need pair_style plantcell/sph", STYLE, ftype);
+  // topology: a fluid type without atoms while other non-wall atoms exist (the fluid left out
+  // of the model), fluid in a cell without a wall (never held, never leak-checked)
+  bigint nother = 0, nother_all = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->type[i] != ftype && atom->type[i] != wtype) nother++;
+  MPI_Allreduce(&nother, &nother_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nf_all == 0 && nother_all > 0)
+    error->all(FLERR, "{}: no atom has the fluid type {}, but {} atoms are neither fluid nor wall "
+               "(type {}): check the 'fluid' and 'wall' types", STYLE, ftype, nother_all, wtype);
+  if (wtype > 0 && nf_all > 0) {
+    std::vector<int> nw(ncell + 1, 0), nf(ncell + 1, 0);
+    for (int i = 0; i < atom->nlocal; i++) {
+      const tagint c = atom->molecule[i];
+      if (c < 1 || c > ncell) continue;
+      if (atom->type[i] == wtype) nw[c]++;
+      if (atom->type[i] == ftype) nf[c]++;
+    }
+    MPI_Allreduce(MPI_IN_PLACE, nw.data(), ncell + 1, MPI_INT, MPI_SUM, world);
+    MPI_Allreduce(MPI_IN_PLACE, nf.data(), ncell + 1, MPI_INT, MPI_SUM, world);
+    for (int c = 1; c <= ncell; c++)
+      if (nf[c] > 0 && nw[c] == 0)
+        error->all(FLERR, "{}: cell {} has {} fluid particles but no wall particles (type {}): "
+                   "its fluid would be held by nothing", STYLE, c, nf[c], wtype);
+  }
   if (sph) {
     int dim = 0;
     auto rho0_arr = static_cast<double **>(sph->extract("rho0", dim));

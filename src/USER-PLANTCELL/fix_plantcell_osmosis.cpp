@@ -66,7 +66,7 @@ FixPlantCellOsmosis::FixPlantCellOsmosis(LAMMPS *_lmp, int narg, char **arg) :
   }
   if (std::isnan(l_p0)) error->all(FLERR, "{}: keyword 'permeability' (L_p) is required", STYLE);
   if (igroup != 0)
-    error->all(FLERR, "{}: acts on every cell: use group 'all', got '{}'", STYLE, arg[1]);
+    error->all(FLERR, "{}: use group 'all', got '{}' (it acts on every cell)", STYLE, arg[1]);
   fluid = dynamic_cast<FixPlantCellFluid *>(
       PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
   if (!fluid) error->all(FLERR, "{}: needs fix plantcell/fluid, defined first", STYLE);
