@@ -300,6 +300,18 @@ void BondPlantCellWall::allocate()
 }
 
 /* ----------------------------------------------------------------------
+   the dashpot of eqn (4): along the bond (objective) or on the full relative velocity
+------------------------------------------------------------------------- */
+
+int BondPlantCellWall::parse_damping(const char *value)
+{
+  if (strcmp(value, "bond") == 0) return DAMP_BOND;
+  if (strcmp(value, "full") != 0)
+    error->all(FLERR, "{}: damping must be bond or full, got '{}'", STYLE, value);
+  return DAMP_FULL;
+}
+
+/* ----------------------------------------------------------------------
    bond_style plantcell/wall [damping bond|full]
 ------------------------------------------------------------------------- */
 
@@ -309,12 +321,7 @@ void BondPlantCellWall::settings(int narg, char **arg)
   while (iarg < narg) {
     if (strcmp(arg[iarg], "damping") == 0) {
       if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword damping needs bond or full", STYLE);
-      if (strcmp(arg[iarg + 1], "bond") == 0)
-        damping = DAMP_BOND;
-      else if (strcmp(arg[iarg + 1], "full") == 0)
-        damping = DAMP_FULL;
-      else
-        error->all(FLERR, "{}: damping must be bond or full, got '{}'", STYLE, arg[iarg + 1]);
+      damping = parse_damping(arg[iarg + 1]);
       iarg += 2;
     } else
       error->all(FLERR, "{}: unknown keyword '{}' (expected: damping)", STYLE, arg[iarg]);
@@ -364,12 +371,7 @@ void BondPlantCellWall::coeff(int narg, char **arg)
     else if (strcmp(key, "moisture") == 0)
       x_one = numeric(FLERR, error, STYLE, "moisture", arg[iarg + 1]);
     else if (strcmp(key, "damping") == 0) {
-      if (strcmp(arg[iarg + 1], "bond") == 0)
-        damping = DAMP_BOND;
-      else if (strcmp(arg[iarg + 1], "full") == 0)
-        damping = DAMP_FULL;
-      else
-        error->all(FLERR, "{}: damping must be bond or full, got '{}'", STYLE, arg[iarg + 1]);
+      damping = parse_damping(arg[iarg + 1]);
     } else
       error->all(FLERR, "{}: unknown keyword '{}' (expected: beta, a, b, moisture, damping)",
                  STYLE, key);

@@ -65,6 +65,7 @@ class BondPlantCellWall : public Bond {
   class PlantCellBondStore *store;    // per bond: L0 (rest width) and Lt0 (turgid width L'0)
 
   void allocate();
+  int parse_damping(const char *value);
   void bond_state(int i1, int i2, double r, int type, double x, double &l0, double &lt0);
   double moisture_of(int i1, int type) const;
   double contraction_target(int type, double lt0, double x) const;

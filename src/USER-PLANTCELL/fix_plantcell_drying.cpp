@@ -489,9 +489,7 @@ void FixPlantCellDrying::write_restart(FILE *fp)
     for (int k = 0; k < Registry::NQ; k++)
       buf.push_back(fresh.empty() ? 0.0 : fresh[Registry::NQ * c + k]);
   }
-  int size = (int) (buf.size() * sizeof(double));
-  fwrite(&size, sizeof(int), 1, fp);
-  fwrite(buf.data(), sizeof(double), buf.size(), fp);
+  PlantCellUtils::write_restart_record(fp, buf);
 }
 
 void FixPlantCellDrying::restart(char *buf)

@@ -597,9 +597,7 @@ void FixPlantCellFluid::write_restart(FILE *fp)
   std::vector<double> buf = {(double) registry->ncell(), (double) force_step};
   for (int c = 1; c <= registry->ncell(); c++)
     buf.insert(buf.end(), {g.perimeter0[c], g.diameter0[c], g.ref_x[c], g.ref_y[c]});
-  int size = (int) (buf.size() * sizeof(double));
-  fwrite(&size, sizeof(int), 1, fp);
-  fwrite(buf.data(), sizeof(double), buf.size(), fp);
+  PlantCellUtils::write_restart_record(fp, buf);
 }
 
 void FixPlantCellFluid::restart(char *buf)

@@ -211,9 +211,7 @@ void FixPlantCellOsmosis::write_restart(FILE *fp)
   if (comm->me != 0) return;
   std::vector<double> buf = {(double) (flux_total.size() - 1)};
   buf.insert(buf.end(), flux_total.begin() + 1, flux_total.end());
-  int size = (int) (buf.size() * sizeof(double));
-  fwrite(&size, sizeof(int), 1, fp);
-  fwrite(buf.data(), sizeof(double), buf.size(), fp);
+  PlantCellUtils::write_restart_record(fp, buf);
 }
 
 void FixPlantCellOsmosis::restart(char *buf)

@@ -97,3 +97,12 @@ void PlantCellUtils::stop(const char *file, int line, LAMMPS *lmp, const std::st
   lmp->error->all(file, line, message);
   throw;    // not reached: error->all does not return
 }
+
+/* ---------------------------------------------------------------------- */
+
+void PlantCellUtils::write_restart_record(FILE *fp, const std::vector<double> &values)
+{
+  const int size = (int) (values.size() * sizeof(double));
+  fwrite(&size, sizeof(int), 1, fp);
+  fwrite(values.data(), sizeof(double), values.size(), fp);
+}

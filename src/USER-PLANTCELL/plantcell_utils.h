@@ -13,7 +13,9 @@
 
 #include <mpi.h>
 
+#include <cstdio>
 #include <string>
+#include <vector>
 
 namespace LAMMPS_NS {
 class Fix;
@@ -42,6 +44,9 @@ namespace PlantCellUtils {
   // Collective stop of a run that failed: rank 0 writes the message to the log and the screen
   // and flushes them before error->all, so that it is in log.lammps even when an MPI launcher
   // ends the ranks as soon as the first one exits (screen output redirected to a file).
+  // a fix's global restart record: the size in bytes, then the doubles (rank 0 writes)
+  void write_restart_record(FILE *fp, const std::vector<double> &values);
+
   [[noreturn]] void stop(const char *file, int line, class LAMMPS *lmp,
                          const std::string &message);
 

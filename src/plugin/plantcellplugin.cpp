@@ -33,66 +33,54 @@ template <class T, class Base> Base *create_fix(LAMMPS *lmp, int narg, char **ar
   return new T(lmp, narg, arg);
 }
 
-void register_v1(lammpsplugin_regfunc reg, void *lmp, void *handle, const char *style,
-                 const char *name, const char *info, lammpsplugin_factory1 *creator)
-{
-  lammpsplugin_t plugin;
-  plugin.version = LAMMPS_VERSION;
-  plugin.style = style;
-  plugin.name = name;
-  plugin.info = info;
-  plugin.author = "PLANTCELL developers";
-  plugin.creator.v1 = creator;
-  plugin.handle = handle;
-  (*reg)(&plugin, lmp);
-}
+// pair, bond and angle styles take (lmp): the v1 creator; fixes and computes take
+// (lmp, narg, arg): the v2 creator
+struct Entry {
+  const char *style, *name, *info;
+  lammpsplugin_factory1 *v1;
+  lammpsplugin_factory2 *v2;
+};
 }    // namespace
 
 extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *lmp, void *handle,
                                                                          void *regfunc)
 {
-  lammpsplugin_regfunc reg = (lammpsplugin_regfunc) regfunc;
-  register_v1(reg, lmp, handle, "bond", "plantcell/pectin",
-              "PLANTCELL pectin-layer spring, eqn (22)",
-              (lammpsplugin_factory1 *) &create_style<BondPlantCellPectin, Bond>);
-  register_v1(reg, lmp, handle, "bond", "plantcell/wall",
-              "PLANTCELL neo-Hookean cell wall element, eqns (2)-(4), (8)",
-              (lammpsplugin_factory1 *) &create_style<BondPlantCellWall, Bond>);
-  register_v1(reg, lmp, handle, "angle", "plantcell/bend",
-              "PLANTCELL cell wall bending stiffness, eqn (7)",
-              (lammpsplugin_factory1 *) &create_style<AnglePlantCellBend, Angle>);
-  register_v1(reg, lmp, handle, "pair", "plantcell/lj",
-              "PLANTCELL LJ-type wall contacts, eqns (5)-(6), (23)",
-              (lammpsplugin_factory1 *) &create_style<PairPlantCellLJ, Pair>);
-  register_v1(reg, lmp, handle, "pair", "plantcell/sph", "PLANTCELL cell fluid SPH, eqns (10)-(16)",
-              (lammpsplugin_factory1 *) &create_style<PairPlantCellSPH, Pair>);
-
-  // fixes and computes take (narg, arg): the v2 creator
-  const struct {
-    const char *style, *name, *info;
-    lammpsplugin_factory2 *creator;
-  } v2[] = {
+  auto reg = (lammpsplugin_regfunc) regfunc;
+  const Entry entries[] = {
+      {"bond", "plantcell/pectin", "PLANTCELL pectin-layer spring, eqn (22)",
+       (lammpsplugin_factory1 *) &create_style<BondPlantCellPectin, Bond>, nullptr},
+      {"bond", "plantcell/wall", "PLANTCELL neo-Hookean cell wall element, eqns (2)-(4), (8)",
+       (lammpsplugin_factory1 *) &create_style<BondPlantCellWall, Bond>, nullptr},
+      {"angle", "plantcell/bend", "PLANTCELL cell wall bending stiffness, eqn (7)",
+       (lammpsplugin_factory1 *) &create_style<AnglePlantCellBend, Angle>, nullptr},
+      {"pair", "plantcell/lj", "PLANTCELL LJ-type wall contacts, eqns (5)-(6), (23)",
+       (lammpsplugin_factory1 *) &create_style<PairPlantCellLJ, Pair>, nullptr},
+      {"pair", "plantcell/sph", "PLANTCELL cell fluid SPH, eqns (10)-(16)",
+       (lammpsplugin_factory1 *) &create_style<PairPlantCellSPH, Pair>, nullptr},
       {"fix", "plantcell/fluid",
        "PLANTCELL cell fluid integrator: per-cell registry, density and mass, health checks",
-       (lammpsplugin_factory2 *) &create_fix<FixPlantCellFluid, Fix>},
+       nullptr, (lammpsplugin_factory2 *) &create_fix<FixPlantCellFluid, Fix>},
       {"fix", "plantcell/osmosis", "PLANTCELL osmotic mass flux through the wall, eqn (19)",
-       (lammpsplugin_factory2 *) &create_fix<FixPlantCellOsmosis, Fix>},
-      {"fix", "plantcell/drying", "PLANTCELL moisture schedule, section 2.5",
+       nullptr, (lammpsplugin_factory2 *) &create_fix<FixPlantCellOsmosis, Fix>},
+      {"fix", "plantcell/drying", "PLANTCELL moisture schedule, section 2.5", nullptr,
        (lammpsplugin_factory2 *) &create_fix<FixPlantCellDrying, Fix>},
       {"compute", "plantcell/cell",
-       "PLANTCELL per-cell geometry: area, diameter, perimeter, roundness, elongation",
+       "PLANTCELL per-cell geometry: area, diameter, perimeter, roundness, elongation", nullptr,
        (lammpsplugin_factory2 *) &create_fix<ComputePlantCellCell, Compute>},
-      {"compute", "plantcell/rho/atom", "PLANTCELL per-atom fluid density and pressure",
+      {"compute", "plantcell/rho/atom", "PLANTCELL per-atom fluid density and pressure", nullptr,
        (lammpsplugin_factory2 *) &create_fix<ComputePlantCellRhoAtom, Compute>},
   };
-  for (const auto &p : v2) {
+  for (const auto &e : entries) {
     lammpsplugin_t plugin;
     plugin.version = LAMMPS_VERSION;
-    plugin.style = p.style;
-    plugin.name = p.name;
-    plugin.info = p.info;
+    plugin.style = e.style;
+    plugin.name = e.name;
+    plugin.info = e.info;
     plugin.author = "PLANTCELL developers";
-    plugin.creator.v2 = p.creator;
+    if (e.v1)
+      plugin.creator.v1 = e.v1;
+    else
+      plugin.creator.v2 = e.v2;
     plugin.handle = handle;
     (*reg)(&plugin, lmp);
   }

@@ -1,0 +1,90 @@
+"""Print the result tables of examples/README.md from the committed per-state CSVs, so that the
+README's numbers come from the files next to it: `python3 examples/tables.py`.
+
+Tables: the full-resolution tissue19 series; each quick example at X/X0 = 0.3 at 1 and 2
+ranks; tissue size; the old-vs-new comparison of the split of fix plantcell/drying.
+"""
+
+import csv
+import pathlib
+import re
+import sys
+
+HERE = pathlib.Path(__file__).resolve().parent
+
+
+def rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def wall_time(log):
+    """Total wall time of a LAMMPS log, in seconds (None if absent)."""
+    m = re.findall(r"Total wall time: (\d+):(\d+):(\d+)", pathlib.Path(log).read_text())
+    return None if not m else int(m[-1][0]) * 3600 + int(m[-1][1]) * 60 + int(m[-1][2])
+
+
+def series(name, mode="full", ranks=2):
+    d = HERE / name / f"results-{mode}-{ranks}ranks"
+    r = rows(d / f"{name}.csv")
+    law = {}
+    pred = d / "predict.txt"
+    if pred.exists():
+        for x, _, w in re.findall(r"X/X0 ([\d.]+): ([\d.]+) / ([\d.]+)", pred.read_text()):
+            law[float(x)] = float(w)
+    print(f"\n{name} {mode} {ranks} ranks ({wall_time(d / 'log.lammps')} s)\n")
+    print("| X/X0 | P_T (kPa) | mean P (kPa) | moisture reached | A/A0 | D/D0 | P/P0 | P/P0 wall law "
+          "| R/R0 | EL/EL0 | C/C0 | area change, last 10 % |")
+    print("|" + "---|" * 12)
+    for s in r:
+        x = float(s["X_nominal"])
+        w = f"{law[x]:.3f}" if x in law else "-"
+        print(f"| {x:g} | {float(s['P_T']) / 1e3:.0f} | {float(s['P_mean']) / 1e3:.1f} | "
+              f"{float(s['moisture']):.3f} | {float(s['A']):.3f} | {float(s['D']):.3f} | "
+              f"{float(s['P']):.3f} | {w} | {float(s['R']):.3f} | {float(s['EL']):.3f} | "
+              f"{float(s['C']):.3f} | {float(s['area_change_last10pct']):.1e} |")
+
+
+def last_state(name, mode, ranks):
+    p = HERE / name / f"results-{mode}-{ranks}ranks" / f"{name}.csv"
+    return rows(p)[-1] if p.exists() else None
+
+
+def one_vs_two():
+    print("\nquick, X/X0 = 0.3, 1 rank / 2 ranks\n")
+    print("| example | A/A0 | D/D0 | P/P0 | R/R0 | moisture reached | largest difference |")
+    print("|---|---|---|---|---|---|---|")
+    for name in ("tissue7", "tissue19", "tissue37", "voids18", "voids36", "hardening19",
+                 "wrinkling19"):
+        a, b = last_state(name, "quick", 1), last_state(name, "quick", 2)
+        if not (a and b):
+            continue
+        cols = ("A", "D", "P", "R", "moisture")
+        diff = max(abs(float(a[k]) / float(b[k]) - 1.0) for k in cols)
+        cells = " | ".join(f"{float(a[k]):.4g} / {float(b[k]):.4g}" for k in cols)
+        print(f"| {name} | {cells} | {100 * diff:.2f} % |")
+
+
+def size():
+    print("\ntissue size, quick, 2 ranks, X/X0 = 0.3\n")
+    print("| tissue | moisture reached | A/A0 | D/D0 | P/P0 | R/R0 | EL/EL0 | C/C0 | wall time |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for name in ("tissue7", "tissue19", "tissue37"):
+        s = last_state(name, "quick", 2)
+        if not s:
+            continue
+        t = wall_time(HERE / name / "results-quick-2ranks" / "log.lammps")
+        vals = " | ".join(f"{float(s[k]):.3f}" for k in ("moisture", "A", "D", "P", "R", "EL", "C"))
+        print(f"| {name} | {vals} | {t} s |")
+
+
+def main():
+    series("tissue19")
+    series("wrinkling19")
+    one_vs_two()
+    size()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
