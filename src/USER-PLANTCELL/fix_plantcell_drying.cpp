@@ -132,6 +132,9 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
   fluid = dynamic_cast<FixPlantCellFluid *>(
       PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
   if (!fluid) error->all(FLERR, "{}: needs fix plantcell/fluid (the registry), defined first", STYLE);
+  if (fluid->wall_type() == 0)
+    error->all(FLERR, "{}: a moisture schedule needs the wall atom type: fix plantcell/fluid "
+               "... wall Tw", STYLE);
 
   restart_global = 1;
   vector_flag = 1;

@@ -4,14 +4,18 @@ Input: the per-state CSV that ``fix plantcell/drying ... output FILE`` writes (o
 runs); output: a PNG and a combined CSV.
 
     python3 -m plantcell.plot tissue19.csv [tissue37.csv ...] --out fig13.png
+
+A CSV that is empty, truncated, garbled or without the fix's columns is reported in one line
+(file and line) with exit status 2, as is an output that cannot be written.
 """
 
-import argparse
 import csv
 import pathlib
 import sys
 
 import numpy as np
+
+from . import cli
 
 QUANTITIES = [("A", "A/A$_0$ (area)"), ("D", "D/D$_0$ (equivalent diameter)"),
               ("P", "P/P$_0$ (perimeter)"), ("R", "R/R$_0$ (roundness)"),
@@ -22,13 +26,25 @@ QUANTITIES = [("A", "A/A$_0$ (area)"), ("D", "D/D$_0$ (equivalent diameter)"),
 EXPERIMENT_END = {"A": 0.40, "D": 0.60, "P": 0.70, "R": 1.05, "EL": 1.05, "C": 1.00}
 
 
+# the columns of the per-state CSV the panels use, and of the .cells file
+RUN_COLUMNS = ("state", "X_nominal") + tuple(c for q, _ in QUANTITIES for c in (q, q + "_sd"))
+CELLS_COLUMNS = ("state", "X_nominal", "cell", "internal", "radial", "A", "P", "X")
+
+
 def read_run(path):
-    """Rows of one run's CSV as a dict of numpy arrays (column name -> values)."""
-    with open(path, newline="") as fh:
-        rows = list(csv.DictReader(fh))
-    if not rows:
-        raise ValueError(f"{path}: no states recorded")
+    """Rows of one run's CSV as a dict of numpy arrays (column name -> values).
+
+    Raises ``ValueError`` naming the file (and line) for an empty, truncated or garbled file,
+    a non-numeric value, or a header without the columns of :data:`RUN_COLUMNS`."""
+    rows = cli.read_csv(path, RUN_COLUMNS, numeric="all",
+                        what="per-state CSV of fix plantcell/drying")
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def read_cells(path, columns=CELLS_COLUMNS):
+    """Rows of a fix plantcell/drying .cells file (dicts of text), checked like
+    :func:`read_run`."""
+    return cli.read_csv(path, columns, what="fix plantcell/drying .cells file")
 
 
 def add_prediction(path, d, n_wall, d0=150e-6):
@@ -38,8 +54,13 @@ def add_prediction(path, d, n_wall, d0=150e-6):
     cells_path = pathlib.Path(str(path) + ".cells")
     if not cells_path.exists():
         return None
-    with open(cells_path, newline="") as fh:
-        rows = [r for r in csv.DictReader(fh) if r["state"] == "1" and r["internal"] == "1"]
+    for column in ("X_nominal", "P_mean"):
+        if column not in d:
+            raise ValueError(f"{path}: no column {column!r} (the predicted perimeter needs it)")
+    rows = [r for r in read_cells(cells_path, ("state", "internal", "P"))
+            if r["state"] == "1" and r["internal"] == "1"]
+    if not rows:
+        raise ValueError(f"{cells_path}: no internal cell in state 1 (the fresh state)")
     p0 = 6.0 * tissue.hexagon_side(d0)               # the builder's hexagon perimeter
     lam_t = float(np.mean([float(r["P"]) for r in rows])) / p0
     # at the pressure each state measured (its turgor with 'water turgor', about 0 for drained
@@ -81,9 +102,11 @@ def plot(runs, out_png, title=None):
 def ring_curves(cells_csv):
     """Per-ring means of A/A0, P/P0 and X/X0 by state from a .cells file: {ring: {q: array}}.
     Rings are grouped by the cells' radial position (0 centre ... 1 outermost)."""
-    with open(cells_csv, newline="") as fh:
-        rows = list(csv.DictReader(fh))
+    rows = read_cells(cells_csv)
     fresh = {r["cell"]: r for r in rows if r["state"] == "1"}
+    missing = sorted({r["cell"] for r in rows} - set(fresh), key=float)
+    if missing:
+        raise ValueError(f"{cells_csv}: cell {missing[0]} has no row for state 1 (the fresh state)")
     rings = sorted({round(float(r["radial"]), 2) for r in rows})
     states = sorted({int(r["state"]) for r in rows})
     out = {}
@@ -141,34 +164,59 @@ def write_combined(runs, out_csv):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python3 -m plantcell.plot", description=__doc__.splitlines()[0])
-    ap.add_argument("csv", nargs="+", help="per-state CSV files of fix plantcell/drying")
-    ap.add_argument("--out", default="fig13.png", help="PNG to write (a .csv beside it)")
+    from .tissue import MAX_N_WALL
+    ap = cli.Parser("plot", description=__doc__.splitlines()[0],
+                    epilog="Bad input gives one line on stderr and exit status 2.")
+    ap.add_argument("csv", nargs="+", type=cli.input_file,
+                    help="per-state CSV files of fix plantcell/drying")
+    ap.add_argument("--out", default="fig13.png", type=cli.image_file,
+                    help="PNG to write (a .csv beside it)")
     ap.add_argument("--title", default=None)
-    ap.add_argument("--rings", metavar="PNG", default=None,
+    ap.add_argument("--rings", metavar="PNG", default=None, type=cli.image_file,
                     help="also draw per-ring curves of the first run's .cells file into PNG")
-    ap.add_argument("--n-wall", type=int, default=96,
-                    help="wall particles per cell of the runs (for the predicted perimeter)")
+    ap.add_argument("--n-wall", type=cli.integer(6, MAX_N_WALL, multiple_of=6, name="n_wall"),
+                    default=96, help="wall particles per cell of the runs (for the predicted perimeter)")
     args = ap.parse_args(argv)
+    out_csv = pathlib.Path(args.out).with_suffix(".csv")
+    inputs = [pathlib.Path(p).resolve() for p in args.csv]
+    if out_csv.resolve() in inputs:
+        ap.fail("--out", f"the combined CSV beside it, {out_csv}, would overwrite an input", args.out)
+    why = cli.check_writable(str(out_csv))
+    if why:
+        ap.fail("--out", f"the combined CSV beside it, {out_csv}: {why}", args.out)
+    if args.rings and not pathlib.Path(args.csv[0] + ".cells").is_file():
+        ap.fail("--rings", f"needs the first run's .cells file, {args.csv[0]}.cells, which does "
+                "not exist", args.rings)
     runs = {}
     for path in args.csv:
+        name = pathlib.Path(path).stem
+        if name in runs:
+            ap.fail("csv", f"two runs named {name} (the runs are labelled by file name)", path)
         try:
-            runs[pathlib.Path(path).stem] = d = read_run(path)
+            runs[name] = d = read_run(path)
             add_prediction(path, d, args.n_wall)
-        except (OSError, ValueError, KeyError) as err:
-            ap.error(f"cannot read {path}: {err}")
-    plot(runs, args.out, args.title)
-    if args.rings:
-        curves = plot_rings(args.csv[0] + ".cells", args.rings, args.title)
-        for ring, d in curves.items():
-            print(f"ring at radial position {ring:g}: A/A0 " + ", ".join(f"{a:.3f}" for a in d["A"])
-                  + "; cell X/X0 " + ", ".join(f"{x:.3f}" for x in d["X_cell"]))
+        except (OSError, ValueError) as err:
+            ap.fail("csv", str(err))
+    try:
+        curves = plot_rings(args.csv[0] + ".cells", args.rings, args.title) if args.rings else {}
+    except (OSError, ValueError) as err:
+        ap.fail("--rings", str(err))
+    try:
+        plot(runs, args.out, args.title)
+    except OSError as err:
+        ap.fail("--out", f"cannot write it ({err.strerror or err})", args.out)
+    for ring, d in curves.items():
+        print(f"ring at radial position {ring:g}: A/A0 " + ", ".join(f"{a:.3f}" for a in d["A"])
+              + "; cell X/X0 " + ", ".join(f"{x:.3f}" for x in d["X_cell"]))
     for name, d in runs.items():
         if "P_predicted" in d:
             print(f"{name}: P/P0 simulated vs wall law: " + ", ".join(
                 f"X/X0 {x:g}: {p:.4f} / {q:.4f}" for x, p, q in zip(d["X_nominal"], d["P"], d["P_predicted"])))
-    write_combined(runs, str(pathlib.Path(args.out).with_suffix(".csv")))
-    print(f"wrote {args.out} and {pathlib.Path(args.out).with_suffix('.csv')}")
+    try:
+        write_combined(runs, str(out_csv))
+    except OSError as err:
+        ap.fail("--out", f"cannot write {out_csv} ({err.strerror or err})", args.out)
+    print(f"wrote {args.out} and {out_csv}")
     return 0
 
 

@@ -12,6 +12,7 @@ the fresh state is P/P0 = lambda / lambda_t with lambda the root of T(lambda) = 
 """
 
 import math
+import numbers
 
 from . import tissue as _tissue
 
@@ -36,7 +37,18 @@ def perimeter_ratio(x, lam_t, n_wall=96, d0=150e-6, p_t0=200e3, g=18e6, z0=100e-
     pressure : float, optional
         The cell's pressure (Pa) if not its turgor x p_t0 (e.g. a run's measured mean: with
         fix plantcell/drying 'water mass' the drained cells hold almost none).
+
+    Raises ``ValueError`` for x outside [0, 1], a stretch, size or material constant that is
+    not finite and > 0, or a load no stretch between 0.3 and 2 balances.
     """
+    if not (isinstance(x, numbers.Real) and 0.0 <= x <= 1.0):
+        raise ValueError(f"x (X/X0) must be in [0, 1], got {x!r}")
+    for name, value in (("lam_t", lam_t), ("n_wall", n_wall), ("d0", d0), ("z0", z0),
+                        ("g", g), ("t0", t0), ("b", b)):
+        if not (isinstance(value, numbers.Real) and value > 0 and math.isfinite(value)):
+            raise ValueError(f"{name} must be > 0 and finite, got {value!r}")
+    if pressure is not None and not (isinstance(pressure, numbers.Real) and math.isfinite(pressure)):
+        raise ValueError(f"pressure must be a finite number, got {pressure!r}")
     load = x * p_t0 if pressure is None else pressure
     l0 = 6.0 * _tissue.hexagon_side(d0) / n_wall
     c = 1.0 - a / b * (1.0 - x)
@@ -48,6 +60,9 @@ def perimeter_ratio(x, lam_t, n_wall=96, d0=150e-6, p_t0=200e3, g=18e6, z0=100e-
         return fe + fc - load * z0 * r_fresh * lam / lam_t
 
     lo, hi = 0.3, 2.0
+    if not residual(lo) <= 0.0 <= residual(hi):
+        raise ValueError(f"no wall stretch between {lo} and {hi} balances the load of "
+                         f"{load:g} Pa at X/X0 = {x:g} (lam_t {lam_t:g})")
     for _ in range(200):
         mid = 0.5 * (lo + hi)
         if residual(mid) > 0:

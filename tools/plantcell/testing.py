@@ -11,13 +11,21 @@ Helpers
 -------
 new_lammps            a quiet LAMMPS instance (close it, or use the ``lmp`` fixture)
 forces_energy         forces sorted by atom ID and the total potential energy
+state                 positions, forces and energy of an instance as a :class:`State`
 central_difference    -dU/dx by central differences for every atom and direction
 run_both_newton       the same scene with ``newton on`` and ``newton off``
 restart_roundtrip     run, write_restart, continue vs. read_restart and continue
 data_roundtrip        write_data, read_data into a fresh instance, compare forces/energy
+si_and_micro          the same scene in ``units si`` and ``units micro``, both in SI
+one_and_two_ranks     a deck under ``mpirun -np 1`` and ``-np 2``, decomposition checked
+assert_same_state     two :class:`State` agree within a :class:`Tol`
 run_deck_mpi          run a deck with ``mpirun -np N lmp`` and read back its final dump
 assert_fails          a command sequence raises a LAMMPS error whose text contains a message
 source_root           the PLANTCELL source tree (examples/, potentials/)
+
+The standard checks every force style passes (central differences, third law, newton on/off,
+restart, data file, si vs micro, 1 vs 2 ranks) are built from these in
+tests/python/test_style_checks.py, one table row per style scene.
 """
 
 import os
@@ -25,6 +33,8 @@ import pathlib
 import re
 import shutil
 import subprocess
+from dataclasses import dataclass
+from typing import NamedTuple, Optional
 
 import numpy as np
 
@@ -83,6 +93,43 @@ def forces_energy(lmp):
     return f, float(lmp.extract_compute("thermo_pe", 0, 0))
 
 
+class State(NamedTuple):
+    """Positions and forces (sorted by atom ID, (N, 3)) and the total potential energy
+    (None where a dump gives no energy)."""
+
+    x: np.ndarray
+    f: np.ndarray
+    e: Optional[float]
+
+
+def state(lmp):
+    """The :class:`State` of an instance after ``run 0``."""
+    f, e = forces_energy(lmp)
+    return State(positions(lmp), f, e)
+
+
+@dataclass(frozen=True)
+class Tol:
+    """How far two states may differ: positions by ``x`` times the largest |x|, forces by ``f``
+    times the largest |f| (0: equal to the bit), energies by ``e`` relative; None: not compared
+    (forces of a scene at rest are round-off, a dump holds no energy)."""
+
+    x: float = 0.0
+    f: Optional[float] = 0.0
+    e: Optional[float] = 0.0
+
+
+def assert_same_state(got, ref, tol):
+    """``got`` agrees with ``ref`` (two :class:`State`) within ``tol`` (a :class:`Tol`)."""
+    np.testing.assert_allclose(got.x, ref.x, rtol=0, atol=tol.x * np.abs(ref.x).max(),
+                               err_msg="positions")
+    if tol.f is not None:
+        np.testing.assert_allclose(got.f, ref.f, rtol=0, atol=tol.f * np.abs(ref.f).max(),
+                                   err_msg="forces")
+    if tol.e is not None:
+        np.testing.assert_allclose(got.e, ref.e, rtol=tol.e, atol=0, err_msg="energy")
+
+
 def local_sum(lmp, compute_id, column):
     """Sum of one column of a local compute (with two or more values) over all entries.
 
@@ -135,11 +182,19 @@ def central_difference(lmp, delta, dims=(0, 1, 2)):
     return fd
 
 
-def run_both_newton(setup, steps=0):
-    """Run ``setup`` (a function of a LAMMPS instance) with newton on and off.
+def _setup(setup):
+    """A set-up function of an instance, or LAMMPS input text made into one."""
+    if isinstance(setup, str):
+        return lambda lmp: run_commands(lmp, setup)
+    return setup
 
-    Returns two ``(forces, pe, positions)`` tuples, after ``steps`` steps.
+
+def run_both_newton(setup, steps=0):
+    """Run ``setup`` (a function of a LAMMPS instance, or input text) with newton on and off.
+
+    Returns two :class:`State` (newton on, newton off), after ``steps`` steps.
     """
+    setup = _setup(setup)
     out = []
     for newton in ("on", "off"):
         lmp = new_lammps()
@@ -148,8 +203,7 @@ def run_both_newton(setup, steps=0):
             setup(lmp)
             if steps:
                 lmp.command(f"run {steps} post no")
-            f, e = forces_energy(lmp)
-            out.append((f, e, positions(lmp)))
+            out.append(state(lmp))
         finally:
             lmp.close()
     return out
@@ -160,8 +214,8 @@ def restart_roundtrip(setup, tmp_path, steps=10, after_read=""):
 
     Parameters
     ----------
-    setup : callable
-        Builds the scene in a fresh instance (including fixes and timestep).
+    setup : callable or str
+        Builds the scene in a fresh instance (including fixes and timestep), or its input text.
     tmp_path : pathlib.Path
         Folder for the restart file.
     steps : int
@@ -171,8 +225,9 @@ def restart_roundtrip(setup, tmp_path, steps=10, after_read=""):
 
     Returns
     -------
-    (reference, restarted) : tuple of (positions, forces, pe)
+    (reference, restarted) : two :class:`State`
     """
+    setup = _setup(setup)
     restart = str(tmp_path / "roundtrip.restart")
     lmp = new_lammps()
     try:
@@ -180,8 +235,7 @@ def restart_roundtrip(setup, tmp_path, steps=10, after_read=""):
         lmp.command(f"run {steps} post no")
         lmp.command(f"write_restart {restart}")
         lmp.command(f"run {steps} post no")
-        f, e = forces_energy(lmp)
-        ref = (positions(lmp), f, e)
+        ref = state(lmp)
     finally:
         lmp.close()
     lmp = new_lammps()
@@ -189,26 +243,27 @@ def restart_roundtrip(setup, tmp_path, steps=10, after_read=""):
         lmp.command(f"read_restart {restart}")
         run_commands(lmp, after_read)
         lmp.command(f"run {steps} post no")
-        f, e = forces_energy(lmp)
-        got = (positions(lmp), f, e)
+        got = state(lmp)
     finally:
         lmp.close()
     return ref, got
 
 
-def data_roundtrip(setup, tmp_path, before_read, after_read="", read_args=""):
-    """write_data from one instance, read_data into another; return both (forces, pe, x).
+def data_roundtrip(setup, tmp_path, before_read, after_read="", read_args="", write_args=""):
+    """write_data from one instance, read_data into another; return both :class:`State`.
 
-    ``before_read`` holds the commands a data file needs first (units, atom_style, styles);
-    ``read_args`` extra read_data keywords (e.g. ``fix ID NULL Section``).
+    ``setup`` is a function of an instance or input text; ``before_read`` holds the commands a
+    data file needs first (units, atom_style, styles); ``read_args`` extra read_data keywords
+    (e.g. ``fix ID NULL Section``), ``write_args`` extra write_data keywords (``pair ij``).
+    The data file is ``tmp_path / "roundtrip.data"``.
     """
+    setup = _setup(setup)
     data = str(tmp_path / "roundtrip.data")
     lmp = new_lammps()
     try:
         setup(lmp)
-        f, e = forces_energy(lmp)
-        ref = (f, e, positions(lmp))
-        lmp.command(f"write_data {data}")
+        ref = state(lmp)
+        lmp.command(f"write_data {data} {write_args}")
     finally:
         lmp.close()
     lmp = new_lammps()
@@ -216,11 +271,46 @@ def data_roundtrip(setup, tmp_path, before_read, after_read="", read_args=""):
         run_commands(lmp, before_read)
         lmp.command(f"read_data {data} {read_args}")
         run_commands(lmp, after_read)
-        f, e = forces_energy(lmp)
-        got = (f, e, positions(lmp))
+        got = state(lmp)
     finally:
         lmp.close()
     return ref, got
+
+
+def si_and_micro(scene, steps=0):
+    """The same scene in ``units si`` and ``units micro``; both states converted to SI.
+
+    ``scene(u)`` returns the input text in units ``u`` (a :class:`plantcell.scenes.wall.Units`);
+    each instance runs ``steps`` steps before the state is taken. Returns (si, micro).
+    """
+    from .scenes.wall import SI, MICRO
+    out = []
+    for u in (SI, MICRO):
+        lmp = new_lammps()
+        try:
+            run_commands(lmp, scene(u))
+            if steps:
+                lmp.command(f"run {steps} post no")
+            s = state(lmp)
+            out.append(State(s.x * u.length, s.f * u.force, s.e * u.energy))
+        finally:
+            lmp.close()
+    return tuple(out)
+
+
+def one_and_two_ranks(deck_text, workdir, steps):
+    """Run a deck for ``steps`` steps under ``mpirun -np 1`` and ``-np 2`` (the second really
+    decomposed over two ranks); return both final states (positions, forces; no energy)."""
+    deck = deck_text + f"""
+run {steps}
+write_dump all custom final.dump id x y z fx fy fz modify sort id format float %.17g
+"""
+    out = []
+    for n in (1, 2):
+        _, data = run_deck_mpi(deck, pathlib.Path(workdir) / f"np{n}", n)
+        out.append(State(data[:, :3], data[:, 3:], None))
+    assert_decomposed(pathlib.Path(workdir) / "np2")
+    return tuple(out)
 
 
 def lammps_version():
@@ -265,13 +355,6 @@ def assert_decomposed(workdir, nprocs=2):
     log = (pathlib.Path(workdir) / "log.lammps").read_text()
     grids = {2: r"(2 by 1 by 1|1 by 2 by 1|1 by 1 by 2) MPI processor grid"}
     assert re.search(grids[nprocs], log), "the run was not decomposed over two ranks"
-
-
-def assert_same_run(one, two, rtol_force=1e-9):
-    """Final positions (columns 0-2) equal to round-off, forces (3-5) to ``rtol_force``."""
-    np.testing.assert_allclose(two[:, :3], one[:, :3], rtol=0, atol=1e-12 * max(1e-300, np.abs(one[:, :3]).max()))
-    np.testing.assert_allclose(two[:, 3:], one[:, 3:], rtol=rtol_force,
-                               atol=1e-10 * np.abs(one[:, 3:]).max())
 
 
 def read_dump(path):

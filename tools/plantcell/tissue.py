@@ -17,19 +17,46 @@ ends two edges and so is paired across each of them: at a triple junction the th
 particles are joined pairwise (three bonds).
 
     python3 -m plantcell.tissue --rings 2 --out tissue19.data
+
+The command line checks its arguments (bounds, a writable --out) before any work and reports
+bad input in one line with exit status 2; above 100,000 particles it prints the size and
+memory the tissue needs before building it (``--estimate`` prints that only), and it refuses
+more than 50 million particles, or more memory than the machine has free, unless ``--force``.
 """
 
-import argparse
 import math
+import operator
 import pathlib
 import sys
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import cli
+
+# command-line limits: --rings and --n-wall bounds, the size above which the estimate is
+# printed first and the size refused without --force
+MAX_RINGS = 10000
+MAX_N_WALL = 3000
+ESTIMATE_ABOVE = 100_000
+MAX_PARTICLES = 50_000_000
+# bytes per particle: the builder's Python lists and arrays (measured about 350 at the peak,
+# while writing the data file) and a LAMMPS run (about 1 KiB with neighbour lists)
+BUILDER_BYTES = 400
+LAMMPS_BYTES = 1024
+
 
 # axial directions of the six neighbours of a flat-top hexagon cell
 _AXIAL = [(1, 0), (0, 1), (-1, 1), (-1, 0), (0, -1), (1, -1)]
+
+
+class BuildError(ValueError):
+    """A build parameter out of range; ``parameter`` is the keyword of :func:`build` at fault
+    (the command line names the matching option)."""
+
+    def __init__(self, parameter, message):
+        super().__init__(message)
+        self.parameter = parameter
 
 
 @dataclass
@@ -80,7 +107,7 @@ def hexagon_vertices(side, centre=(0.0, 0.0)):
 def wall_points(side, n_wall, centre=(0.0, 0.0)):
     """``n_wall`` points evenly spaced counter-clockwise along the hexagon, one on each corner."""
     if n_wall % 6 != 0 or n_wall < 6:
-        raise ValueError(f"n_wall must be a positive multiple of 6, got {n_wall}")
+        raise BuildError("n_wall", f"n_wall must be a positive multiple of 6, got {n_wall}")
     v = hexagon_vertices(side, centre)
     per = n_wall // 6
     pts = []
@@ -110,27 +137,77 @@ def fluid_points(side, spacing, centre=(0.0, 0.0), clearance=0.95, wall=None):
     (pair plantcell/lj balances the turgor load near r0/r = 1.1), so a run starts without an
     initial LJ kick; it gives 588 fluid particles for the default 96-particle cell (the paper
     packs 656, half a spacing from the wall).
+
+    The margins from the wall line are tried in steps of 0.01 spacing up to 1.5; the smallest
+    that keeps clear is found by bisection (a larger margin keeps a subset of the points), and
+    only the points near the wall line are measured, so a fine wall (thousands of particles)
+    costs little time and memory.
     """
     if wall is None:
         raise ValueError("fluid_points needs the wall particle positions")
+    wall = np.asarray(wall, dtype=float)
     n = int(math.ceil(side / spacing)) + 2
+    apothem = side * math.sqrt(3.0) / 2.0
+    normals = np.array([[math.cos(a), math.sin(a)] for a in (np.arange(6) * math.pi / 3 + math.pi / 6)])
+    limit = clearance * spacing * (1 - 1e-9)
+    tol = 1e-9 * apothem       # how far off the hexagon's lines a wall particle may lie
+    on_lines = len(wall) == 0 or bool(
+        np.min(np.max((wall - np.asarray(centre)) @ normals.T, axis=1)) >= apothem - tol)
     best = None
     for ox, oy in ((0.5, 0.5), (0.0, 0.0)):
         gx, gy = np.meshgrid((np.arange(-n, n + 1) + ox) * spacing,
                              (np.arange(-n, n + 1) + oy) * spacing)
         grid = np.column_stack([gx.ravel(), gy.ravel()]) + np.asarray(centre)
-        for margin in np.linspace(0.0, 1.5, 151) * spacing:
-            sel = grid[inside_hexagon(grid, side, centre, margin)]
-            if len(sel) == 0:
-                continue
-            d = np.min(np.linalg.norm(sel[:, None, :] - wall[None, :, :], axis=2))
-            if d >= clearance * spacing * (1 - 1e-9):
-                if best is None or len(sel) > len(best):
-                    best = sel
-                break
+        # the test of inside_hexagon, for every margin at once: the largest projection
+        reach = np.max((grid - np.asarray(centre)) @ normals.T, axis=1)
+        margins = np.linspace(0.0, 1.5, 151) * spacing
+
+        def clear(margin):
+            inside = reach <= apothem - margin
+            # a point inside, at least `limit` from the hexagon's lines, is that far from every
+            # wall particle on or outside them: only the band along the wall is measured
+            near = grid[inside & (apothem - reach < limit + 2 * tol)] if on_lines else grid[inside]
+            return _clear_of(near, wall, limit)
+
+        # the smallest margin whose (non-empty) grid keeps clear of the wall: a larger margin
+        # keeps a subset of the points, so both tests are monotonic and bisection finds it
+        def filled(k):
+            return bool(np.any(reach <= apothem - margins[k]))
+
+        if not filled(0):
+            continue
+        last = len(margins) - 1               # the last margin with points
+        if not filled(last):
+            lo = 0
+            while last - lo > 1:
+                mid = (lo + last) // 2
+                lo, last = (mid, last) if filled(mid) else (lo, mid)
+            last = lo
+        if not clear(margins[last]):
+            continue
+        lo, hi = -1, last                      # first clear margin in (lo, hi]
+        while hi - lo > 1:
+            mid = (lo + hi) // 2
+            lo, hi = (lo, mid) if clear(margins[mid]) else (mid, hi)
+        sel = grid[reach <= apothem - margins[hi]]
+        if best is None or len(sel) > len(best):
+            best = sel
     if best is None:
-        raise ValueError(f"no fluid grid keeps {clearance} spacings from the wall")
+        raise BuildError("clearance", f"no fluid grid keeps {clearance} spacings from the wall")
     return best
+
+
+def _clear_of(points, wall, limit, chunk=1_000_000):
+    """Whether every point is at least ``limit`` from every wall particle (in blocks of about
+    ``chunk`` distances, so that the memory stays small for fine walls)."""
+    if len(points) == 0 or len(wall) == 0:
+        return True
+    rows = max(1, chunk // len(wall))
+    for k in range(0, len(points), rows):
+        d = np.linalg.norm(points[k:k + rows, None, :] - wall[None, :, :], axis=2)
+        if np.min(d) < limit:
+            return False
+    return True
 
 
 def cell_layout(rings, voids=()):
@@ -147,8 +224,147 @@ def cell_layout(rings, voids=()):
                 r += _AXIAL[side][1]
     for v in voids:
         if not 0 <= v < len(cells):
-            raise ValueError(f"void index {v} outside 0-{len(cells) - 1}")
-    return [c for i, c in enumerate(cells) if i not in set(voids)]
+            raise BuildError("voids", f"void index {v} outside 0-{len(cells) - 1}")
+    gone = set(voids)
+    return [c for i, c in enumerate(cells) if i not in gone]
+
+
+def cell_count(rings):
+    """Cells of ``rings`` full rings around the centre: 1, 7, 19, 37, ..."""
+    return 3 * rings * (rings + 1) + 1
+
+
+def axial(index):
+    """Axial coordinates (q, r) and ring of the cell ``index`` of :func:`cell_layout`'s order
+    (before voids are removed), without building the layout."""
+    if index == 0:
+        return 0, 0, 0
+    k = max(1, (math.isqrt(12 * index - 3) - 3) // 6)
+    while 3 * k * (k + 1) < index:
+        k += 1
+    while k > 1 and 3 * (k - 1) * k >= index:
+        k -= 1
+    side, step = divmod(index - (3 * k * (k - 1) + 1), k)
+    q, r = _AXIAL[4][0] * k, _AXIAL[4][1] * k
+    for s in range(side):
+        q, r = q + _AXIAL[s][0] * k, r + _AXIAL[s][1] * k
+    return q + _AXIAL[side][0] * step, r + _AXIAL[side][1] * step, k
+
+
+def _hex_distance(q, r):
+    return max(abs(q), abs(r), abs(q + r))
+
+
+def _positive_finite(name, value):
+    try:
+        ok = value > 0 and math.isfinite(value)
+    except TypeError:
+        ok = False
+    if not ok:
+        raise BuildError(name, f"{name} must be > 0 and finite, got {value!r}")
+
+
+def check(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, voids=(),
+          height=100e-6, rho0=1000.0, wall_mass_fraction=0.1):
+    """Check the parameters of :func:`build` (same meaning); raise :class:`BuildError` (a
+    ``ValueError``) naming the first one out of range. Returns (rings, n_wall, voids, side,
+    spacing) with rings, n_wall and voids as Python ints."""
+    try:
+        rings = operator.index(rings)
+    except TypeError:
+        raise BuildError("rings", f"rings must be a whole number, got {rings!r}") from None
+    if rings < 0:
+        raise BuildError("rings", f"rings must be >= 0, got {rings}")
+    try:
+        n_wall = operator.index(n_wall)
+    except TypeError:
+        raise BuildError("n_wall", f"n_wall must be a positive multiple of 6, got {n_wall!r}") from None
+    if n_wall % 6 != 0 or n_wall < 6:
+        raise BuildError("n_wall", f"n_wall must be a positive multiple of 6, got {n_wall}")
+    for name, value in (("diameter", diameter), ("pectin_gap", pectin_gap), ("height", height),
+                        ("rho0", rho0), ("wall_mass_fraction", wall_mass_fraction)):
+        _positive_finite(name, value)
+    if not (isinstance(clearance, (int, float, np.number)) and clearance > 0
+            and math.isfinite(clearance)):
+        raise BuildError("clearance", "clearance must be > 0 and finite (a fluid particle closer "
+                                      f"than that to a wall particle overlaps it), got {clearance!r}")
+    try:
+        voids = [operator.index(v) for v in voids]
+    except TypeError:
+        raise BuildError("voids", f"void indices must be whole numbers, got {voids!r}") from None
+    ncell = cell_count(rings)
+    for v in voids:
+        if not 0 <= v < ncell:
+            raise BuildError("voids", f"void index {v} outside 0-{ncell - 1}")
+    if len(set(voids)) == ncell:
+        raise BuildError("voids", f"every cell is a void (voids {' '.join(map(str, sorted(set(voids))))} "
+                                  f"remove all {ncell} cells of {rings} ring(s)): nothing to build")
+    side = hexagon_side(diameter)
+    spacing = 6.0 * side / n_wall
+    if not (side > 0 and math.isfinite(side) and spacing > 0 and math.isfinite(side / spacing)):
+        raise BuildError("diameter", f"diameter {diameter!r} m gives no usable hexagon (side "
+                                     f"{side!r} m)")
+    return rings, n_wall, voids, side, spacing
+
+
+@dataclass
+class Size:
+    """What :func:`estimate` expects a tissue to hold and need."""
+
+    cells: int
+    wall: int          # wall particles
+    fluid: int         # fluid particles
+    bonds: int         # wall elements and pectin bonds
+    angles: int
+
+    @property
+    def particles(self):
+        return self.wall + self.fluid
+
+    @property
+    def data_bytes(self):
+        """About the size of the data file (measured: about 62 B an atom line, 18 a bond,
+        24 an angle, with the coefficient include)."""
+        return 62 * self.particles + 18 * self.bonds + 24 * self.angles + 4096
+
+    @property
+    def builder_bytes(self):
+        """About the builder's peak memory (its lists and arrays, while writing)."""
+        return BUILDER_BYTES * self.particles + 64 * (self.bonds + self.angles)
+
+    @property
+    def lammps_bytes(self):
+        """About the memory of a LAMMPS run of the tissue (~1 KiB per particle)."""
+        return LAMMPS_BYTES * self.particles
+
+    def describe(self):
+        mib = 1024.0 ** 2
+        return (f"{self.particles:,} particles ({self.cells:,} cells: {self.wall:,} wall, "
+                f"{self.fluid:,} fluid), {self.bonds:,} bonds, {self.angles:,} angles; data file "
+                f"about {self.data_bytes / mib:,.0f} MiB, memory about "
+                f"{self.builder_bytes / mib:,.0f} MiB to build and "
+                f"{self.lammps_bytes / mib:,.0f} MiB in LAMMPS (~1 KiB per particle)")
+
+
+def estimate(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, voids=()):
+    """The :class:`Size` of ``build(rings, diameter, n_wall, clearance, pectin_gap, voids)``
+    without building it: the counts are exact (the fluid of one cell is placed, the rest is
+    counted). Raises :class:`BuildError` for parameters :func:`build` refuses."""
+    rings, n_wall, voids, side, spacing = check(rings, diameter, n_wall, clearance, pectin_gap,
+                                                voids)
+    gone = {axial(v)[:2] for v in set(voids)}
+    cells = cell_count(rings) - len(gone)
+    fluid = len(fluid_points(side, spacing, (0.0, 0.0), clearance, wall_points(side, n_wall)))
+    # neighbour pairs of a full hexagonal patch, 3r(3r+1), less those touching a void
+    pairs = 3 * rings * (3 * rings + 1)
+    lost = set()
+    for q, r in gone:
+        for dq, dr in _AXIAL:
+            other = (q + dq, r + dr)
+            if _hex_distance(*other) <= rings:
+                lost.add(frozenset(((q, r), other)))
+    pectin = (pairs - len(lost)) * (n_wall // 6 + 1)
+    return Size(cells, cells * n_wall, cells * fluid, cells * n_wall + pectin, cells * n_wall)
 
 
 def build(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, voids=(),
@@ -177,14 +393,11 @@ def build(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, 
     seed : None
         Reserved (the layout is deterministic).
     """
-    if rings < 0:
-        raise ValueError(f"rings must be >= 0, got {rings}")
-    if not diameter > 0 or not pectin_gap > 0 or not height > 0:
-        raise ValueError("diameter, pectin_gap and height must be > 0")
-    side = hexagon_side(diameter)
-    spacing = 6.0 * side / n_wall
+    rings, n_wall, voids, side, spacing = check(rings, diameter, n_wall, clearance, pectin_gap,
+                                                voids, height, rho0, wall_mass_fraction)
     pitch = math.sqrt(3.0) * side + pectin_gap      # centre-to-centre distance
     layout = cell_layout(rings, voids)
+    cell_at = {(q, r): idx + 1 for idx, (q, r, _) in enumerate(layout)}
     centres, ring_of = [], {}
     for idx, (q, r, k) in enumerate(layout):
         # flat-top axial -> cartesian: neighbours at 30 deg + n 60 deg, distance `pitch`
@@ -217,11 +430,10 @@ def build(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, 
     # pectin: wall particles of neighbouring cells exactly T_p apart (facing edges)
     tol = 1e-6 * pectin_gap
     seen = set()
-    cells = sorted(wall_ids)
-    for ia, ca in enumerate(cells):
-        for cb in cells[ia + 1:]:
-            if np.linalg.norm(centres[ca - 1] - centres[cb - 1]) > 1.01 * pitch:
-                continue
+    for ca, (q, r, _) in enumerate(layout, start=1):
+        # the neighbours with higher IDs, in ID order (the cells `pitch` apart)
+        for cb in sorted(c for c in (cell_at.get((q + dq, r + dr)) for dq, dr in _AXIAL)
+                         if c is not None and c > ca):
             ida, wa = wall_ids[ca]
             idb, wb = wall_ids[cb]
             d = np.linalg.norm(wa[:, None, :] - wb[None, :, :], axis=2)
@@ -311,24 +523,85 @@ group pc_internal molecule {" ".join(str(c) for c in tissue.internal_cells())}
     return path
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python3 -m plantcell.tissue",
-                                 description="Build a hexagonal PLANTCELL tissue (SI units).")
-    ap.add_argument("--rings", type=int, default=0, help="rings around the centre cell: 0,1,2,3 -> 1,7,19,37 cells")
-    ap.add_argument("--diameter", type=float, default=150e-6, help="D0 in m (default 150e-6)")
-    ap.add_argument("--n-wall", type=int, default=96, help="wall particles per cell (multiple of 6)")
-    ap.add_argument("--clearance", type=float, default=0.95,
-                    help="smallest fluid-wall particle distance in spacings (default 0.95)")
-    ap.add_argument("--pectin-gap", type=float, default=8e-6, help="T_p in m")
-    ap.add_argument("--voids", type=int, nargs="*", default=[], help="cells to leave out (0 = centre)")
-    ap.add_argument("--out", required=True, help="data file to write; the include goes to <out>.coeffs")
-    args = ap.parse_args(argv)
+def _available_memory():
+    """Bytes of memory available (Linux /proc/meminfo), or None."""
     try:
-        t = build(args.rings, args.diameter, args.n_wall, args.clearance, args.pectin_gap, args.voids)
-    except ValueError as err:
-        ap.error(str(err))
-    write_data(t, args.out)
-    write_coefficients(t, args.out + ".coeffs")
+        with open("/proc/meminfo") as fh:
+            for line in fh:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        pass
+    return None
+
+
+_OPTION = {"rings": "--rings", "diameter": "--diameter", "n_wall": "--n-wall",
+           "clearance": "--clearance", "pectin_gap": "--pectin-gap", "voids": "--voids"}
+
+
+def main(argv=None):
+    ap = cli.Parser("tissue", description="Build a hexagonal PLANTCELL tissue (SI units).",
+                    epilog="Bad input gives one line on stderr and exit status 2. Above "
+                           f"{ESTIMATE_ABOVE:,} particles the size and memory are printed "
+                           f"before building; more than {MAX_PARTICLES:,} particles (or more "
+                           "memory than is available) need --force.")
+    ap.add_argument("--rings", type=cli.integer(0, MAX_RINGS, name="rings"), default=0,
+                    help="rings around the centre cell: 0,1,2,3 -> 1,7,19,37 cells "
+                         f"(0-{MAX_RINGS})")
+    ap.add_argument("--diameter", type=cli.positive("diameter"), default=150e-6,
+                    help="D0 in m (default 150e-6)")
+    ap.add_argument("--n-wall", type=cli.integer(6, MAX_N_WALL, multiple_of=6, name="n_wall"),
+                    default=96, help=f"wall particles per cell (multiple of 6, 6-{MAX_N_WALL})")
+    ap.add_argument("--clearance", type=cli.positive("clearance"), default=0.95,
+                    help="smallest fluid-wall particle distance in spacings (default 0.95; "
+                         "> 0, and at most about 1.5 fit)")
+    ap.add_argument("--pectin-gap", type=cli.positive("pectin_gap"), default=8e-6,
+                    help="T_p in m (> 0)")
+    ap.add_argument("--voids", type=cli.integer(name="void index"), nargs="*", default=[],
+                    help="cells to leave out (0 = centre)")
+    ap.add_argument("--out", required=True, type=cli.output_file,
+                    help="data file to write; the include goes to <out>.coeffs")
+    ap.add_argument("--estimate", action="store_true",
+                    help="print the size and memory of the tissue and stop")
+    ap.add_argument("--force", action="store_true",
+                    help=f"build even above {MAX_PARTICLES:,} particles or the available memory")
+    args = ap.parse_args(argv)
+    coeffs = args.out + ".coeffs"
+    why = cli.check_writable(coeffs)
+    if why:
+        ap.fail("--out", f"the include {coeffs}: {why}", args.out)
+    params = (args.rings, args.diameter, args.n_wall, args.clearance, args.pectin_gap, args.voids)
+    try:
+        size = estimate(*params)
+    except BuildError as err:     # each message quotes the value at fault
+        ap.fail(_OPTION[err.parameter], str(err))
+    if args.estimate or size.particles > ESTIMATE_ABOVE:
+        print(f"{args.out}: about {size.describe()}", flush=True)
+    if args.estimate:
+        return 0
+    free = _available_memory()
+    if not args.force:
+        if size.particles > MAX_PARTICLES:
+            ap.fail("--rings", f"{args.rings} ring(s) of {args.n_wall}-particle cells make "
+                    f"{size.particles:,} particles, more than the limit of {MAX_PARTICLES:,} "
+                    f"(about {size.builder_bytes / 1024 ** 3:,.1f} GiB to build, "
+                    f"{size.lammps_bytes / 1024 ** 3:,.1f} GiB in LAMMPS; --force builds it "
+                    "anyway)", args.rings)
+        if free is not None and size.builder_bytes > free:
+            ap.fail("--rings", f"building {size.particles:,} particles needs about "
+                    f"{size.builder_bytes / 1024 ** 2:,.0f} MiB, more than the "
+                    f"{free / 1024 ** 2:,.0f} MiB available (--force builds it anyway)", args.rings)
+    try:
+        t = build(*params)
+        write_data(t, args.out)
+        write_coefficients(t, coeffs)
+    except BuildError as err:
+        ap.fail(_OPTION[err.parameter], str(err))
+    except MemoryError:
+        ap.fail("--rings", f"out of memory building {size.particles:,} particles (about "
+                f"{size.builder_bytes / 1024 ** 2:,.0f} MiB)", args.rings)
+    except OSError as err:
+        ap.fail("--out", f"cannot write {err.filename or args.out} ({err.strerror or err})", args.out)
     print(f"{args.out}: {t.ncell} cells, {len(t.positions)} atoms "
           f"({t.count(1)} wall, {t.count(2)} fluid), {len(t.bonds)} bonds, {len(t.angles)} angles")
     return 0

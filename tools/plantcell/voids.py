@@ -6,18 +6,25 @@ it (a third of a neighbour's area: each contributes a 120 degree sector). This c
 void together with the pectin gaps that line it.
 
     python3 -m plantcell.voids voids18.csv.cells --centre 0 0
+
+A missing, empty, truncated or garbled .cells file, or one without the columns used (state,
+X_nominal, cx, cy, A), is reported in one line (file and line) with exit status 2.
 """
 
-import argparse
-import csv
 import math
 import sys
 
 import numpy as np
 
+from . import cli
+
+CELLS_COLUMNS = ("state", "X_nominal", "cx", "cy", "A")
+
 
 def void_area(rows, centre=(0.0, 0.0), neighbours=6):
     """Estimated void area for one state's per-cell rows (dicts with cx, cy, A)."""
+    if len(rows) < neighbours:
+        raise ValueError(f"{len(rows)} cell(s), the void needs {neighbours} neighbours")
     cells = sorted(rows, key=lambda r: math.hypot(float(r["cx"]) - centre[0],
                                                   float(r["cy"]) - centre[1]))[:neighbours]
     pts = np.array([[float(r["cx"]), float(r["cy"])] for r in cells])
@@ -28,23 +35,35 @@ def void_area(rows, centre=(0.0, 0.0), neighbours=6):
 
 
 def by_state(path, centre=(0.0, 0.0)):
-    """[(X/X0, void area)] for every state of a .cells file."""
-    with open(path, newline="") as fh:
-        rows = list(csv.DictReader(fh))
+    """[(X/X0, void area)] for every state of a .cells file. Raises ``ValueError`` naming the
+    file for an empty, truncated or garbled file or a state with fewer than six cells."""
+    rows = cli.read_csv(path, CELLS_COLUMNS, what="fix plantcell/drying .cells file")
     out = []
-    for s in sorted({int(r["state"]) for r in rows}):
-        sel = [r for r in rows if int(r["state"]) == s]
-        out.append((float(sel[0]["X_nominal"]), void_area(sel, centre)))
+    for s in sorted({float(r["state"]) for r in rows}):
+        sel = [r for r in rows if float(r["state"]) == s]
+        try:
+            out.append((float(sel[0]["X_nominal"]), void_area(sel, centre)))
+        except ValueError as err:
+            raise ValueError(f"{path}: state {s:g}: {err}") from None
     return out
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python3 -m plantcell.voids", description=__doc__.splitlines()[0])
-    ap.add_argument("cells_csv", help="the .cells file of fix plantcell/drying output")
-    ap.add_argument("--centre", type=float, nargs=2, default=(0.0, 0.0), help="void centre (m)")
+    ap = cli.Parser("voids", description=__doc__.splitlines()[0],
+                    epilog="Bad input gives one line on stderr and exit status 2.")
+    ap.add_argument("cells_csv", type=cli.input_file,
+                    help="the .cells file of fix plantcell/drying output")
+    ap.add_argument("--centre", type=cli.real(), nargs=2, metavar=("X", "Y"),
+                    default=(0.0, 0.0), help="void centre (m)")
     args = ap.parse_args(argv)
-    res = by_state(args.cells_csv, tuple(args.centre))
+    try:
+        res = by_state(args.cells_csv, tuple(args.centre))
+    except (OSError, ValueError) as err:
+        ap.fail("cells_csv", str(err))
     a0 = res[0][1]
+    if not a0 > 0:
+        ap.fail("--centre", f"no void there: the fresh void area around it is {a0 * 1e12:.1f} um^2",
+                [f"{c:g}" for c in args.centre])
     print("X/X0, void area (um^2), void area / fresh")
     for x, a in res:
         print(f"{x:g}, {a * 1e12:.1f}, {a / a0:.4f}")

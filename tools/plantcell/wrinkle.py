@@ -9,15 +9,19 @@ than --fold-deg degrees in all; a straight or bulging wall has none, whatever it
     python3 -m plantcell.wrinkle tissue19.dump --cells tissue19.csv.cells
 
 Reads LAMMPS text dumps with columns id mol type x y (as examples/common/drying.in writes).
+A missing, empty, truncated or garbled dump or .cells file, or one without those columns, is
+reported in one line (file, line and frame) with exit status 2.
 """
 
-import argparse
 import csv
 import sys
 
 import numpy as np
 
+from . import cli
 from .dump import frames
+
+DUMP_COLUMNS = ("id", "mol", "type", "x", "y")
 
 
 def polygon_area(p):
@@ -67,7 +71,12 @@ def folds(p, fold_deg=10.0):
 
 def wall_measures(p, fold_deg=10.0):
     """(solidity, folds) of one wall polygon ordered counter-clockwise."""
-    return polygon_area(p) / polygon_area(convex_hull(p)), folds(p, fold_deg)
+    if len(p) < 3:
+        raise ValueError(f"a wall polygon needs at least 3 particles, got {len(p)}")
+    hull = polygon_area(convex_hull(p))
+    if not hull > 0:
+        raise ValueError(f"a wall polygon of {len(p)} particles encloses no area")
+    return polygon_area(p) / hull, folds(p, fold_deg)
 
 
 def walls(cols, wall_type=1):
@@ -119,55 +128,114 @@ def draw_walls(cols, out_png, keep=None, wall_type=1, title=None, moisture=None)
     plt.close(fig)
 
 
+def _cells_rows(cells_csv, columns):
+    rows = cli.read_csv(cells_csv, columns, what="fix plantcell/drying .cells file")
+    for r in rows:
+        for c in columns:
+            if c != "X" and not float(r[c]).is_integer():
+                raise ValueError(f"{cells_csv}: column {c!r} holds {r[c]!r}, not a whole number")
+    return rows
+
+
 def last_state_moisture(cells_csv):
     """{cell: X/X0} of the last state in a fix plantcell/drying .cells file."""
-    with open(cells_csv, newline="") as fh:
-        rows = list(csv.DictReader(fh))
-    last = max(int(r["state"]) for r in rows)
-    return {int(r["cell"]): float(r["X"]) for r in rows if int(r["state"]) == last}
+    rows = _cells_rows(cells_csv, ("state", "cell", "X"))
+    last = max(int(float(r["state"])) for r in rows)
+    return {int(float(r["cell"])): float(r["X"]) for r in rows if int(float(r["state"])) == last}
 
 
 def internal_cells(cells_csv):
     """The cells a fix plantcell/drying .cells file marks internal."""
-    with open(cells_csv, newline="") as fh:
-        return {int(r["cell"]) for r in csv.DictReader(fh) if int(r["internal"])}
+    return {int(float(r["cell"])) for r in _cells_rows(cells_csv, ("cell", "internal"))
+            if int(float(r["internal"]))}
+
+
+def check_frame(cols, step, wall_type=1, path="dump"):
+    """Raise ``ValueError`` unless every cell of the frame has a wall polygon (3 or more
+    particles of ``wall_type``)."""
+    wall = cols["type"] == wall_type
+    if not np.any(wall):
+        types = " ".join(f"{t:g}" for t in np.unique(cols["type"]))
+        raise ValueError(f"{path}: frame at timestep {step}: no atom of the wall type "
+                         f"{wall_type} (the types are {types or 'none: no atoms'})")
+    cells, counts = np.unique(cols["mol"][wall], return_counts=True)
+    if np.any(counts < 3):
+        k = int(np.argmax(counts < 3))
+        raise ValueError(f"{path}: frame at timestep {step}: cell {cells[k]:g} has "
+                         f"{counts[k]} wall particle(s), a wall needs 3")
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(prog="python3 -m plantcell.wrinkle", description=__doc__.splitlines()[0])
-    ap.add_argument("dump", help="LAMMPS text dump with columns id mol type x y")
-    ap.add_argument("--cells", help="the run's .cells file: average over its internal cells only")
-    ap.add_argument("--wall-type", type=int, default=1, help="atom type of the wall (default 1)")
-    ap.add_argument("--fold-deg", type=float, default=10.0,
-                    help="inward turning a fold needs, in degrees (default 10)")
-    ap.add_argument("--csv", help="also write one row per frame and cell here")
-    ap.add_argument("--png", help="also draw the last frame's walls (the cells averaged) here")
-    ap.add_argument("--moisture-png",
+    ap = cli.Parser("wrinkle", description=__doc__.splitlines()[0],
+                    epilog="Bad input gives one line on stderr and exit status 2.")
+    ap.add_argument("dump", type=cli.input_file, help="LAMMPS text dump with columns id mol type x y")
+    ap.add_argument("--cells", type=cli.input_file,
+                    help="the run's .cells file: average over its internal cells only")
+    ap.add_argument("--wall-type", type=cli.integer(1, 10 ** 6), default=1,
+                    help="atom type of the wall (default 1)")
+    ap.add_argument("--fold-deg", type=cli.real(0.0, 360.0), default=10.0,
+                    help="inward turning a fold needs, in degrees (default 10; 0-360)")
+    ap.add_argument("--csv", type=cli.output_file, help="also write one row per frame and cell here")
+    ap.add_argument("--png", type=cli.image_file,
+                    help="also draw the last frame's walls (the cells averaged) here")
+    ap.add_argument("--moisture-png", type=cli.image_file,
                     help="also draw every cell of the last frame, fluid coloured by the cell's "
                          "X/X0 in the last state (needs --cells)")
     args = ap.parse_args(argv)
-    keep = internal_cells(args.cells) if args.cells else None
+    if args.moisture_png and not args.cells:
+        ap.fail("--moisture-png", "needs --cells (the run's .cells file)", args.moisture_png)
+    keep = moisture = None
+    if args.cells:
+        try:
+            keep = internal_cells(args.cells)
+            if args.moisture_png:
+                moisture = last_state_moisture(args.cells)
+        except (OSError, ValueError) as err:
+            ap.fail("--cells", str(err))
+        if not keep:
+            ap.fail("--cells", "marks no cell internal (nothing to average)", args.cells)
     rows = []
-    print("step, cells, mean solidity, min solidity, folds, cells with folds")
-    for step, cols in frames(args.dump):
-        m = {c: v for c, v in frame_measures(cols, args.wall_type, args.fold_deg).items()
-             if keep is None or c in keep}
-        sol = np.array([v[0] for v in m.values()])
-        nf = np.array([v[1] for v in m.values()])
-        print(f"{step}, {len(m)}, {sol.mean():.4f}, {sol.min():.4f}, {int(nf.sum())}, {int(np.sum(nf > 0))}")
-        rows += [(step, c, v[0], v[1]) for c, v in sorted(m.items())]
-        last = (step, cols)
-    if args.moisture_png and args.cells and rows:
-        draw_walls(last[1], args.moisture_png, None, args.wall_type,
-                   f"cells at step {last[0]}", last_state_moisture(args.cells))
-    if args.png and rows:
-        draw_walls(last[1], args.png, keep, args.wall_type,
-                   f"walls at step {last[0]}: solidity {sol.mean():.3f}, {int(nf.sum())} folds")
+    try:
+        for step, cols in frames(args.dump, DUMP_COLUMNS):
+            check_frame(cols, step, args.wall_type, args.dump)
+            m = {c: v for c, v in frame_measures(cols, args.wall_type, args.fold_deg).items()
+                 if keep is None or c in keep}
+            if not m:
+                raise ValueError(f"{args.dump}: frame at timestep {step}: none of the internal "
+                                 f"cells of {args.cells} is in it")
+            sol = np.array([v[0] for v in m.values()])
+            nf = np.array([v[1] for v in m.values()])
+            if not rows:
+                print("step, cells, mean solidity, min solidity, folds, cells with folds")
+            print(f"{step}, {len(m)}, {sol.mean():.4f}, {sol.min():.4f}, {int(nf.sum())}, {int(np.sum(nf > 0))}")
+            rows += [(step, c, v[0], v[1]) for c, v in sorted(m.items())]
+            last = (step, cols)
+    except (OSError, ValueError) as err:
+        ap.fail("dump", str(err))
+    if moisture is not None:
+        missing = sorted({c for c, _, _ in walls(last[1], args.wall_type)} - set(moisture))
+        if missing:
+            ap.fail("--cells", f"{args.cells} gives no X/X0 for cell {missing[0]} of the last frame "
+                    "(not the run of this dump?)")
+    pictures = []
+    if args.moisture_png:
+        pictures.append(("--moisture-png", args.moisture_png, None, f"cells at step {last[0]}", moisture))
+    if args.png:
+        pictures.append(("--png", args.png, keep, f"walls at step {last[0]}: solidity "
+                         f"{sol.mean():.3f}, {int(nf.sum())} folds", None))
+    for option, png, cells, title, colours in pictures:
+        try:
+            draw_walls(last[1], png, cells, args.wall_type, title, colours)
+        except OSError as err:
+            ap.fail(option, f"cannot write it ({err.strerror or err})", png)
     if args.csv:
-        with open(args.csv, "w", newline="") as fh:
-            w = csv.writer(fh)
-            w.writerow(["step", "cell", "solidity", "folds"])
-            w.writerows(rows)
+        try:
+            with open(args.csv, "w", newline="") as fh:
+                w = csv.writer(fh)
+                w.writerow(["step", "cell", "solidity", "folds"])
+                w.writerows(rows)
+        except OSError as err:
+            ap.fail("--csv", f"cannot write it ({err.strerror or err})", args.csv)
     return 0
 
 

@@ -72,25 +72,16 @@ def registry(lmp, name, cell=1):
 def hoop_prediction(n_wall, p, z0=100e-6, g=18e6, t0=6e-6, d0=150e-6, beta=0.5):
     """Equivalent diameter sqrt(4A/pi) of a regular n-gon wall whose tension balances the
     pressure p: F^e(lambda) = p Z(lambda) R cos(pi/N), with Z = alpha lambda Z0 (eqn 18),
-    R = lambda L0 / (2 sin(pi/N)) and L0 the builder's hexagon spacing."""
+    R = lambda L0 / (2 sin(pi/N)) and L0 the builder's hexagon spacing; returns (D, lambda)."""
     side = tissue.hexagon_side(d0)
     l0 = 6 * side / n_wall
 
-    def alpha(lam):
-        return math.sqrt(0.5 * (beta + math.sqrt(beta * beta - 4 * (beta - 1) / lam ** 6)))
+    def radius(lam):
+        return lam * l0 / (2 * math.sin(math.pi / n_wall))
 
     def residual(lam):
-        fe = g * z0 * t0 * (lam - 1 / (alpha(lam) ** 2 * lam ** 5))
-        r = lam * l0 / (2 * math.sin(math.pi / n_wall))
-        return fe - p * alpha(lam) * lam * z0 * r * math.cos(math.pi / n_wall)
-    lo, hi = 1.0, 1.5
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if residual(mid) > 0:
-            hi = mid
-        else:
-            lo = mid
-    lam = 0.5 * (lo + hi)
-    r = lam * l0 / (2 * math.sin(math.pi / n_wall))
-    area = 0.5 * n_wall * r * r * math.sin(2 * math.pi / n_wall)
+        fe = scenes.wall_force(lam, beta, g, z0, t0)
+        return fe - p * scenes.alpha(lam, beta) * lam * z0 * radius(lam) * math.cos(math.pi / n_wall)
+    lam = scenes.bisect(residual, 1.0, 1.5)
+    area = 0.5 * n_wall * radius(lam) ** 2 * math.sin(2 * math.pi / n_wall)
     return math.sqrt(4 * area / math.pi), lam

@@ -1,5 +1,6 @@
-"""SPH scenes shared by the fluid tests and the benchmarks: a periodic fluid box and the
-Morris, Fox & Zhu (1997) Poiseuille flow, with pair plantcell/sph or the stock
+"""SPH scenes shared by the fluid tests and the benchmarks: a periodic fluid box (in si or
+micro units; also a row of the standard style checks), a lone particle for bad-input tests and
+the Morris, Fox & Zhu (1997) Poiseuille flow, with pair plantcell/sph or the stock
 sph/taitwater/morris on the same particles."""
 
 import math
@@ -7,38 +8,74 @@ import math
 import numpy as np
 
 from .. import testing as pt
+from .wall import SI
 
 
-def fluid_box(lmp, nx=20, ny=20, spacing=5e-6, turgor=200e3, rho0=1000.0, k_mod=20e6, mu=0.1,
-              h_ratio=1.2, z0=100e-6, dt=2e-9, jitter=0.0, seed=1, extra=""):
-    """A periodic 2-d box of nx x ny fluid particles (type 1, cell 1) on a square lattice."""
-    pt.run_commands(lmp, f"""
-units si
+def fluid_settings(u=SI, spacing=5e-6, turgor=200e3, z0=100e-6):
+    """The fluid box's settings and fixes (none is kept in restart files, nor in data files):
+    ghost velocities, a 0.3 spacing skin, fix plantcell/fluid (ID fluid) and the integrators."""
+    return f"""
+comm_modify vel yes
+neighbor {u.to(0.3 * spacing, 'length')!r} bin
+fix fluid all plantcell/fluid fluid 1 turgor {u.to(turgor, 'pressure')!r} height {u.to(z0, 'length')!r}
+fix nve all nve
+fix 2d all enforce2d
+"""
+
+
+def fluid_box_commands(u=SI, nx=20, ny=20, spacing=5e-6, turgor=200e3, rho0=1000.0, k_mod=20e6,
+                       mu=0.1, h_ratio=1.2, z0=100e-6, dt=2e-9, jitter=0.0, seed=1, ntypes=1,
+                       extra=""):
+    """A periodic 2-d box of nx x ny fluid particles (type 1, cell 1) on a square lattice, at
+    rest; parameters in SI, the text in units ``u``. ``jitter`` > 0 displaces every particle at
+    random by up to jitter x spacing in x and y (numpy, fixed seed; the atoms are then created
+    one by one, so that their IDs do not depend on the decomposition). ``ntypes`` > 1: further
+    atom types, not fluid (no SPH forces), for ``set ... type`` to turn particles into."""
+    d = u.to(spacing, "length")
+    others = f"pair_coeff * 2*{ntypes} none\n" if ntypes > 1 else ""
+    if jitter:
+        rng = np.random.default_rng(seed)
+        grid = np.array([(i, j) for j in range(ny) for i in range(nx)], dtype=float) * d
+        points = grid + jitter * d * rng.uniform(-1, 1, (nx * ny, 2))
+        atoms = "".join(f"create_atoms 1 single {x!r} {y!r} 0.0 units box remap yes\n"
+                        for x, y in points)
+    else:
+        atoms = "create_atoms 1 box\n"
+    return f"""
+units {u.name}
 dimension 2
 atom_style angle
 boundary p p p
 atom_modify map array
 pair_style plantcell/sph
-lattice sq {spacing!r}
+lattice sq {d!r}
 region box block 0 {nx} 0 {ny} -0.5 0.5
+create_box {ntypes} box
+{atoms}set type 1 mol 1
+mass * {u.to(rho0 * spacing ** 2 * z0, 'mass')!r}
+pair_coeff 1 1 {u.to(rho0, 'density')!r} {u.to(k_mod, 'pressure')!r} {u.to(mu, 'viscosity')!r} {u.to(h_ratio * spacing, 'length')!r}
+{others}{extra}
+""" + fluid_settings(u, spacing, turgor, z0) + f"timestep {u.to(dt, 'time')!r}\n"
+
+
+def lone_particle(dimension=2, atom_style="angle"):
+    """One particle (type 1, cell 1 where the atom style has molecules) in a periodic 100 um
+    box, no styles and no mass: the set-up of the fluid styles' bad-input tests."""
+    molecule = "" if atom_style == "atomic" else "set atom 1 mol 1\n"
+    return f"""
+units si
+dimension {dimension}
+atom_style {atom_style}
+boundary p p p
+region box block 0 1e-4 0 1e-4 -1e-6 1e-6 units box
 create_box 1 box
-create_atoms 1 box
-set type 1 mol 1
-mass 1 {rho0 * spacing ** 2 * z0!r}
-pair_coeff 1 1 {rho0!r} {k_mod!r} {mu!r} {h_ratio * spacing!r}
-comm_modify vel yes
-neighbor {0.3 * spacing!r} bin
-{extra}
-fix fluid all plantcell/fluid fluid 1 turgor {turgor!r} height {z0!r}
-fix nve all nve
-fix 2d all enforce2d
-timestep {dt!r}
-""")
-    if jitter:
-        rng = np.random.default_rng(seed)
-        n = lmp.extract_global("nlocal")
-        x = lmp.numpy.extract_atom("x")
-        x[:n, :2] += jitter * spacing * rng.uniform(-1, 1, (n, 2))
+create_atoms 1 single 5e-5 5e-5 0 units box
+{molecule}"""
+
+
+def fluid_box(lmp, **kw):
+    """Set up :func:`fluid_box_commands` (same keywords) in an instance."""
+    pt.run_commands(lmp, fluid_box_commands(**kw))
 
 
 # Morris, Fox & Zhu 1997, section 4.1: nu = 1e-6 m^2/s, L = 1e-3 m, F = 1e-4 m/s^2,
@@ -78,7 +115,7 @@ def poiseuille_setup(lmp, style="plantcell", nlayers=40, ncols=8, h_ratio=1.2, c
     nwall = int(math.ceil(2 * h / d)) + 1
     ymin, ymax = -(nwall - 0.5) * d, L + (nwall - 0.5) * d
     if style == "plantcell":
-        head = f"""
+        head = """
 units si
 dimension 2
 atom_style angle
@@ -87,7 +124,7 @@ atom_modify map array
 pair_style plantcell/sph
 """
     else:
-        head = f"""
+        head = """
 units si
 dimension 2
 atom_style sph

@@ -1,5 +1,6 @@
 """Small wall scenes shared by the wall, bend and contact tests and the contact benchmark
-(pure functions + LAMMPS text; no LAMMPS needed to import).
+(pure functions + LAMMPS text; no LAMMPS needed to import): units, the Table 1 wall, rings of
+wall particles, boxes, setting positions and velocities, and the pressurized ring.
 
 Units: every builder takes a :class:`Units` so the same scene runs in ``units si`` and
 ``units micro``; parameters are given in SI and converted.
@@ -39,6 +40,8 @@ class Units:
             "damping": self.force * self.time / self.length,  # N s/m
             "force_length": self.force * self.length,        # N m (LJ f0, k_b)
             "velocity": self.length / self.time,
+            "density": self.mass / self.length ** 3,         # kg/m^3
+            "viscosity": self.pressure * self.time,          # Pa s
         }
         return value / factors[kind]
 
@@ -51,6 +54,30 @@ G, Z0, T0 = 18e6, 100e-6, 6e-6
 GAMMA, K_WC = 5e-6, 4e4
 D0 = 150e-6
 M_WALL = 1.77e-10
+K_B = 1e-12          # N m, bending stiffness
+
+
+def alpha(lam, beta=0.5):
+    """Thickness ratio of a wall element at stretch lambda, eqn (3)."""
+    return math.sqrt(0.5 * (beta + math.sqrt(beta * beta - 4.0 * (beta - 1.0) / lam ** 6)))
+
+
+def wall_force(lam, beta=0.5, g=G, z0=Z0, t0=T0):
+    """Neo-Hookean tension F^e of a wall element at stretch lambda, eqn (2), in N."""
+    return g * z0 * t0 * (lam - 1.0 / (alpha(lam, beta) ** 2 * lam ** 5))
+
+
+def bisect(fun, lo, hi):
+    """Root of a function that changes sign once on [lo, hi], by 200 bisections."""
+    flo = fun(lo)
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        fmid = fun(mid)
+        if (fmid > 0) == (flo > 0):
+            lo, flo = mid, fmid
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
 
 
 def wall_coeff(u, gamma=GAMMA, k_wc=K_WC, moisture=None):
@@ -62,6 +89,12 @@ def wall_coeff(u, gamma=GAMMA, k_wc=K_WC, moisture=None):
     return text
 
 
+def ring_points(n, radius, centre=(0.0, 0.0)):
+    """The ``n`` corners (SI metres) of a regular polygon, counter-clockwise from angle 0."""
+    return [(centre[0] + radius * math.cos(2.0 * math.pi * k / n),
+             centre[1] + radius * math.sin(2.0 * math.pi * k / n)) for k in range(n)]
+
+
 def ring_commands(u, n, radius, mol=1, first_id=1, centre=(0.0, 0.0), bonds=True, angles=False):
     """Commands creating a closed counter-clockwise ring of ``n`` wall particles (type 1).
 
@@ -69,11 +102,8 @@ def ring_commands(u, n, radius, mol=1, first_id=1, centre=(0.0, 0.0), bonds=True
     ``radius`` and ``centre`` are in SI metres.
     """
     lines = []
-    for k in range(n):
-        phi = 2.0 * math.pi * k / n
-        x = u.to(centre[0] + radius * math.cos(phi), "length")
-        y = u.to(centre[1] + radius * math.sin(phi), "length")
-        lines.append(f"create_atoms 1 single {x!r} {y!r} 0.0 units box")
+    for x, y in ring_points(n, radius, centre):
+        lines.append(f"create_atoms 1 single {u.to(x, 'length')!r} {u.to(y, 'length')!r} 0.0 units box")
     ids = [first_id + k for k in range(n)]
     lines.append(f"set atom {ids[0]}*{ids[-1]} mol {mol}")
     if bonds:
@@ -116,3 +146,50 @@ def box_commands(u, half_width, ntypes=1, bond_types=1, angle_types=1, periodic=
 region box block {-h!r} {h!r} {-h!r} {h!r} {-dz!r} {dz!r} units box
 create_box {ntypes} box bond/types {bond_types} extra/bond/per/atom 3 angle/types {angle_types} extra/angle/per/atom 3 extra/special/per/atom 8
 """ + settings_commands(u)
+
+
+def state_commands(u, positions, velocities=None, first_id=1):
+    """``set`` commands moving atoms first_id, first_id + 1, ... to ``positions`` (SI metres,
+    2 or 3 columns) and giving them ``velocities`` (SI m/s); the same on any number of ranks."""
+    names = ("x", "y", "z")
+    lines = []
+    for k, p in enumerate(positions):
+        values = " ".join(f"{names[d]} {u.to(float(c), 'length')!r}" for d, c in enumerate(p))
+        if velocities is not None:
+            values += " " + " ".join(f"v{names[d]} {u.to(float(c), 'velocity')!r}"
+                                     for d, c in enumerate(velocities[k]))
+        lines.append(f"set atom {first_id + k} {values}")
+    return "\n".join(lines) + "\n"
+
+
+def motion_commands(u=None, dt=None):
+    """Velocity Verlet in the plane, with the time step (SI seconds) when given; restart files
+    keep the time step but no fixes, so this is also what a restarted wall scene re-issues."""
+    text = "fix nve all nve\nfix 2d all enforce2d\n"
+    return text + (f"timestep {u.to(dt, 'time')!r}\n" if dt is not None else "")
+
+
+LOADED_RING = """
+mass 1 {m!r}
+bond_style plantcell/wall
+bond_coeff 1 {coeff}
+variable P equal {p!r}
+variable c equal v_P*{z0!r}*sin(2*PI/{n})
+variable fx atom v_c*(x-xcm(all,x))
+variable fy atom v_c*(y-xcm(all,y))
+variable rr atom sqrt((x-xcm(all,x))^2+(y-xcm(all,y))^2)
+compute rr all reduce ave v_rr
+fix load all addforce v_fx v_fy 0.0
+fix damp all viscous {visc!r}
+thermo 5000
+thermo_style custom step pe c_rr
+"""
+
+
+def loaded_ring(u, pressure, n=96, radius=75e-6, half_width=120e-6):
+    """A ring of ``n`` Table 1 wall particles (radius in SI metres, total mass M_WALL) under a
+    uniform internal pressure (SI Pa), applied as a radial load P Z0 sin(2 pi/n) (x - x_cm) per
+    particle by fix addforce (variable P, in units u), damped; compute rr: the mean radius."""
+    return box_commands(u, half_width) + ring_commands(u, n, radius) + LOADED_RING.format(
+        m=u.to(M_WALL / n, "mass"), coeff=wall_coeff(u), p=u.to(pressure, "pressure"),
+        z0=u.to(Z0, "length"), n=n, visc=u.to(2e-5, "damping")) + motion_commands(u, 2e-9)
