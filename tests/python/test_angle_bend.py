@@ -3,19 +3,19 @@
 phi is the signed external (turning) angle of the wall at the centre atom, in the x-y plane;
 dphi = phi - phi0. The end particles feel k_b tan(dphi/2) / L perpendicular to their element,
 the centre particle the balancing force.
+
+Hand-computed forces and energies, the reference capture and bad input; the standard checks
+run on plantcell.scenes.styles.bend_ring in test_style_checks.py.
 """
 
 import math
-import re
 
 import numpy as np
 import pytest
 
 from plantcell import testing as pt
 from plantcell.scenes import wall as scenes
-from plantcell.scenes.wall import SI, MICRO
-
-KB = 1e-12      # N m (Table 1)
+from plantcell.scenes.wall import SI, K_B as KB
 L = 5e-6        # m
 
 
@@ -103,106 +103,10 @@ def test_capture_skips_settling_with_kb_zero(lmp):
     assert pt.forces_energy(lmp)[1] == pytest.approx(e, rel=1e-12)
 
 
-def bent_ring(lmp, u=SI, periodic=False, seed=3):
-    """An 8-particle wall ring (radius 10 um): reference captured on the regular octagon, then
-    every particle displaced at random by up to 0.5 um and given a random velocity."""
-    rng = np.random.default_rng(seed)
-    pt.run_commands(lmp, scenes.box_commands(u, 16e-6 if periodic else 50e-6, periodic=periodic))
-    pt.run_commands(lmp, scenes.ring_commands(u, 8, 10e-6, bonds=False, angles=True))
-    pt.run_commands(lmp, f"""
-mass 1 {u.to(1.84e-12, 'mass')!r}
-angle_style plantcell/bend
-angle_coeff 1 {u.to(KB, 'force_length')!r}
-run 0 post no
-""")
-    n = lmp.extract_global("nlocal")
-    x = lmp.numpy.extract_atom("x")
-    x[:n, :2] += u.to(0.5e-6, "length") * rng.uniform(-1, 1, (n, 2))
-    v = lmp.numpy.extract_atom("v")
-    v[:n, :2] = u.to(0.01, "velocity") * rng.standard_normal((n, 2))
-    pt.run_commands(lmp, f"fix nve all nve\nfix 2d all enforce2d\ntimestep {u.to(2e-9, 'time')!r}\n")
-
-
-def test_central_difference_matches_force(lmp):
-    bent_ring(lmp)
-    f, _ = pt.forces_energy(lmp)
-    fd = pt.central_difference(lmp, 1e-12, dims=(0, 1))
-    np.testing.assert_allclose(fd, f, rtol=0, atol=1e-6 * np.abs(f).max())
-
-
-def test_third_law_and_single(lmp):
-    bent_ring(lmp)
-    f, e = pt.forces_energy(lmp)
-    assert np.abs(f.sum(axis=0)).max() < 1e-12 * np.abs(f).max()
-    pt.run_commands(lmp, "compute al all angle/local theta eng\nrun 0 post no\n")
-    assert pt.local_sum(lmp, "al", column=1) == pytest.approx(e, rel=1e-12)
-
-
-def test_newton_on_off_identical():
-    (f1, e1, x1), (f2, e2, x2) = pt.run_both_newton(lambda l: bent_ring(l, periodic=True), 300)
-    np.testing.assert_allclose(x1, x2, rtol=0, atol=1e-18)
-    np.testing.assert_allclose(f1, f2, rtol=1e-10, atol=1e-12 * np.abs(f1).max())
-    assert e1 == pytest.approx(e2, rel=1e-11)
-
-
-def test_restart_keeps_reference(tmp_path):
-    ref, got = pt.restart_roundtrip(lambda l: bent_ring(l, periodic=True), tmp_path, steps=100,
-                                    after_read=scenes.settings_commands(SI) + "fix nve all nve\nfix 2d all enforce2d\n")
-    np.testing.assert_allclose(got[0], ref[0], rtol=0, atol=1e-20)
-    np.testing.assert_allclose(got[1], ref[1], rtol=1e-12, atol=1e-14 * np.abs(ref[1]).max())
-
-
-def test_write_data_keeps_reference(tmp_path):
-    before = scenes.header_commands(SI) + "angle_style plantcell/bend\n"
-    ref, got = pt.data_roundtrip(bent_ring, tmp_path, before,
-                                 read_args="fix PLANTCELL_ATOM NULL PLANTCELL_ATOM")
-    tol = 1e-12 if pt.lammps_version() >= 20230208 else 1e-4
-    np.testing.assert_allclose(got[0], ref[0], rtol=0, atol=tol * np.abs(ref[0]).max())
-    assert "reference capture" in (tmp_path / "roundtrip.data").read_text()
-
-
-def test_same_in_si_and_micro(lmp):
-    res = {}
-    for u in (SI, MICRO):
-        inst = pt.new_lammps()
-        try:
-            bent_ring(inst, u)
-            f, e = pt.forces_energy(inst)
-            res[u.name] = (f * u.force, e * u.energy)
-        finally:
-            inst.close()
-    np.testing.assert_allclose(res["micro"][0], res["si"][0], rtol=1e-9,
-                               atol=1e-9 * np.abs(res["si"][0]).max())
-    assert res["micro"][1] == pytest.approx(res["si"][1], rel=1e-9)
-
-
 def test_folded_wall_stops_with_message(lmp):
     three_atoms(lmp, phi=math.radians(179.9), ref="straight")
     with pytest.raises(Exception, match="wall folded at atom 2"):
         lmp.command("run 0 post no")
-
-
-@pytest.mark.mpi
-def test_one_vs_two_ranks(tmp_path):
-    text = scenes.box_commands(SI, 16e-6, periodic=True)
-    text += scenes.ring_commands(SI, 8, 10e-6, bonds=False, angles=True)
-    text += f"""
-mass 1 1.84e-12
-angle_style plantcell/bend
-angle_coeff 1 {KB!r}
-run 0 post no
-displace_atoms all random 0.5e-6 0.5e-6 0 8123 units box
-velocity all create 1e10 4711 loop geom
-fix nve all nve
-fix 2d all enforce2d
-timestep 2e-9
-run 400
-write_dump all custom final.dump id x y z fx fy fz modify sort id format float %.17g
-"""
-    _, one = pt.run_deck_mpi(text, tmp_path / "np1", 1)
-    _, two = pt.run_deck_mpi(text, tmp_path / "np2", 2)
-    pt.assert_decomposed(tmp_path / "np2")
-    pt.assert_same_run(one, two)
 
 
 BAD = [

@@ -4,27 +4,26 @@
     alpha = sqrt((beta + sqrt(beta^2 - 4 (beta - 1) / lambda^6)) / 2)
     F^wc = k_wc (L - L'0 [1 - (a/b)(1 - X/X0)])   (once L'0 is captured)
     F^d  = -gamma (v_kj . e) e  (default "damping bond"), or -gamma v_kj ("damping full")
+
+Hand-computed forces and energies, the keywords and bad input; the standard checks run on
+plantcell.scenes.styles.wall_hexagon (and the pressurized ring for si vs micro) in
+test_style_checks.py.
 """
 
-import math
-import re
 
 import numpy as np
 import pytest
 
 from plantcell import testing as pt
+from plantcell.scenes import styles
 from plantcell.scenes import wall as scenes
-from plantcell.scenes.wall import SI, MICRO, G, Z0, T0, GAMMA, K_WC
+from plantcell.scenes.wall import SI, G, Z0, T0, GAMMA, K_WC
 
 GZT = G * Z0 * T0
 
 
-def alpha(lam, beta=0.5):
-    return math.sqrt(0.5 * (beta + math.sqrt(beta * beta - 4.0 * (beta - 1.0) / lam ** 6)))
-
-
 def f_stiff(lam, beta=0.5):
-    return GZT * (lam - 1.0 / (alpha(lam, beta) ** 2 * lam ** 5))
+    return scenes.wall_force(lam, beta)
 
 
 def u_stiff(lam, l0, beta=0.5, n=200001):
@@ -55,7 +54,7 @@ def set_x(lmp, tag, value):
 
 def test_alpha_and_force_at_rest_and_slope(lmp):
     """alpha(1) = 1, F(lambda = 1) = 0 and dF/dlambda(1) = 4 G Z0 T0 (README item 2)."""
-    assert alpha(1.0) == pytest.approx(1.0, abs=1e-15)
+    assert scenes.alpha(1.0) == pytest.approx(1.0, abs=1e-15)
     two_wall_atoms(lmp, r=5e-6)
     f, e = pt.forces_energy(lmp)        # first run: L0 := 5 um
     assert np.abs(f).max() == 0.0 and e == 0.0
@@ -122,96 +121,18 @@ def test_damping_projection(lmp, mode):
     np.testing.assert_allclose(f.sum(axis=0), 0.0, atol=1e-20)
 
 
-HEX = """
-mass 1 {m!r}
-bond_style plantcell/wall
-bond_coeff 1 {coeff}
-"""
-
-
-def hexagon(lmp, u=SI, moisture=0.7, gamma=GAMMA, seed=1, periodic=False, steps_fresh=0):
-    """Six wall particles on a slightly irregular hexagon (radius 8 um), contraction active.
-
-        o---o        L0 captured at the first run; the ring is then stretched by 3 % and
-       /     \\       X/X0 set to `moisture`, so L'0 is captured in the stretched state and
-      o       o      the contraction pulls the ring back in.
-       \\     /
-        o---o
-    """
-    rng = np.random.default_rng(seed)
-    pt.run_commands(lmp, scenes.box_commands(u, 12e-6 if periodic else 50e-6, periodic=periodic))
-    pt.run_commands(lmp, scenes.ring_commands(u, 6, 8e-6))
-    pt.run_commands(lmp, HEX.format(m=u.to(1.84e-12, "mass"),
-                                    coeff=scenes.wall_coeff(u, gamma=gamma)))
-    lmp.command("run 0 post no")
-    x = lmp.numpy.extract_atom("x")
-    n = lmp.extract_global("nlocal")
-    x[:n, :2] *= 1.03
-    x[:n, :2] += u.to(0.2e-6, "length") * rng.standard_normal((n, 2))
-    lmp.command(f"bond_coeff 1 {scenes.wall_coeff(u, gamma=gamma, moisture=moisture)}")
-    v = lmp.numpy.extract_atom("v")
-    v[:n, :2] = u.to(0.05, "velocity") * rng.standard_normal((n, 2))
-    pt.run_commands(lmp, f"fix nve all nve\nfix 2d all enforce2d\ntimestep {u.to(2e-9, 'time')!r}\n")
-
-
-def test_central_difference_all_conservative_terms(lmp):
-    hexagon(lmp, gamma=0.0)
-    f, _ = pt.forces_energy(lmp)
-    fd = pt.central_difference(lmp, 1e-11, dims=(0, 1))
-    np.testing.assert_allclose(fd, f, rtol=0, atol=1e-6 * np.abs(f).max())
-
-
-def test_newtons_third_law_with_damping(lmp):
-    hexagon(lmp)
-    f, _ = pt.forces_energy(lmp)
-    assert np.abs(f.sum(axis=0)).max() < 1e-12 * np.abs(f).max()
-
-
-def test_single_equals_compute(lmp):
-    hexagon(lmp, gamma=0.0)
-    f, e = pt.forces_energy(lmp)
-    pt.run_commands(lmp, "compute bl all bond/local dist engpot force\nrun 0 post no\n")
-    assert pt.local_sum(lmp, "bl", column=1) == pytest.approx(e, rel=1e-12)
+def test_compute_bond_local_gives_every_element_a_force(lmp):
+    """One entry per wall element of the hexagon of plantcell.scenes.styles, each stretched."""
+    pt.run_commands(lmp, styles.wall_hexagon(gamma=0.0) +
+                    "compute bl all bond/local dist engpot force\nrun 0 post no\n")
     arr = lmp.numpy.extract_compute("bl", 2, 2)
     assert arr.shape[0] == 6 and np.all(np.abs(arr[:, 2]) > 0)
-
-
-def test_newton_on_off_identical():
-    (f1, e1, x1), (f2, e2, x2) = pt.run_both_newton(lambda l: hexagon(l, periodic=True), steps=200)
-    np.testing.assert_allclose(x1, x2, rtol=0, atol=1e-18)
-    np.testing.assert_allclose(f1, f2, rtol=1e-10, atol=1e-12 * np.abs(f1).max())
-    assert e1 == pytest.approx(e2, rel=1e-12)
-
-
-def test_restart_roundtrip_keeps_rest_and_turgid_widths(tmp_path):
-    ref, got = pt.restart_roundtrip(lambda l: hexagon(l, periodic=True), tmp_path, steps=100,
-                                    after_read=scenes.settings_commands(SI) + "fix nve all nve\nfix 2d all enforce2d\n")
-    np.testing.assert_allclose(got[0], ref[0], rtol=0, atol=1e-20)
-    np.testing.assert_allclose(got[1], ref[1], rtol=1e-12, atol=1e-14)
-    assert got[2] == pytest.approx(ref[2], rel=1e-12)
-
-
-def test_write_data_roundtrip_keeps_rest_and_turgid_widths(tmp_path):
-    """The per-bond state travels in the data file's PLANTCELL_ATOM section (its pcwall columns).
-
-    LAMMPS 29Sep2021 writes property/atom values with %g (6 digits); later versions write them
-    exactly. Forces agree to that precision, energies likewise.
-    """
-    before = scenes.header_commands(SI) + "bond_style plantcell/wall\n"
-    ref, got = pt.data_roundtrip(hexagon, tmp_path, before + "comm_modify vel yes\n",
-                                 read_args="fix PLANTCELL_ATOM NULL PLANTCELL_ATOM")
-    text = (tmp_path / "roundtrip.data").read_text()
-    assert "PLANTCELL_ATOM" in text and "d_pcwall_L0" in text
-    version = pt.lammps_version()
-    tol = 1e-12 if version >= 20230208 else 2e-5
-    np.testing.assert_allclose(got[0], ref[0], rtol=0, atol=tol * np.abs(ref[0]).max())
-    assert got[1] == pytest.approx(ref[1], rel=max(tol, 1e-12) * 10)
 
 
 def test_reading_data_without_section_keyword_fails_clearly(tmp_path):
     lmp = pt.new_lammps()
     try:
-        hexagon(lmp)
+        pt.run_commands(lmp, styles.wall_hexagon())
         lmp.command(f"write_data {tmp_path / 'w.data'}")
     finally:
         lmp.close()
@@ -230,31 +151,6 @@ def test_coefficients_changed_after_setup(lmp):
     pt.run_commands(lmp, f"variable gg equal {3 * G!r}\nfix ad all adapt 1 bond plantcell/wall G 1 v_gg\n")
     f3, _ = pt.forces_energy(lmp)
     np.testing.assert_allclose(f3, 3 * f1, rtol=1e-13)
-
-
-@pytest.mark.mpi
-def test_one_vs_two_ranks(tmp_path):
-    # the hexagon scene as a deck: random displacements by displace_atoms instead of numpy
-    text = scenes.box_commands(SI, 12e-6, periodic=True) + scenes.ring_commands(SI, 6, 8e-6)
-    text += HEX.format(m=1.84e-12, coeff=scenes.wall_coeff(SI))
-    text += """
-run 0 post no
-variable xs atom 1.03*x
-variable ys atom 1.03*y
-set group all x v_xs y v_ys
-displace_atoms all random 0.2e-6 0.2e-6 0 4929 units box
-""" + f"bond_coeff 1 {scenes.wall_coeff(SI, moisture=0.7)}\n" + """
-velocity all create 1e12 4711 loop geom
-fix nve all nve
-fix 2d all enforce2d
-timestep 2e-9
-run 300
-write_dump all custom final.dump id x y z fx fy fz modify sort id format float %.17g
-"""
-    _, one = pt.run_deck_mpi(text, tmp_path / "np1", 1)
-    _, two = pt.run_deck_mpi(text, tmp_path / "np2", 2)
-    pt.assert_decomposed(tmp_path / "np2")
-    pt.assert_same_run(one, two)
 
 
 BAD = [

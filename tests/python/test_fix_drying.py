@@ -1,176 +1,18 @@
-"""Tissues: the builder (tools/plantcell/tissue.py), the moisture schedule of fix
-plantcell/fluid, fix plantcell/osmosis, fix plantcell/drying and compute plantcell/cell
-(shape metrics with exact answers)."""
+"""fix plantcell/drying: the moisture schedule (states of X/X0, turgor and wall mass per state,
+case hardening, the per-state tables), the 'water mass' option with fix plantcell/osmosis, bad
+input, and the 7-cell drying curves at 1 and 2 ranks. Restart of a schedule is in
+test_drying_restart.py."""
 
 import csv
-import math
-import pathlib
-import re
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 from plantcell import testing as pt
-from plantcell import tissue
 from plantcell.scenes import cell as cs
 from plantcell.scenes import wall as scenes
 from plantcell.scenes.wall import SI
 
-ROOT = pathlib.Path(__file__).resolve().parents[2]
-
-
-# ---------------------------------------------------------------- builder -----------------
-
-def test_hexagon_has_the_area_of_the_circle():
-    s = tissue.hexagon_side(150e-6)
-    assert 1.5 * math.sqrt(3) * s * s == pytest.approx(math.pi * 75e-6 ** 2, rel=1e-14)
-
-
-@pytest.mark.parametrize("rings,voids,ncell", [(0, (), 1), (1, (), 7), (2, (), 19), (3, (), 37),
-                                               (2, (0,), 18), (3, (0,), 36)])
-def test_cell_counts_and_particles(rings, voids, ncell):
-    t = tissue.build(rings=rings, voids=voids)
-    assert t.ncell == ncell
-    for c in range(1, ncell + 1):
-        assert t.count(1, c) == 96
-        assert t.count(2, c) == t.count(2, 1)
-    assert len([b for b in t.bonds if b[0] == 1]) == 96 * ncell
-    assert len(t.angles) == 96 * ncell
-
-
-def test_wall_spacing_and_fluid_clearance():
-    t = tissue.build(rings=1)
-    p = t.positions
-    for typ, a, b in t.bonds:
-        if typ == 1:
-            assert np.linalg.norm(p[a - 1] - p[b - 1]) == pytest.approx(t.spacing, rel=1e-12)
-    w, f = p[t.types == 1], p[t.types == 2]
-    d = np.min(np.linalg.norm(f[:, None] - w[None], axis=2))
-    assert d >= 0.95 * t.spacing * (1 - 1e-9)
-    assert t.spacing == pytest.approx(6 * tissue.hexagon_side(150e-6) / 96, rel=1e-14)
-
-
-def test_pectin_pairs_and_triple_junctions():
-    """7 cells: 12 shared edges of 17 particles each; every pectin bond exactly T_p long; the
-    three corner particles at each of the 6 triple junctions are joined pairwise."""
-    t = tissue.build(rings=1)
-    pect = [(a, b) for typ, a, b in t.bonds if typ == 2]
-    assert len(pect) == 12 * 17
-    p = t.positions
-    for a, b in pect:
-        assert np.linalg.norm(p[a - 1] - p[b - 1]) == pytest.approx(8e-6, rel=1e-9)
-        assert t.molecules[a - 1] != t.molecules[b - 1]
-    deg = {}
-    for a, b in pect:
-        deg[a] = deg.get(a, 0) + 1
-        deg[b] = deg.get(b, 0) + 1
-    assert max(deg.values()) == 2
-    assert sum(1 for v in deg.values() if v == 2) == 6 * 3
-
-
-def test_wall_ids_consecutive_counter_clockwise():
-    t = tissue.build(rings=1)
-    for c in range(1, t.ncell + 1):
-        ids = np.nonzero((t.molecules == c) & (t.types == 1))[0]
-        assert np.all(np.diff(ids) == 1)
-        w = t.positions[ids]
-        area = 0.5 * np.sum(w[:, 0] * np.roll(w[:, 1], -1) - np.roll(w[:, 0], -1) * w[:, 1])
-        assert area > 0
-
-
-def test_data_file_read_by_lammps(tmp_path, lmp):
-    data, t = cs.make_cell(tmp_path, n_wall=48, rings=1)
-    pt.run_commands(lmp, cs.read_tissue_commands(data))
-    assert lmp.get_natoms() == len(t.positions)
-    assert lmp.extract_global("nbonds") == len(t.bonds)
-    assert lmp.extract_global("nangles") == len(t.angles)
-    mol = lmp.numpy.extract_atom("molecule")[: lmp.extract_global("nlocal")]
-    assert set(np.unique(mol)) == set(range(1, 8))
-
-
-@pytest.mark.parametrize("args,message", [
-    (["--rings", "-1"], "rings must be >= 0"),
-    (["--n-wall", "50"], "n_wall must be a positive multiple of 6"),
-    (["--rings", "1", "--voids", "7"], "void index 7 outside 0-6"),
-    (["--diameter", "0"], "must be > 0"),
-], ids=["rings", "n_wall", "voids", "diameter"])
-def test_builder_cli_rejects_bad_input(tmp_path, args, message):
-    proc = subprocess.run([sys.executable, "-m", "plantcell.tissue", *args, "--out",
-                           str(tmp_path / "x.data")], capture_output=True, text=True,
-                          cwd=ROOT / "tools")
-    assert proc.returncode == 2 and message in proc.stderr
-
-
-def test_builder_cli_help():
-    proc = subprocess.run([sys.executable, "-m", "plantcell.tissue", "--help"],
-                          capture_output=True, text=True, cwd=ROOT / "tools")
-    assert proc.returncode == 0 and "--pectin-gap" in proc.stdout
-
-
-# -------------------------------------------------------- shape metrics (exact) -----------
-
-def polygon_cell(lmp, points):
-    """A wall-only cell on the given counter-clockwise polygon, fix + compute, run 0."""
-    pt.run_commands(lmp, scenes.box_commands(SI, 200e-6, ntypes=2))
-    for x, y in points:
-        lmp.command(f"create_atoms 1 single {x!r} {y!r} 0 units box")
-    n = len(points)
-    lmp.command(f"set atom 1*{n} mol 1")
-    for k in range(n):
-        lmp.command(f"create_bonds single/bond 1 {k + 1} {(k + 1) % n + 1} special no")
-    pt.run_commands(lmp, """
-special_bonds lj 1 1 1
-mass * 1e-12
-bond_style zero
-bond_coeff 1
-fix fluid all plantcell/fluid wall 1 fluid 2 turgor 0 height 1e-4
-compute cell all plantcell/cell
-run 0 post no
-""")
-    return [lmp.extract_compute("cell", 0, 2)[0][k] for k in range(6)]   # A D P R EL C
-
-
-def test_regular_hexagon_exact(lmp):
-    s = 60e-6
-    pts = [(s * math.cos(k * math.pi / 3), s * math.sin(k * math.pi / 3)) for k in range(6)]
-    a, d, p, r, el, c = polygon_cell(lmp, pts)
-    area = 1.5 * math.sqrt(3) * s * s
-    assert a == pytest.approx(area, rel=1e-13)
-    assert p == pytest.approx(6 * s, rel=1e-13)
-    assert r == pytest.approx(math.pi * math.sqrt(3) / 6, rel=1e-13)
-    assert el == pytest.approx(1.0, rel=1e-12)
-    major = 4 * s * math.sqrt(5 / 24)      # <x^2> = 5 s^2 / 24 for the hexagon
-    assert c == pytest.approx(math.sqrt(4 * area / math.pi) / major, rel=1e-12)
-    assert d == pytest.approx(math.sqrt(4 * area / math.pi), rel=1e-13)
-
-
-def test_square_and_rectangle_exact(lmp):
-    a = 50e-6
-    pts = [(0, 0), (a, 0), (a, a), (0, a)]
-    area, d, p, r, el, c = polygon_cell(lmp, pts)
-    assert (area, p, r, el) == pytest.approx((a * a, 4 * a, math.pi / 4, 1.0), rel=1e-12)
-    assert c == pytest.approx(math.sqrt(4 / math.pi) / (4 / math.sqrt(12)), rel=1e-12)
-    rect = pt.new_lammps()
-    try:
-        _, _, _, _, el2, _ = polygon_cell(rect, [(0, 0), (2 * a, 0), (2 * a, a), (0, a)])
-    finally:
-        rect.close()
-    assert el2 == pytest.approx(2.0, rel=1e-12)
-
-
-@pytest.mark.parametrize("n", [12, 48, 384])
-def test_regular_ngon_approaches_circle(lmp, n):
-    rad = 70e-6
-    pts = [(rad * math.cos(2 * math.pi * k / n), rad * math.sin(2 * math.pi * k / n)) for k in range(n)]
-    a, d, p, r, el, c = polygon_cell(lmp, pts)
-    assert r == pytest.approx(math.pi / (n * math.tan(math.pi / n)), rel=1e-12)
-    assert abs(1 - r) < 10.0 / n ** 2 and el == pytest.approx(1.0, abs=1e-9)
-    assert abs(1 - c) < 10.0 / n ** 2
-
-
-# ------------------------------------------------------------ the schedule ----------------
 
 def run_schedule(tmp_path, extra="", rings=1, n_wall=48, steps=1500, states="1.0 0.6",
                  osmosis="fix osmosis all plantcell/osmosis permeability 2.5e-6"):
@@ -294,7 +136,10 @@ def test_schedule_needs_the_fluid_fix():
 
 
 def test_schedule_without_wall_type_fails():
-    setup = SCHEDULE_BOX + "mass * 1e-12\nfix fluid all plantcell/fluid fluid 2 height 1e-4\n"
+    # the lone atom is fluid (an atom neither fluid nor wall stops fix plantcell/fluid first)
+    setup = SCHEDULE_BOX + ("set atom 1 type 2\nmass * 1e-12\npair_style plantcell/sph\n"
+                            "pair_coeff * * none\npair_coeff 2 2 1000 20e6 0.1 6e-6\n"
+                            "fix fluid all plantcell/fluid fluid 2 height 1e-4\n")
     pt.assert_fails("fix d all plantcell/drying states 1.0 steps 5 wall_mass fixed\nrun 0",
                     "a moisture schedule needs the wall atom type", setup=setup)
 
@@ -306,32 +151,6 @@ def test_water_mass_needs_osmosis(tmp_path):
             lmp.command("run 0 post no")
     finally:
         lmp.close()
-
-
-def test_compute_bad_input():
-    setup = scenes.box_commands(SI, 50e-6, ntypes=2) + \
-        "create_atoms 1 single 0 0 0 units box\nset atom 1 mol 1\n"
-    pt.assert_fails("compute c all plantcell/cell", "needs fix plantcell/fluid", setup=setup)
-    pt.assert_fails("fix d all plantcell/fluid wall 1 fluid 2 turgor 2e5 height "
-                    "1e-4\ncompute c all plantcell/cell extra", "takes no arguments", setup=setup)
-
-
-def test_wall_ids_not_consecutive_fail(lmp):
-    pts = [(0, 0), (5e-5, 0), (5e-5, 5e-5), (0, 5e-5)]
-    pt.run_commands(lmp, scenes.box_commands(SI, 200e-6, ntypes=2))
-    for x, y in pts:
-        lmp.command(f"create_atoms 1 single {x!r} {y!r} 0 units box")
-    lmp.command("create_atoms 1 single 1e-4 1e-4 0 units box")
-    lmp.command("create_atoms 1 single -1e-5 2e-5 0 units box")
-    pt.run_commands(lmp, "set atom 1*4 mol 1\nset atom 5 mol 2\nset atom 6 mol 1")
-    with pytest.raises(Exception, match="need consecutive atom IDs"):
-        pt.run_commands(lmp, """
-mass * 1e-12
-bond_style zero
-bond_coeff 1
-fix fluid all plantcell/fluid wall 1 fluid 2 turgor 0 height 1e-4
-run 0 post no
-""")
 
 
 @pytest.mark.mpi

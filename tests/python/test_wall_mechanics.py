@@ -6,6 +6,9 @@ P Z0 R sin(2 pi/N), i.e. f = P Z0 sin(2 pi/N) (x - x_cm): applied by fix addforc
 tension of the regular polygon in equilibrium is then T = P Z0 R cos(pi/N) (the hoop balance
 F_wall(lambda) = P R Z of the continuum, with the polygon factor cos(pi/N) = 0.99946), and
 lambda = R / R0. With contraction, T = F^e(lambda) + k_wc (lambda L0 - c L'0).
+
+The ring is plantcell.scenes.wall.loaded_ring; its si vs micro check is a row of
+test_style_checks.py.
 """
 
 import math
@@ -14,70 +17,24 @@ import pytest
 
 from plantcell import testing as pt
 from plantcell.scenes import wall as scenes
-from plantcell.scenes.contact import F0_C, LOAD_TURGOR, T_P, press_rings
-from plantcell.scenes.wall import SI, MICRO, G, Z0, T0, K_WC, M_WALL
-
-N = 96
-R0 = 75e-6
-GZT = G * Z0 * T0
-
-
-def f_stiff(lam, beta=0.5):
-    a2 = 0.5 * (beta + math.sqrt(beta * beta - 4.0 * (beta - 1.0) / lam ** 6))
-    return GZT * (lam - 1.0 / (a2 * lam ** 5))
-
-
-def solve(fun, lo, hi):
-    """Bisection root of a monotone function on [lo, hi]."""
-    flo = fun(lo)
-    for _ in range(200):
-        mid = 0.5 * (lo + hi)
-        if (fun(mid) > 0) == (flo > 0):
-            lo, flo = mid, fun(mid)
-        else:
-            hi = mid
-    return 0.5 * (lo + hi)
-
+from plantcell.scenes.contact import F0_C, LOAD_TURGOR, N, R0, T_P, press_rings
+from plantcell.scenes.wall import SI, Z0, K_WC
 
 def predicted_stretch(pressure, contraction=None):
     """lambda = R/R0 of the ring in equilibrium; contraction = (c, lambda_turgid) or None."""
     l0 = 2 * R0 * math.sin(math.pi / N)
 
     def residual(lam):
-        t = f_stiff(lam)
+        t = scenes.wall_force(lam)
         if contraction:
             c, lam_t = contraction
             t += K_WC * l0 * (lam - c * lam_t)
         return t - pressure * Z0 * R0 * lam * math.cos(math.pi / N)
-    return solve(residual, 0.5, 1.5)
-
-
-RING = """
-mass 1 {m!r}
-bond_style plantcell/wall
-bond_coeff 1 {coeff}
-variable P equal {p!r}
-variable c equal v_P*{z0!r}*sin(2*PI/{n})
-variable fx atom v_c*(x-xcm(all,x))
-variable fy atom v_c*(y-xcm(all,y))
-variable rr atom sqrt((x-xcm(all,x))^2+(y-xcm(all,y))^2)
-compute rr all reduce ave v_rr
-fix load all addforce v_fx v_fy 0.0
-fix nve all nve
-fix damp all viscous {visc!r}
-fix 2d all enforce2d
-timestep {dt!r}
-thermo 5000
-thermo_style custom step pe c_rr
-"""
+    return scenes.bisect(residual, 0.5, 1.5)
 
 
 def ring(lmp, u, pressure):
-    pt.run_commands(lmp, scenes.box_commands(u, 120e-6))
-    pt.run_commands(lmp, scenes.ring_commands(u, N, R0))
-    pt.run_commands(lmp, RING.format(m=u.to(M_WALL / N, "mass"), coeff=scenes.wall_coeff(u),
-                                     p=u.to(pressure, "pressure"), z0=u.to(Z0, "length"), n=N,
-                                     visc=u.to(2e-5, "damping"), dt=u.to(2e-9, "time")))
+    pt.run_commands(lmp, scenes.loaded_ring(u, pressure, n=N, radius=R0))
 
 
 def mean_radius(lmp, u):
@@ -110,19 +67,6 @@ def test_ring_dried_with_contraction_matches_hoop_balance(lmp):
     assert expect < expect_no_contraction - 0.05    # contraction matters here
     assert lam == pytest.approx(expect, rel=5e-3)
     assert lam == pytest.approx(expect, rel=2e-4)
-
-
-def test_ring_same_in_si_and_micro_units():
-    out = {}
-    for u in (SI, MICRO):
-        lmp = pt.new_lammps()
-        try:
-            ring(lmp, u, 200e3)
-            lmp.command("run 10000 post no")
-            out[u.name] = mean_radius(lmp, u) / R0
-        finally:
-            lmp.close()
-    assert out["micro"] == pytest.approx(out["si"], rel=1e-9)
 
 
 def test_two_rings_pressed_together_never_interpenetrate(lmp):

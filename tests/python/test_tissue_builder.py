@@ -1,0 +1,103 @@
+"""The tissue builder (tools/plantcell/tissue.py, ``python3 -m plantcell.tissue``): cells,
+particles, wall spacing, pectin pairs and triple junctions, a data file LAMMPS reads, and its
+command line."""
+
+import math
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from plantcell import testing as pt
+from plantcell import tissue
+from plantcell.scenes import cell as cs
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def test_hexagon_has_the_area_of_the_circle():
+    s = tissue.hexagon_side(150e-6)
+    assert 1.5 * math.sqrt(3) * s * s == pytest.approx(math.pi * 75e-6 ** 2, rel=1e-14)
+
+
+@pytest.mark.parametrize("rings,voids,ncell", [(0, (), 1), (1, (), 7), (2, (), 19), (3, (), 37),
+                                               (2, (0,), 18), (3, (0,), 36)])
+def test_cell_counts_and_particles(rings, voids, ncell):
+    t = tissue.build(rings=rings, voids=voids)
+    assert t.ncell == ncell
+    for c in range(1, ncell + 1):
+        assert t.count(1, c) == 96
+        assert t.count(2, c) == t.count(2, 1)
+    assert len([b for b in t.bonds if b[0] == 1]) == 96 * ncell
+    assert len(t.angles) == 96 * ncell
+
+
+def test_wall_spacing_and_fluid_clearance():
+    t = tissue.build(rings=1)
+    p = t.positions
+    for typ, a, b in t.bonds:
+        if typ == 1:
+            assert np.linalg.norm(p[a - 1] - p[b - 1]) == pytest.approx(t.spacing, rel=1e-12)
+    w, f = p[t.types == 1], p[t.types == 2]
+    d = np.min(np.linalg.norm(f[:, None] - w[None], axis=2))
+    assert d >= 0.95 * t.spacing * (1 - 1e-9)
+    assert t.spacing == pytest.approx(6 * tissue.hexagon_side(150e-6) / 96, rel=1e-14)
+
+
+def test_pectin_pairs_and_triple_junctions():
+    """7 cells: 12 shared edges of 17 particles each; every pectin bond exactly T_p long; the
+    three corner particles at each of the 6 triple junctions are joined pairwise."""
+    t = tissue.build(rings=1)
+    pect = [(a, b) for typ, a, b in t.bonds if typ == 2]
+    assert len(pect) == 12 * 17
+    p = t.positions
+    for a, b in pect:
+        assert np.linalg.norm(p[a - 1] - p[b - 1]) == pytest.approx(8e-6, rel=1e-9)
+        assert t.molecules[a - 1] != t.molecules[b - 1]
+    deg = {}
+    for a, b in pect:
+        deg[a] = deg.get(a, 0) + 1
+        deg[b] = deg.get(b, 0) + 1
+    assert max(deg.values()) == 2
+    assert sum(1 for v in deg.values() if v == 2) == 6 * 3
+
+
+def test_wall_ids_consecutive_counter_clockwise():
+    t = tissue.build(rings=1)
+    for c in range(1, t.ncell + 1):
+        ids = np.nonzero((t.molecules == c) & (t.types == 1))[0]
+        assert np.all(np.diff(ids) == 1)
+        w = t.positions[ids]
+        area = 0.5 * np.sum(w[:, 0] * np.roll(w[:, 1], -1) - np.roll(w[:, 0], -1) * w[:, 1])
+        assert area > 0
+
+
+def test_data_file_read_by_lammps(tmp_path, lmp):
+    data, t = cs.make_cell(tmp_path, n_wall=48, rings=1)
+    pt.run_commands(lmp, cs.read_tissue_commands(data))
+    assert lmp.get_natoms() == len(t.positions)
+    assert lmp.extract_global("nbonds") == len(t.bonds)
+    assert lmp.extract_global("nangles") == len(t.angles)
+    mol = lmp.numpy.extract_atom("molecule")[: lmp.extract_global("nlocal")]
+    assert set(np.unique(mol)) == set(range(1, 8))
+
+
+@pytest.mark.parametrize("args,message", [
+    (["--rings", "-1"], "rings must be >= 0"),
+    (["--n-wall", "50"], "n_wall must be a positive multiple of 6"),
+    (["--rings", "1", "--voids", "7"], "void index 7 outside 0-6"),
+    (["--diameter", "0"], "must be > 0"),
+], ids=["rings", "n_wall", "voids", "diameter"])
+def test_builder_cli_rejects_bad_input(tmp_path, args, message):
+    proc = subprocess.run([sys.executable, "-m", "plantcell.tissue", *args, "--out",
+                           str(tmp_path / "x.data")], capture_output=True, text=True,
+                          cwd=ROOT / "tools")
+    assert proc.returncode == 2 and message in proc.stderr
+
+
+def test_builder_cli_help():
+    proc = subprocess.run([sys.executable, "-m", "plantcell.tissue", "--help"],
+                          capture_output=True, text=True, cwd=ROOT / "tools")
+    assert proc.returncode == 0 and "--pectin-gap" in proc.stdout
