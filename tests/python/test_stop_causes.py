@@ -70,7 +70,7 @@ def test_time_step_too_large(tmp_path, nprocs):
 
 @pytest.mark.parametrize("nprocs", NPROCS)
 def test_turgor_too_high(tmp_path, nprocs):
-    log, _ = run_failing(tmp_path, nprocs, turgor=50e6, dt=1e-9, steps=20000)
+    log, _ = run_failing(tmp_path, nprocs, turgor=50e6, dt=1e-9, steps=2000)
     assert_stopped(log, "Fix plantcell/fluid:", "too high for the wall")
 
 
