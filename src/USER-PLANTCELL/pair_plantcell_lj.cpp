@@ -425,12 +425,13 @@ double PairPlantCellLJ::single(int i, int j, int itype, int jtype, double rsq,
 /* ----------------------------------------------------------------------
    at the first force evaluation: a cell-cell repulsion already active (r < 0.9 r0) means the
    tissue starts with its cells in contact, usually a wall resolution too coarse for the pectin
-   gap; reported through the registry of fix plantcell/fluid (raised on all ranks) or here
+   gap; with fix plantcell/fluid (a tissue) a failure raised on all ranks, else a warning
 ------------------------------------------------------------------------- */
 
 void PairPlantCellLJ::check_start(int i, int j, const Term &t, double r)
 {
   if (r >= 0.9 * t.r0 || r / t.r0 >= closest_start) return;
+  const bool first_found = (closest_start == HUGE_VAL);
   closest_start = r / t.r0;
   const std::string why = fmt::format(
       "{}: at the first step, wall particles {} (cell {}) and {} (cell {}) are {:.4g} apart, "
@@ -441,8 +442,8 @@ void PairPlantCellLJ::check_start(int i, int j, const Term &t, double r)
       atom->molecule ? atom->molecule[j] : 0, r, t.r0);
   auto fluid = dynamic_cast<FixPlantCellFluid *>(
       PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
-  if (fluid)
+  if (fluid)    // a tissue: stop, on all ranks, at the fluid's next check
     fluid->cells().report_failure(why);
-  else
-    error->one(FLERR, why);
+  else if (first_found)    // walls alone (no tissue): say it once, go on
+    error->warning(FLERR, why);
 }
