@@ -15,7 +15,6 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_plantcell_fluid.h"
-#include "plantcell_registry.h"
 #include "force.h"
 #include "math_const.h"
 #include "memory.h"
@@ -23,6 +22,7 @@
 #include "neighbor.h"
 #include "plantcell_atom_store.h"
 #include "plantcell_bond_store.h"
+#include "plantcell_registry.h"
 #include "plantcell_utils.h"
 #include "update.h"
 
@@ -155,10 +155,9 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
     if (dphi > MY_PI) dphi -= 2.0 * MY_PI;
     if (dphi <= -MY_PI) dphi += 2.0 * MY_PI;
     if (fabs(dphi) > FOLD_LIMIT * MY_PI) {
-      const std::string why =
-          fmt::format("{}: wall folded at atom {} (cell {}) step {} (angle change {:.4g} deg)",
-                      STYLE, atom->tag[i2], atom->molecule[i2], update->ntimestep,
-                      dphi * 180.0 / MY_PI);
+      const std::string why = fmt::format(
+          "{}: wall folded at atom {} (cell {}) step {} (angle change {:.4g} deg)", STYLE,
+          atom->tag[i2], atom->molecule[i2], update->ntimestep, dphi * 180.0 / MY_PI);
       if (!cells) error->one(FLERR, why);
       cells->report_failure(why);    // raised on all ranks by fix plantcell/fluid
       continue;                      // no force from a nearly singular angle meanwhile
@@ -271,8 +270,8 @@ void AnglePlantCellBend::init_style()
     error->all(FLERR, "{}: needs 'dimension 2' (the wall angle is signed in the x-y plane)", STYLE);
   store->ensure_fix();
   store->fetch();
-  auto fluid = dynamic_cast<FixPlantCellFluid *>(
-      PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  auto fluid =
+      dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
   cells = fluid ? &fluid->cells() : nullptr;
   if (comm->me == 0)
     for (int i = 1; i <= atom->nangletypes; i++)

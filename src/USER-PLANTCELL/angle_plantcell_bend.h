@@ -44,7 +44,7 @@ class AnglePlantCellBend : public Angle {
   double *phi_ref;    // the fixed reference external angle (radians), REF_FIXED only
 
   const class PlantCellRegistry *cells;    // bending off while settling (optional)
-  class PlantCellBondStore *store;    // per angle, on the owning atom(s): captured reference
+  class PlantCellBondStore *store;         // per angle, on the owning atom(s): captured reference
 
   void allocate();
   bool reference(int i1, int i2, int i3, int type, double phi, double &phi0);

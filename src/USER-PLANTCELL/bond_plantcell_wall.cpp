@@ -14,16 +14,16 @@
 #include "comm.h"
 #include "error.h"
 #include "fix_plantcell_fluid.h"
-#include "plantcell_registry.h"
-#include "plantcell_stability.h"
-#include "plantcell_wall_law.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
 #include "plantcell_atom_store.h"
 #include "plantcell_bond_store.h"
+#include "plantcell_registry.h"
+#include "plantcell_stability.h"
 #include "plantcell_utils.h"
+#include "plantcell_wall_law.h"
 #include "update.h"
 
 #include <cmath>
@@ -44,7 +44,8 @@ BondPlantCellWall::BondPlantCellWall(LAMMPS *_lmp) :
 {
   writedata = 1;
   reinitflag = 1;
-  store = new PlantCellBondStore(lmp, STYLE, PlantCellAtomStore::FIX_ID, "pcwall", {"L0", "Lt0"}, 2);
+  store =
+      new PlantCellBondStore(lmp, STYLE, PlantCellAtomStore::FIX_ID, "pcwall", {"L0", "Lt0"}, 2);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -83,9 +84,8 @@ double BondPlantCellWall::alpha(double lambda, double b)
 
 double BondPlantCellWall::stiff_force(int type, double lambda) const
 {
-  const double a = alpha(lambda, beta[type]);
-  const double l5 = lambda * lambda * lambda * lambda * lambda;
-  return g_mod[type] * z0[type] * t0[type] * (lambda - 1.0 / (a * a * l5));
+  return g_mod[type] * z0[type] * t0[type] *
+         PlantCellWallLaw::stiff_force_ratio(lambda, beta[type]);
 }
 
 /* ----------------------------------------------------------------------
@@ -96,26 +96,8 @@ double BondPlantCellWall::stiff_force(int type, double lambda) const
 
 double BondPlantCellWall::stiff_energy(int type, double lambda, double l0) const
 {
-  static const double xg[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
-                               0.9602898564975363};
-  static const double wg[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
-                               0.1012285362903763};
-  const double b = beta[type];
-  const double span = log(lambda);
-  const int npanel = 1 + (int) (fabs(span) / 0.05);
-  double integral = 0.0;
-  for (int p = 0; p < npanel; p++) {
-    // panel in ln s: s = exp(u), ds = s du
-    const double u0 = span * p / npanel, u1 = span * (p + 1) / npanel;
-    const double mid = 0.5 * (u0 + u1), half = 0.5 * (u1 - u0);
-    for (int g = 0; g < 4; g++)
-      for (int sgn = -1; sgn <= 1; sgn += 2) {
-        const double s = exp(mid + sgn * half * xg[g]);
-        const double a = alpha(s, b);
-        integral += wg[g] * half * s / (a * a * s * s * s * s * s);
-      }
-  }
-  return l0 * g_mod[type] * z0[type] * t0[type] * (0.5 * (lambda * lambda - 1.0) - integral);
+  return l0 * g_mod[type] * z0[type] * t0[type] *
+         PlantCellWallLaw::stiff_energy_ratio(lambda, beta[type]);
 }
 
 /* ----------------------------------------------------------------------
@@ -203,7 +185,8 @@ void BondPlantCellWall::compute(int eflag, int vflag)
     if (r <= 0.0 || atom->molecule[i1] != atom->molecule[i2]) {
       const std::string why =
           (r <= 0.0) ? fmt::format("{}: wall particles {} and {} coincide (bond length 0) at step "
-                                   "{}", STYLE, atom->tag[i1], atom->tag[i2], update->ntimestep)
+                                   "{}",
+                                   STYLE, atom->tag[i1], atom->tag[i2], update->ntimestep)
                      : fmt::format("{}: bond {}-{} joins cells {} and {}: a wall bond stays "
                                    "inside one cell (cells are joined by plantcell/pectin)",
                                    STYLE, atom->tag[i1], atom->tag[i2], atom->molecule[i1],
@@ -373,8 +356,8 @@ void BondPlantCellWall::coeff(int narg, char **arg)
     else if (strcmp(key, "damping") == 0) {
       damping = parse_damping(arg[iarg + 1]);
     } else
-      error->all(FLERR, "{}: unknown keyword '{}' (expected: beta, a, b, moisture, damping)",
-                 STYLE, key);
+      error->all(FLERR, "{}: unknown keyword '{}' (expected: beta, a, b, moisture, damping)", STYLE,
+                 key);
   }
   if (beta_one < 0.0 || beta_one > 1.0)
     error->all(FLERR, "{}: beta must be in [0, 1], got {}", STYLE, beta_one);
@@ -406,8 +389,8 @@ void BondPlantCellWall::coeff(int narg, char **arg)
 
 void BondPlantCellWall::init_style()
 {
-  auto fluid = dynamic_cast<FixPlantCellFluid *>(
-      PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  auto fluid =
+      dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
   cells = fluid ? &fluid->cells() : nullptr;
   store->ensure_fix();    // e.g. after read_restart, which restores the style but no fix
   store->fetch();
@@ -577,16 +560,8 @@ double BondPlantCellWall::stable_dt()
 double BondPlantCellWall::max_turgor(double r0) const
 {
   double pmax = HUGE_VAL;
-  for (int t = 1; t <= atom->nbondtypes; t++) {
-    if (!setflag[t] || r0 <= 0.0) continue;
-    double fmax = 0.0;
-    for (int k = 1; k <= 400; k++) {    // lambda in (1, 5]: the maximum lies near 1.5-2.5
-      const double lambda = 1.0 + 0.01 * k;
-      const double a = alpha(lambda, beta[t]);
-      const double l5 = lambda * lambda * lambda * lambda * lambda;
-      fmax = MAX(fmax, (lambda - 1.0 / (a * a * l5)) / (a * lambda * lambda));
-    }
-    pmax = MIN(pmax, g_mod[t] * t0[t] * fmax / r0);
-  }
+  for (int t = 1; t <= atom->nbondtypes; t++)
+    if (setflag[t] && r0 > 0.0)
+      pmax = MIN(pmax, PlantCellWallLaw::max_hoop_pressure(g_mod[t], t0[t], beta[t], r0));
   return pmax;
 }

@@ -62,7 +62,7 @@ class BondPlantCellWall : public Bond {
   double *r_max;          // upper bound of the bond length, for the communication cutoff check
 
   const class PlantCellRegistry *cells;    // X/X0 per cell, settling (optional)
-  class PlantCellBondStore *store;    // per bond: L0 (rest width) and Lt0 (turgid width L'0)
+  class PlantCellBondStore *store;         // per bond: L0 (rest width) and Lt0 (turgid width L'0)
 
   void allocate();
   int parse_damping(const char *value);

@@ -14,9 +14,9 @@
 
 #include "error.h"
 #include "fix_plantcell_fluid.h"
-#include "plantcell_registry.h"
 #include "memory.h"
 #include "modify.h"
+#include "plantcell_registry.h"
 #include "plantcell_utils.h"
 #include "update.h"
 
@@ -34,8 +34,10 @@ ComputePlantCellCell::ComputePlantCellCell(LAMMPS *_lmp, int narg, char **arg) :
   if (narg != 3)
     error->all(FLERR, "{}: takes no arguments after the style, got '{}'", STYLE, arg[3]);
   if (igroup != 0)
-    error->all(FLERR, "{}: use group 'all', got '{}' (it measures every cell; the internal ones "
-               "are fix plantcell/drying's 'internal')", STYLE, arg[1]);
+    error->all(FLERR,
+               "{}: use group 'all', got '{}' (it measures every cell; the internal ones "
+               "are fix plantcell/drying's 'internal')",
+               STYLE, arg[1]);
   vector_flag = 1;
   size_vector = NVEC;
   extvector = 0;
@@ -59,8 +61,8 @@ ComputePlantCellCell::~ComputePlantCellCell()
 
 void ComputePlantCellCell::find_registry()
 {
-  auto fluid = dynamic_cast<FixPlantCellFluid *>(
-      PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  auto fluid =
+      dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
   if (!fluid)
     error->all(FLERR, "{}: needs fix plantcell/fluid (the per-cell registry), defined first",
                STYLE);

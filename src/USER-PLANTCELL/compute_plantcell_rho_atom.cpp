@@ -43,8 +43,8 @@ ComputePlantCellRhoAtom::~ComputePlantCellRhoAtom()
 
 void ComputePlantCellRhoAtom::init()
 {
-  fluid = dynamic_cast<FixPlantCellFluid *>(
-      PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  fluid =
+      dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
   if (!fluid) error->all(FLERR, "{}: needs fix plantcell/fluid", STYLE);
 }
 

@@ -53,10 +53,9 @@ static const char CELLS_HEADER[] =
 ------------------------------------------------------------------------- */
 
 FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
-    Fix(_lmp, narg, arg), fluid(nullptr), steps_per_state(0), settle_fraction(0.25),
-    hardening(0.0), scale_wall_mass(1), water_mass(0), internal_group(-1), state(-1),
-    state_start(0), prev_start(0), last_step(-1), area_at_90(0.0), csv(nullptr),
-    csv_cells(nullptr)
+    Fix(_lmp, narg, arg), fluid(nullptr), steps_per_state(0), settle_fraction(0.25), hardening(0.0),
+    scale_wall_mass(1), water_mass(0), internal_group(-1), state(-1), state_start(0), prev_start(0),
+    last_step(-1), area_at_90(0.0), csv(nullptr), csv_cells(nullptr)
 {
   using namespace PlantCellUtils;
   int iarg = 3;
@@ -83,8 +82,10 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
           error->all(FLERR, "{}: moisture state X/X0 must be in (0, 1], got {}", STYLE, x);
         // rewetting is not modelled: L'0 and eqn (8) describe a wall that dries
         if (!states.empty() && x > states.back())
-          error->all(FLERR, "{}: states must not increase, got {} after {} (rewetting is not "
-                     "modelled)", STYLE, x, states.back());
+          error->all(FLERR,
+                     "{}: states must not increase, got {} after {} (rewetting is not "
+                     "modelled)",
+                     STYLE, x, states.back());
         states.push_back(x);
         k++;
       }
@@ -125,16 +126,21 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
   }
   if (states.empty()) error->all(FLERR, "{}: keyword 'states' (the X/X0 list) is required", STYLE);
   if (igroup != 0)
-    error->all(FLERR, "{}: use group 'all', got '{}' (it dries every cell; choose the averaged "
-               "ones with 'internal')", STYLE, arg[1]);
+    error->all(FLERR,
+               "{}: use group 'all', got '{}' (it dries every cell; choose the averaged "
+               "ones with 'internal')",
+               STYLE, arg[1]);
   if (steps_per_state == 0)
     error->all(FLERR, "{}: keyword 'states' needs 'steps' (steps per state)", STYLE);
-  fluid = dynamic_cast<FixPlantCellFluid *>(
-      PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
-  if (!fluid) error->all(FLERR, "{}: needs fix plantcell/fluid (the registry), defined first", STYLE);
+  fluid =
+      dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  if (!fluid)
+    error->all(FLERR, "{}: needs fix plantcell/fluid (the registry), defined first", STYLE);
   if (fluid->wall_type() == 0)
-    error->all(FLERR, "{}: a moisture schedule needs the wall atom type: fix plantcell/fluid "
-               "... wall Tw", STYLE);
+    error->all(FLERR,
+               "{}: a moisture schedule needs the wall atom type: fix plantcell/fluid "
+               "... wall Tw",
+               STYLE);
 
   restart_global = 1;
   vector_flag = 1;
@@ -162,25 +168,31 @@ int FixPlantCellDrying::setmask()
 
 void FixPlantCellDrying::init()
 {
-  fluid = dynamic_cast<FixPlantCellFluid *>(
-      PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  fluid =
+      dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
   if (!fluid) error->all(FLERR, "{}: fix plantcell/fluid is gone", STYLE);
   if (PlantCellUtils::find_fix_style(modify, style) != this)
     error->all(FLERR, "{}: only one instance is allowed", STYLE);
   if (fluid->wall_type() == 0)
-    error->all(FLERR, "{}: a moisture schedule needs the wall atom type: fix plantcell/fluid "
-               "... wall Tw", STYLE);
+    error->all(FLERR,
+               "{}: a moisture schedule needs the wall atom type: fix plantcell/fluid "
+               "... wall Tw",
+               STYLE);
   const int wtype = fluid->wall_type();
   if (scale_wall_mass && (!atom->rmass_flag || !atom->mass || !atom->mass_setflag[wtype]))
-    error->all(FLERR, "{}: 'wall_mass scale' scales the wall type {}'s per-type mass into the "
+    error->all(FLERR,
+               "{}: 'wall_mass scale' scales the wall type {}'s per-type mass into the "
                "per-atom masses: set 'mass {} ...' (and per-atom masses, e.g. pair_style "
-               "plantcell/sph), or use 'wall_mass fixed'", STYLE, wtype, wtype);
+               "plantcell/sph), or use 'wall_mass fixed'",
+               STYLE, wtype, wtype);
   if (water_mass) {
     auto osm = dynamic_cast<FixPlantCellOsmosis *>(
         PlantCellUtils::find_fix_style(modify, "plantcell/osmosis"));
     if (!osm || !(osm->permeability() > 0.0))
-      error->all(FLERR, "{}: 'water mass' drains the cells through eqn (19): needs fix "
-                 "plantcell/osmosis with permeability > 0", STYLE);
+      error->all(FLERR,
+                 "{}: 'water mass' drains the cells through eqn (19): needs fix "
+                 "plantcell/osmosis with permeability > 0",
+                 STYLE);
   }
   // internal cells: any atom in the 'internal' group (all cells without the keyword)
   Registry &cells = fluid->cells_rw();
@@ -296,9 +308,9 @@ void FixPlantCellDrying::setup(int /*vflag*/)
       sy /= n;
     }
     for (int c = 1; c <= ncell; c++) {
-      radial[c] = (g.area[c] > 0.0) ? sqrt((g.cx[c] - sx) * (g.cx[c] - sx) +
-                                           (g.cy[c] - sy) * (g.cy[c] - sy))
-                                    : 0.0;
+      radial[c] = (g.area[c] > 0.0)
+                      ? sqrt((g.cx[c] - sx) * (g.cx[c] - sx) + (g.cy[c] - sy) * (g.cy[c] - sy))
+                      : 0.0;
       rmax = MAX(rmax, radial[c]);
     }
     for (int c = 1; c <= ncell; c++) radial[c] = (rmax > 0.0) ? radial[c] / rmax : 0.0;
@@ -358,12 +370,10 @@ void FixPlantCellDrying::start_state(int i)
   }
   const bigint settle = settle_steps();
   if (comm->me == 0)
-    utils::logmesg(lmp, "{}: state {} of {}: X/X0 = {:.4g}, P_T = {:.6g}, {} steps{}\n", STYLE,
-                   i + 1, states.size(), states[i], states[i] * fluid->cells().turgor0(),
-                   steps_per_state,
-                   settle > 0 ? fmt::format(" (first {} settling: bending and contraction off)",
-                                            settle)
-                              : "");
+    utils::logmesg(
+        lmp, "{}: state {} of {}: X/X0 = {:.4g}, P_T = {:.6g}, {} steps{}\n", STYLE, i + 1,
+        states.size(), states[i], states[i] * fluid->cells().turgor0(), steps_per_state,
+        settle > 0 ? fmt::format(" (first {} settling: bending and contraction off)", settle) : "");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -417,8 +427,7 @@ void FixPlantCellDrying::end_state()
   double mean[R::NQ], sd[R::NQ], absolute[R::NQ], dummy[R::NQ];
   cells.internal_means(fresh, mean, sd);
   cells.internal_means(std::vector<double>(), absolute, dummy);
-  const double change =
-      (area_at_90 > 0.0) ? (absolute[R::Q_AREA] - area_at_90) / area_at_90 : 0.0;
+  const double change = (area_at_90 > 0.0) ? (absolute[R::Q_AREA] - area_at_90) / area_at_90 : 0.0;
   const auto &g = cells.geometry();
   const auto &internal = cells.schedule().internal;
   double psum = 0.0, np = 0.0;
@@ -461,7 +470,8 @@ void FixPlantCellDrying::end_state()
   if (leaks > 0 || intrusions > 0)
     PlantCellUtils::stop(FLERR, lmp,
                          fmt::format("{}: state {}: {} fluid leak(s), {} wall particle(s) inside "
-                                     "other cells", STYLE, state + 1, leaks, intrusions));
+                                     "other cells",
+                                     STYLE, state + 1, leaks, intrusions));
 }
 
 /* ----------------------------------------------------------------------
@@ -484,8 +494,8 @@ void FixPlantCellDrying::write_restart(FILE *fp)
   const Registry &cells = fluid->cells();
   const auto &fresh = cells.schedule().fresh;
   const int ncell = cells.ncell();
-  std::vector<double> buf = {(double) ncell,          (double) state,     (double) state_start,
-                             (double) prev_start,     (double) last_step, area_at_90,
+  std::vector<double> buf = {(double) ncell,           (double) state,     (double) state_start,
+                             (double) prev_start,      (double) last_step, area_at_90,
                              fresh.empty() ? 0.0 : 1.0};
   for (int c = 1; c <= ncell; c++) {
     buf.push_back(c < (int) radial.size() ? radial[c] : 0.0);
@@ -501,8 +511,7 @@ void FixPlantCellDrying::restart(char *buf)
   Registry &cells = fluid->cells_rw();
   const int ncell = (int) list[0];
   if (ncell != cells.ncell())
-    error->all(FLERR, "{}: restart file has {} cells, this system {}", STYLE, ncell,
-               cells.ncell());
+    error->all(FLERR, "{}: restart file has {} cells, this system {}", STYLE, ncell, cells.ncell());
   state = (int) list[1];
   state_start = (bigint) list[2];
   prev_start = (bigint) list[3];

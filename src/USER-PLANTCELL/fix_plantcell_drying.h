@@ -44,13 +44,13 @@ class FixPlantCellDrying : public Fix {
   bigint steps_per_state;
   double settle_fraction, hardening;
   int scale_wall_mass;
-  int water_mass;          // 1: drain cells to X/X0 of their mass; 0: to their turgor (paper)
+  int water_mass;    // 1: drain cells to X/X0 of their mass; 0: to their turgor (paper)
   int internal_group;
-  int state;               // current state, -1 before the schedule, states.size() when done
-  bigint state_start;      // step at which it started
-  bigint prev_start;       // step at which the state before it started
-  bigint last_step;        // last step whose end_of_step() ran
-  double area_at_90;       // mean internal area at 90 % of the state
+  int state;                     // current state, -1 before the schedule, states.size() when done
+  bigint state_start;            // step at which it started
+  bigint prev_start;             // step at which the state before it started
+  bigint last_step;              // last step whose end_of_step() ran
+  double area_at_90;             // mean internal area at 90 % of the state
   std::vector<double> radial;    // per cell: radial position in the tissue, 0 centre .. 1 edge
   std::string csv_path;
   FILE *csv, *csv_cells;

@@ -14,6 +14,7 @@
 #include "fix_plantcell_fluid.h"
 
 #include "atom.h"
+#include "bond_plantcell_wall.h"
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
@@ -22,10 +23,10 @@
 #include "memory.h"
 #include "modify.h"
 #include "pair.h"
-#include "bond_plantcell_wall.h"
 #include "pair_plantcell_sph.h"
 #include "plantcell_atom_store.h"
 #include "plantcell_compat.h"
+#include "plantcell_force_state.h"
 #include "plantcell_health.h"
 #include "plantcell_polygon.h"
 #include "plantcell_registry.h"
@@ -36,17 +37,12 @@
 
 #include <cmath>
 #include <cstring>
-#include <utility>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
 static const char STYLE[] = "Fix plantcell/fluid";
 static const char *const ATOM_COLUMNS[] = {"pc_rhostar", "pc_drhostar", "pc_visc"};
-// per atom: the state the last force evaluation saw (velocity Verlet's v(n - 1/2), the
-// half-stepped rho*, the mass before the exchange, the viscosity correction of step n - 1)
-static const char FORCE_STATE[] = "pc_forcestate";
-enum { FS_VX, FS_VY, FS_VZ, FS_RHOSTAR, FS_MASS, FS_VISC, FS_N };
 
 /* ----------------------------------------------------------------------
    fix ID group plantcell/fluid fluid Tf height Z0 [wall Tw] [turgor P_T] [beta B]
@@ -55,9 +51,8 @@ enum { FS_VX, FS_VY, FS_VZ, FS_RHOSTAR, FS_MASS, FS_VISC, FS_N };
 
 FixPlantCellFluid::FixPlantCellFluid(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), ftype(0), wtype(0), beta(0.5), rho_ref(0.0), k_mod(0.0), dtf(0.0),
-    check_every(100), leaks_last(0), max_deviation(0.0), rms_density(0.0), stats_step(-1),
-    irho(-1), idrho(-1), ivisc(-1), iforce(-1), force_step(-1), swapped(false), registry(nullptr), geometry(nullptr), checks(nullptr),
-    osmosis(nullptr)
+    check_every(100), leaks_last(0), max_deviation(0.0), rms_density(0.0), stats_step(-1), irho(-1),
+    idrho(-1), ivisc(-1), registry(nullptr), geometry(nullptr), checks(nullptr), osmosis(nullptr)
 {
   using namespace PlantCellUtils;
   double turgor = 0.0, z0 = 0.0, density_tol = 0.05;
@@ -114,10 +109,13 @@ FixPlantCellFluid::FixPlantCellFluid(LAMMPS *_lmp, int narg, char **arg) :
   // the parameter files and the tests exist for these (the styles hold no unit constants)
   const std::string units = update->unit_style;
   if (units != "si" && units != "micro")
-    error->all(FLERR, "{}: units {} are not supported: PLANTCELL's parameter files and tests "
-               "are for 'units si' and 'units micro'", STYLE, units);
+    error->all(FLERR,
+               "{}: units {} are not supported: PLANTCELL's parameter files and tests "
+               "are for 'units si' and 'units micro'",
+               STYLE, units);
 
   registry = new PlantCellRegistry(z0, turgor);
+  force_state = new PlantCellForceState(lmp);
   geometry = new PlantCellWallGeometry(lmp, STYLE, wtype, ftype, beta);
   checks = new PlantCellHealth(
       lmp, STYLE, geometry, density_tol, [this]() { return bounds(); },
@@ -139,7 +137,7 @@ FixPlantCellFluid::FixPlantCellFluid(LAMMPS *_lmp, int narg, char **arg) :
   extarray = 0;
   global_freq = 1;
 
-  fill_masses(false);
+  PlantCellAtomStore::fill_masses(lmp, STYLE, false);
 }
 
 /* ----------------------------------------------------------------------
@@ -156,6 +154,7 @@ void FixPlantCellFluid::post_constructor()
 FixPlantCellFluid::~FixPlantCellFluid()
 {
   delete checks;
+  delete force_state;
   delete geometry;
   delete registry;
 }
@@ -182,10 +181,7 @@ void FixPlantCellFluid::fetch_atom_state()
                  ATOM_COLUMNS[k], PlantCellAtomStore::FIX_ID);
   }
   int flag, cols;
-  iforce = atom->find_custom(FORCE_STATE, flag, cols);
-  if (iforce < 0 || flag != 1 || cols != FS_N)
-    error->all(FLERR, "{}: per-atom value d2_{} is missing (fix {}: do not unfix it)", STYLE,
-               FORCE_STATE, PlantCellAtomStore::FIX_ID);
+  force_state->fetch(STYLE);
 }
 
 double *FixPlantCellFluid::rhostar() const
@@ -253,34 +249,13 @@ void FixPlantCellFluid::init()
     if (atom->type[i] == ftype) nf++;
   MPI_Allreduce(&nf, &nf_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   if (nf_all > 0 && !atom->rmass_flag)
-    error->all(FLERR, "{}: fluid needs per-atom masses (rmass); pair_style plantcell/sph creates "
-               "them", STYLE);
+    error->all(FLERR,
+               "{}: fluid needs per-atom masses (rmass); pair_style plantcell/sph creates "
+               "them",
+               STYLE);
   if (nf_all > 0 && !sph)
     error->all(FLERR, "{}: fluid atoms of type {} need pair_style plantcell/sph", STYLE, ftype);
-  // topology: a fluid type without atoms while other non-wall atoms exist (the fluid left out
-  // of the model), fluid in a cell without a wall (never held, never leak-checked)
-  bigint nother = 0, nother_all = 0;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (atom->type[i] != ftype && atom->type[i] != wtype) nother++;
-  MPI_Allreduce(&nother, &nother_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (nf_all == 0 && nother_all > 0)
-    error->all(FLERR, "{}: no atom has the fluid type {}, but {} atoms are neither fluid nor wall "
-               "(type {}): check the 'fluid' and 'wall' types", STYLE, ftype, nother_all, wtype);
-  if (wtype > 0 && nf_all > 0) {
-    std::vector<int> nw(ncell + 1, 0), nf(ncell + 1, 0);
-    for (int i = 0; i < atom->nlocal; i++) {
-      const tagint c = atom->molecule[i];
-      if (c < 1 || c > ncell) continue;
-      if (atom->type[i] == wtype) nw[c]++;
-      if (atom->type[i] == ftype) nf[c]++;
-    }
-    MPI_Allreduce(MPI_IN_PLACE, nw.data(), ncell + 1, MPI_INT, MPI_SUM, world);
-    MPI_Allreduce(MPI_IN_PLACE, nf.data(), ncell + 1, MPI_INT, MPI_SUM, world);
-    for (int c = 1; c <= ncell; c++)
-      if (nf[c] > 0 && nw[c] == 0)
-        error->all(FLERR, "{}: cell {} has {} fluid particles but no wall particles (type {}): "
-                   "its fluid would be held by nothing", STYLE, c, nf[c], wtype);
-  }
+  checks->check_topology(nf_all, ncell);
   if (sph) {
     int dim = 0;
     auto rho0_arr = static_cast<double **>(sph->extract("rho0", dim));
@@ -296,49 +271,7 @@ void FixPlantCellFluid::init()
   dtf = 0.5 * update->dt;
   geometry->init(ncell);
 
-  // the cell height law is given twice (here for the cell, to bond plantcell/wall per element):
-  // they must agree, or eqn (18) and eqn (3) describe different cells
-  auto wall = force->bond_match("plantcell/wall");
-  if (wall) {
-    int dim = 0;
-    auto z0_wall = static_cast<double *>(wall->extract("Z0", dim));
-    auto beta_wall = static_cast<double *>(wall->extract("beta", dim));
-    for (int t = 1; z0_wall && beta_wall && t <= atom->nbondtypes; t++) {
-      if (!wall->setflag || !wall->setflag[t]) continue;    // not a plantcell/wall type
-      if (fabs(z0_wall[t] - registry->z0()) > 1e-12 * registry->z0() ||
-          fabs(beta_wall[t] - beta) > 1e-12)
-        error->all(FLERR, "{}: height {} and beta {} differ from bond plantcell/wall type {}'s "
-                   "Z0 {} and beta {}: give the same cell", STYLE, registry->z0(), beta, t,
-                   z0_wall[t], beta_wall[t]);
-    }
-  }
-}
-
-/* ---------------------------------------------------------------------- */
-
-void FixPlantCellFluid::swap_force_state()
-{
-  double **v = atom->v, **fs = atom->darray[iforce];
-  double *rs = rhostar(), *vc = visc_corr(), *rmass = atom->rmass;
-  for (int i = 0; i < atom->nlocal; i++) {
-    double *s = fs[i];
-    std::swap(v[i][0], s[FS_VX]);
-    std::swap(v[i][1], s[FS_VY]);
-    std::swap(v[i][2], s[FS_VZ]);
-    std::swap(rs[i], s[FS_RHOSTAR]);
-    if (rmass) std::swap(rmass[i], s[FS_MASS]);
-  }
-  // the correction: in, the last step's; out, the one the setup forces computed again (the
-  // same) stays, and the saved one keeps the last step's for a further setup at this step
-  if (!swapped) {
-    visc_in.resize(atom->nlocal);
-    for (int i = 0; i < atom->nlocal; i++) {
-      visc_in[i] = fs[i][FS_VISC];
-      std::swap(vc[i], fs[i][FS_VISC]);
-    }
-  } else
-    for (int i = 0; i < atom->nlocal && i < (int) visc_in.size(); i++) fs[i][FS_VISC] = visc_in[i];
-  swapped = !swapped;
+  checks->check_height_law(registry->z0(), beta);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -366,10 +299,11 @@ void FixPlantCellFluid::setup(int /*vflag*/)
 {
   const PlantCellStability::Bounds b = bounds();
   if (comm->me == 0)
-    utils::logmesg(lmp, "{}: time step {:.4g}; its bounds now: fluid CFL {:.4g}, viscous {:.4g}, "
-                   "wall {:.4g} (the {} binds)\n", STYLE, update->dt, b.fluid, b.viscous, b.wall,
-                   b.binding());
-  if (swapped) swap_force_state();    // back to the state at the end of the step
+    utils::logmesg(lmp,
+                   "{}: time step {:.4g}; its bounds now: fluid CFL {:.4g}, viscous {:.4g}, "
+                   "wall {:.4g} (the {} binds)\n",
+                   STYLE, update->dt, b.fluid, b.viscous, b.wall, b.binding());
+  if (force_state->swapped()) force_state->swap_out(rhostar(), visc_corr());    // end of step
   end_of_step();
 }
 
@@ -384,11 +318,8 @@ void FixPlantCellFluid::setup_pre_force(int vflag)
   // the forces of that step with the state the uninterrupted run used for them (velocity
   // Verlet's v(n - 1/2), rho* after its first half step, the mass before the exchange, the
   // last correction), so that it takes the same steps; setup() swaps the end-of-step state back
-  if (force_step == update->ntimestep) {
-    swap_force_state();
-    comm->forward_comm();
-  }
-  fill_masses(true);
+  if (force_state->saved_at_this_step()) force_state->swap_in(rhostar(), visc_corr());
+  PlantCellAtomStore::fill_masses(lmp, STYLE, true);
   double *rs = rhostar(), *vc = visc_corr();
   for (int i = 0; i < atom->nlocal; i++) {
     if (atom->type[i] != ftype) continue;
@@ -396,29 +327,6 @@ void FixPlantCellFluid::setup_pre_force(int vflag)
     if (vc[i] <= 0.0) vc[i] = 1.0;
   }
   pre_force(vflag);
-}
-
-/* ----------------------------------------------------------------------
-   per-atom masses still 0 (atoms read or created after pair_style plantcell/sph made them)
-   take the per-type mass; done when the fix is defined (so that e.g. 'velocity create'
-   after it sees real masses) and again at setup, where a missing mass is an error
-------------------------------------------------------------------------- */
-
-void FixPlantCellFluid::fill_masses(bool required)
-{
-  if (!atom->rmass_flag) return;
-  double *rmass = atom->rmass;
-  int *type = atom->type;
-  std::string missing;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (rmass[i] > 0.0) continue;
-    if (atom->mass && atom->mass_setflag[type[i]] && atom->mass[type[i]] > 0.0)
-      rmass[i] = atom->mass[type[i]];
-    else if (required && missing.empty())
-      missing = fmt::format("{}: atom {} (type {}) has no mass: set it per type ('mass') or per "
-                            "atom", STYLE, atom->tag[i], type[i]);
-  }
-  if (required) PlantCellUtils::error_if_any(FLERR, lmp, missing);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -436,20 +344,7 @@ void FixPlantCellFluid::initial_integrate(int /*vflag*/)
 
 void FixPlantCellFluid::pre_force(int /*vflag*/)
 {
-  if (!swapped) {
-    double **v = atom->v, **fs = atom->darray[iforce];
-    const double *rs = rhostar(), *vc = visc_corr(), *rmass = atom->rmass;
-    for (int i = 0; i < atom->nlocal; i++) {
-      double *s = fs[i];
-      s[FS_VX] = v[i][0];
-      s[FS_VY] = v[i][1];
-      s[FS_VZ] = v[i][2];
-      s[FS_RHOSTAR] = rs[i];
-      s[FS_MASS] = rmass ? rmass[i] : 0.0;
-      s[FS_VISC] = vc[i];
-    }
-    force_step = update->ntimestep;
-  }
+  force_state->save(rhostar(), visc_corr());
   PlantCellCompat::forward_comm(comm, this);
   const auto dev = geometry->update(*registry, rhostar(), rho_ref);
   max_deviation = dev.value;
@@ -489,7 +384,8 @@ void FixPlantCellFluid::end_of_step()
     if (leaks_last > 0)
       PlantCellUtils::stop(FLERR, lmp,
                            fmt::format("{}: leak: {} fluid particle(s) outside their cell wall "
-                                       "at step {}", STYLE, leaks_last, update->ntimestep));
+                                       "at step {}",
+                                       STYLE, leaks_last, update->ntimestep));
   }
 }
 
@@ -594,7 +490,7 @@ void FixPlantCellFluid::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
   const auto &g = registry->geometry();
-  std::vector<double> buf = {(double) registry->ncell(), (double) force_step};
+  std::vector<double> buf = {(double) registry->ncell(), (double) force_state->step()};
   for (int c = 1; c <= registry->ncell(); c++)
     buf.insert(buf.end(), {g.perimeter0[c], g.diameter0[c], g.ref_x[c], g.ref_y[c]});
   PlantCellUtils::write_restart_record(fp, buf);
@@ -605,9 +501,8 @@ void FixPlantCellFluid::restart(char *buf)
   auto *list = reinterpret_cast<double *>(buf);
   const int n = (int) list[0];
   if (n != registry->ncell())
-    error->all(FLERR, "{}: restart file has {} cells, this system {}", STYLE, n,
-               registry->ncell());
-  force_step = (bigint) list[1];
+    error->all(FLERR, "{}: restart file has {} cells, this system {}", STYLE, n, registry->ncell());
+  force_state->set_step((bigint) list[1]);
   auto &g = registry->geometry_rw();
   for (int c = 1, m = 2; c <= n; c++) {
     g.perimeter0[c] = list[m++];

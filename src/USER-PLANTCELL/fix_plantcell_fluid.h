@@ -53,9 +53,9 @@ class FixPlantCellFluid : public Fix {
   // per-atom state: a fix property/atom with these columns (created by whichever of the pair
   // style and this fix comes first, so that read_data can fill it)
   static void ensure_atom_state(class LAMMPS *);
-  double *rhostar() const;     // 2-d density rho* = Z rho (eqn 15)
-  double *drhostar() const;    // its rate, eqn (16) (written by pair plantcell/sph)
-  double *visc_corr() const;   // viscous Laplacian correction (written by pair plantcell/sph)
+  double *rhostar() const;      // 2-d density rho* = Z rho (eqn 15)
+  double *drhostar() const;     // its rate, eqn (16) (written by pair plantcell/sph)
+  double *visc_corr() const;    // viscous Laplacian correction (written by pair plantcell/sph)
 
   const PlantCellRegistry &cells() const { return *registry; }
   PlantCellRegistry &cells_rw() { return *registry; }    // fix plantcell/drying: its block
@@ -64,8 +64,8 @@ class FixPlantCellFluid : public Fix {
   int wall_type() const { return wtype; }
   double rho0() const { return rho_ref; }
   double k_eos() const { return k_mod; }
-  double pressure_of(int i) const;     // P of eqn (14) of fluid atom i
-  void fluid_statistics();             // per-cell mean pressure, rms density (once per step)
+  double pressure_of(int i) const;    // P of eqn (14) of fluid atom i
+  void fluid_statistics();            // per-cell mean pressure, rms density (once per step)
   double mean_pressure(int c) const { return p_mean[c]; }
   double density_rms() const { return rms_density; }
   double density_deviation() const { return max_deviation; }
@@ -73,8 +73,17 @@ class FixPlantCellFluid : public Fix {
   struct PlantCellStability::Bounds bounds();    // time-step bounds now (collective)
 
   // per-cell array columns
-  enum { COL_AREA, COL_PERIMETER, COL_DIAMETER, COL_Z, COL_DRATIO, COL_NFLUID, COL_MFLUID,
-         COL_PMEAN, NCOL };
+  enum {
+    COL_AREA,
+    COL_PERIMETER,
+    COL_DIAMETER,
+    COL_Z,
+    COL_DRATIO,
+    COL_NFLUID,
+    COL_MFLUID,
+    COL_PMEAN,
+    NCOL
+  };
 
  protected:
   int ftype, wtype;
@@ -83,18 +92,14 @@ class FixPlantCellFluid : public Fix {
   double max_deviation, rms_density;
   bigint stats_step;
   int irho, idrho, ivisc;    // indices of the per-atom columns in atom->dvector
-  int iforce;                // and of the state of the last force evaluation (darray)
-  bigint force_step;         // the step of that evaluation (-1: none)
-  bool swapped;              // setup: the atoms hold the force state, the end-of-step one saved
   PlantCellRegistry *registry;
   PlantCellWallGeometry *geometry;
   PlantCellHealth *checks;
   class FixPlantCellOsmosis *osmosis;
-  std::vector<double> p_mean, dm, visc_in;
+  std::vector<double> p_mean, dm;
+  class PlantCellForceState *force_state;
 
   void fetch_atom_state();
-  void swap_force_state();
-  void fill_masses(bool required);
 };
 
 }    // namespace LAMMPS_NS

@@ -60,15 +60,14 @@ FixPlantCellOsmosis::FixPlantCellOsmosis(LAMMPS *_lmp, int narg, char **arg) :
       else
         error->all(FLERR, "{}: area must be total or lateral, got '{}'", STYLE, v);
     } else
-      error->all(FLERR, "{}: unknown keyword '{}' (see doc/fix_plantcell_osmosis.rst)", STYLE,
-                 key);
+      error->all(FLERR, "{}: unknown keyword '{}' (see doc/fix_plantcell_osmosis.rst)", STYLE, key);
     iarg += 2;
   }
   if (std::isnan(l_p0)) error->all(FLERR, "{}: keyword 'permeability' (L_p) is required", STYLE);
   if (igroup != 0)
     error->all(FLERR, "{}: use group 'all', got '{}' (it acts on every cell)", STYLE, arg[1]);
-  fluid = dynamic_cast<FixPlantCellFluid *>(
-      PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  fluid =
+      dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
   if (!fluid) error->all(FLERR, "{}: needs fix plantcell/fluid, defined first", STYLE);
   // default Pi = -P_T (Table 1): the cell returns to its turgor
   if (std::isnan(osmotic0)) osmotic0 = -fluid->cells().turgor0();
@@ -107,8 +106,8 @@ int FixPlantCellOsmosis::setmask()
 
 void FixPlantCellOsmosis::init()
 {
-  fluid = dynamic_cast<FixPlantCellFluid *>(
-      PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  fluid =
+      dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
   if (!fluid) error->all(FLERR, "{}: fix plantcell/fluid is gone", STYLE);
   if (PlantCellUtils::find_fix_style(modify, style) != this)
     error->all(FLERR, "{}: only one instance is allowed", STYLE);
@@ -129,9 +128,9 @@ bool FixPlantCellOsmosis::exchange(double dt, double *dm)
   const double p_t0 = cells.turgor0(), k_mod = fluid->k_eos(), rho0 = fluid->rho0();
   bool any = false;
   for (int c = 1; c <= ncell; c++) {
-    area_c[c] = (g.perimeter[c] > 0.0) ? g.perimeter[c] * g.z[c] + (area_total ? 2.0 * g.area[c]
-                                                                              : 0.0)
-                                       : 0.0;
+    area_c[c] = (g.perimeter[c] > 0.0)
+                    ? g.perimeter[c] * g.z[c] + (area_total ? 2.0 * g.area[c] : 0.0)
+                    : 0.0;
     // Pi follows the turgor (section 2.5): Pi = Pi0 P_T / P_T0
     p_osmotic[c] = (p_t0 > 0.0 && s.turgor[c] != p_t0) ? osmotic0 / p_t0 * s.turgor[c] : osmotic0;
     // water mass: the surroundings' water potential drains the cell to its target m*: Pi is

@@ -44,8 +44,8 @@ class FixPlantCellOsmosis : public Fix {
   int area_total;
   class FixPlantCellFluid *fluid;
   std::vector<double> l_p, p_osmotic, area_c;
-  std::vector<double> flux_local;     // exchanged on this rank since the last reduction
-  std::vector<double> flux_total;     // reduced: per cell, since the start
+  std::vector<double> flux_local;    // exchanged on this rank since the last reduction
+  std::vector<double> flux_total;    // reduced: per cell, since the start
   void resize(int ncell);
   void reduce_flux();
 };

@@ -440,8 +440,8 @@ void PairPlantCellLJ::check_start(int i, int j, const Term &t, double r)
       "per cell or a larger gap",
       STYLE, atom->tag[i], atom->molecule ? atom->molecule[i] : 0, atom->tag[j],
       atom->molecule ? atom->molecule[j] : 0, r, t.r0);
-  auto fluid = dynamic_cast<FixPlantCellFluid *>(
-      PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  auto fluid =
+      dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
   if (fluid)    // a tissue: stop, on all ranks, at the fluid's next check
     fluid->cells().report_failure(why);
   else if (first_found)    // walls alone (no tissue): say it once, go on

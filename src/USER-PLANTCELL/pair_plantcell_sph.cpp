@@ -169,7 +169,8 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
       fyi += fy;
       fzi += fz;
 
-      // eqn (16) with the neighbour's mass (doc/errata.rst, E8): d rho*_i/dt = sum m_j v_ij.grad_i W
+      // eqn (16) with the neighbour's mass (doc/errata.rst, E8): d rho*_i/dt = sum m_j v_ij.grad_i
+      // W
       const double vdotgrad = (dvx * delx + dvy * dely + dvz * delz) * wr;
       drhoi += mj * vdotgrad;
       // tr(M_i) = sum_j V_j r dW/dr: -2 for an exact Laplacian in 2-d
@@ -322,11 +323,10 @@ void PairPlantCellSPH::init_style()
   ensure_masses();
   if (!comm->ghost_velocity)
     error->all(FLERR, "{}: needs 'comm_modify vel yes' (ghost velocities)", STYLE);
-  fluid = dynamic_cast<FixPlantCellFluid *>(
-      PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  fluid =
+      dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
   if (!fluid)
-    error->all(FLERR, "{}: needs fix plantcell/fluid (the fluid's integrator and registry)",
-               STYLE);
+    error->all(FLERR, "{}: needs fix plantcell/fluid (the fluid's integrator and registry)", STYLE);
   const int ft = fluid->fluid_type();
   if (!setflag[ft][ft] || h0[ft][ft] <= 0.0)
     error->all(FLERR, "{}: no coefficients for the fluid type {} of fix plantcell/fluid", STYLE,
@@ -507,6 +507,7 @@ void PairPlantCellSPH::stable_dt(double &dt_fluid, double &dt_viscous) const
     if (g.nfluid[c] > 0) ratio = MIN(ratio, g.d_ratio[c]);
   if (ratio == HUGE_VAL) return;
   const double h = h0[ft][ft] * ratio;
-  dt_fluid = PlantCellStability::cfl(h, PlantCellStability::sound_speed(k_mod[ft][ft], rho0[ft][ft]));
+  dt_fluid =
+      PlantCellStability::cfl(h, PlantCellStability::sound_speed(k_mod[ft][ft], rho0[ft][ft]));
   dt_viscous = PlantCellStability::viscous(h, mu[ft][ft], rho0[ft][ft]);
 }

@@ -46,9 +46,9 @@ class PairPlantCellSPH : public Pair {
   double **cut;
   class FixPlantCellFluid *fluid;    // the integrator: per-atom rho*, the per-cell registry
   double *pfac;                      // per atom: P / rho^2
-  double *rho;                        // per atom: rho = rho* / Z
-  double *vol;                        // per atom: 2-d volume m / rho*
-  double *trace_m;                    // per atom: tr(M) of the viscous Laplacian correction
+  double *rho;                       // per atom: rho = rho* / Z
+  double *vol;                       // per atom: 2-d volume m / rho*
+  double *trace_m;                   // per atom: tr(M) of the viscous Laplacian correction
   int nmax;
 
   void allocate();

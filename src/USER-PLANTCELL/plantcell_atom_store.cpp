@@ -9,6 +9,9 @@
 
 #include "atom.h"
 #include "modify.h"
+#include "plantcell_utils.h"
+
+#include "fmt/format.h"
 
 #include <string>
 
@@ -31,4 +34,28 @@ void PlantCellAtomStore::ensure(LAMMPS *lmp, bool with_mass)
   cmd += " i2_pcwall_key 2 d2_pcwall_L0 2 d2_pcwall_Lt0 2";
   cmd += " i2_pcbend_key 3 d2_pcbend_phi0 3 d2_pcbend_tag1 3 d2_pcbend_tag3 3";
   lmp->modify->add_fix(cmd + " ghost yes");
+}
+
+/* ----------------------------------------------------------------------
+   done when fix plantcell/fluid is defined (so that e.g. 'velocity create' after it sees real
+   masses) and again at setup, where a missing mass is an error
+------------------------------------------------------------------------- */
+
+void PlantCellAtomStore::fill_masses(LAMMPS *lmp, const char *style, bool required)
+{
+  Atom *atom = lmp->atom;
+  if (!atom->rmass_flag) return;
+  double *rmass = atom->rmass;
+  int *type = atom->type;
+  std::string missing;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (rmass[i] > 0.0) continue;
+    if (atom->mass && atom->mass_setflag[type[i]] && atom->mass[type[i]] > 0.0)
+      rmass[i] = atom->mass[type[i]];
+    else if (required && missing.empty())
+      missing = fmt::format("{}: atom {} (type {}) has no mass: set it per type ('mass') or per "
+                            "atom",
+                            style, atom->tag[i], type[i]);
+  }
+  if (required) PlantCellUtils::error_if_any(FLERR, lmp, missing);
 }

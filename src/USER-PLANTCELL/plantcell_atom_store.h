@@ -29,6 +29,9 @@ namespace PlantCellAtomStore {
   constexpr const char *FIX_ID = "PLANTCELL_ATOM";
   // create the fix if missing; with_mass: also per-atom masses if the atom style has none
   void ensure(LAMMPS *lmp, bool with_mass);
+  // per-atom masses still 0 (atoms read or created after the masses were made) take the
+  // per-type mass; with required, a missing one stops the run (collective)
+  void fill_masses(LAMMPS *lmp, const char *style, bool required);
 
 }    // namespace PlantCellAtomStore
 }    // namespace LAMMPS_NS

@@ -8,8 +8,10 @@
 #include "plantcell_health.h"
 
 #include "atom.h"
+#include "bond.h"
 #include "domain.h"
 #include "error.h"
+#include "force.h"
 #include "plantcell_registry.h"
 #include "plantcell_utils.h"
 #include "update.h"
@@ -20,9 +22,8 @@ using namespace LAMMPS_NS;
 
 /* ---------------------------------------------------------------------- */
 
-PlantCellHealth::PlantCellHealth(LAMMPS *_lmp, const char *_style,
-                                 PlantCellWallGeometry *_geometry, double _tol,
-                                 std::function<PlantCellStability::Bounds()> _bounds,
+PlantCellHealth::PlantCellHealth(LAMMPS *_lmp, const char *_style, PlantCellWallGeometry *_geometry,
+                                 double _tol, std::function<PlantCellStability::Bounds()> _bounds,
                                  std::function<double(double)> _turgor_max) :
     Pointers(_lmp),
     style(_style), geom(_geometry), density_tol(_tol), bounds(std::move(_bounds)),
@@ -57,17 +58,18 @@ std::string PlantCellHealth::likely_cause(const PlantCellRegistry &cells)
     if (cells.schedule().turgor[c] > pmax)
       return fmt::format("cell {}'s turgor P_T = {:.4g} is above {:.4g}, the largest pressure "
                          "its wall holds (hoop balance of eqns 2, 3 and 18): the turgor is too "
-                         "high for the wall, the cell swells without bound", c,
-                         cells.schedule().turgor[c], pmax);
+                         "high for the wall, the cell swells without bound",
+                         c, cells.schedule().turgor[c], pmax);
   }
   if (stretch > 1.5)
     return fmt::format("cell {}'s wall is stretched {:.3g} x (perimeter / fresh perimeter): the "
-                       "turgor P_T = {:.4g} is too high for the wall", cell, stretch,
-                       cells.schedule().turgor[cell]);
+                       "turgor P_T = {:.4g} is too high for the wall",
+                       cell, stretch, cells.schedule().turgor[cell]);
   return fmt::format("dt = {:.4g} is within its bounds (fluid {:.3g}, viscous {:.3g}, wall "
                      "{:.3g}) and no wall is overstretched: most likely fluid crossing a wall "
                      "(a leak) or cells that start in contact (a wall resolution too coarse "
-                     "for the pectin gap)", dt, b.fluid, b.viscous, b.wall);
+                     "for the pectin gap)",
+                     dt, b.fluid, b.viscous, b.wall);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -80,20 +82,21 @@ void PlantCellHealth::check_step(const PlantCellWallGeometry::Deviation &dev,
   if (dev.value >= PlantCellWallGeometry::NONFINITE)
     PlantCellUtils::stop(FLERR, lmp,
                          fmt::format("{}: non-finite position, velocity or density at atom {} "
-                                     "step {}: {}", style, dev.tag, update->ntimestep,
-                                     likely_cause(cells)));
+                                     "step {}: {}",
+                                     style, dev.tag, update->ntimestep, likely_cause(cells)));
   if (dev.value > density_tol)
     PlantCellUtils::stop(FLERR, lmp,
                          fmt::format("{}: density off by {:.3g} % at atom {} step {} (limit "
-                                     "{:.3g} %): {}", style, 100.0 * dev.value, dev.tag,
-                                     update->ntimestep, 100.0 * density_tol, likely_cause(cells)));
+                                     "{:.3g} %): {}",
+                                     style, 100.0 * dev.value, dev.tag, update->ntimestep,
+                                     100.0 * density_tol, likely_cause(cells)));
   const auto &g = cells.geometry();
   for (int c = 1; c <= cells.ncell(); c++)
     if (g.perimeter[c] > 0.0 && g.area[c] <= 0.0)
       PlantCellUtils::stop(FLERR, lmp,
                            fmt::format("{}: cell {} wall area {} <= 0 at step {}: wall IDs must "
-                                       "run counter-clockwise, or the wall folded over", style,
-                                       c, g.area[c], update->ntimestep));
+                                       "run counter-clockwise, or the wall folded over",
+                                       style, c, g.area[c], update->ntimestep));
 }
 
 /* ----------------------------------------------------------------------
@@ -182,4 +185,65 @@ int PlantCellHealth::count_intrusions(int ncell)
   int total = 0;
   MPI_Allreduce(&inside, &total, 1, MPI_INT, MPI_SUM, world);
   return total;
+}
+
+/* ----------------------------------------------------------------------
+   at init: nf_all fluid atoms in all. A fluid type without atoms while other non-wall atoms
+   exist (the real fluid left out of the model); fluid in a cell without a wall (held by
+   nothing, never leak-checked)
+------------------------------------------------------------------------- */
+
+void PlantCellHealth::check_topology(bigint nf_all, int ncell)
+{
+  // topology: a fluid type without atoms while other non-wall atoms exist (the fluid left out
+  // of the model), fluid in a cell without a wall (never held, never leak-checked)
+  bigint nother = 0, nother_all = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->type[i] != geom->fluid_type() && atom->type[i] != geom->wall_type()) nother++;
+  MPI_Allreduce(&nother, &nother_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (nf_all == 0 && nother_all > 0)
+    error->all(FLERR,
+               "{}: no atom has the fluid type {}, but {} atoms are neither fluid nor wall "
+               "(type {}): check the 'fluid' and 'wall' types",
+               style, geom->fluid_type(), nother_all, geom->wall_type());
+  if (geom->wall_type() > 0 && nf_all > 0) {
+    std::vector<int> nw(ncell + 1, 0), nf(ncell + 1, 0);
+    for (int i = 0; i < atom->nlocal; i++) {
+      const tagint c = atom->molecule[i];
+      if (c < 1 || c > ncell) continue;
+      if (atom->type[i] == geom->wall_type()) nw[c]++;
+      if (atom->type[i] == geom->fluid_type()) nf[c]++;
+    }
+    MPI_Allreduce(MPI_IN_PLACE, nw.data(), ncell + 1, MPI_INT, MPI_SUM, world);
+    MPI_Allreduce(MPI_IN_PLACE, nf.data(), ncell + 1, MPI_INT, MPI_SUM, world);
+    for (int c = 1; c <= ncell; c++)
+      if (nf[c] > 0 && nw[c] == 0)
+        error->all(FLERR,
+                   "{}: cell {} has {} fluid particles but no wall particles (type {}): "
+                   "its fluid would be held by nothing",
+                   style, c, nf[c], geom->wall_type());
+  }
+}
+
+/* ----------------------------------------------------------------------
+   at init: the cell height law is given twice (to fix plantcell/fluid for the cell, to bond
+   plantcell/wall per element): they must agree, or eqns (3) and (18) describe different cells
+------------------------------------------------------------------------- */
+
+void PlantCellHealth::check_height_law(double z0, double beta)
+{
+  auto wall = force->bond_match("plantcell/wall");
+  if (wall) {
+    int dim = 0;
+    auto z0_wall = static_cast<double *>(wall->extract("Z0", dim));
+    auto beta_wall = static_cast<double *>(wall->extract("beta", dim));
+    for (int t = 1; z0_wall && beta_wall && t <= atom->nbondtypes; t++) {
+      if (!wall->setflag || !wall->setflag[t]) continue;    // not a plantcell/wall type
+      if (fabs(z0_wall[t] - z0) > 1e-12 * z0 || fabs(beta_wall[t] - beta) > 1e-12)
+        error->all(FLERR,
+                   "{}: height {} and beta {} differ from bond plantcell/wall type {}'s "
+                   "Z0 {} and beta {}: give the same cell",
+                   style, z0, beta, t, z0_wall[t], beta_wall[t]);
+    }
+  }
 }

@@ -38,6 +38,10 @@ class PlantCellHealth : protected Pointers {
   // wall particles inside another cell's wall polygon
   int count_intrusions(int ncell);
   double tolerance() const { return density_tol; }
+  // at init: the fluid type has atoms if others do, every cell with fluid has a wall
+  void check_topology(bigint nf_all, int ncell);
+  // at init: fix plantcell/fluid's Z0 and beta equal bond plantcell/wall's
+  void check_height_law(double z0, double beta);
 
  private:
   const char *style;

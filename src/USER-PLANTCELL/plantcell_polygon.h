@@ -60,12 +60,18 @@ namespace PlantCellPolygon {
   }
 
   // shape descriptors; each 0 where undefined (no area, no perimeter, degenerate ellipse)
-  inline double diameter(double area) { return std::sqrt(4.0 * std::fmax(area, 0.0) / PI); }
+  inline double diameter(double area)
+  {
+    return std::sqrt(4.0 * std::fmax(area, 0.0) / PI);
+  }
   inline double roundness(double area, double perimeter)
   {
     return perimeter > 0.0 ? 4.0 * PI * std::fmax(area, 0.0) / (perimeter * perimeter) : 0.0;
   }
-  inline double elongation(double major, double minor) { return minor > 0.0 ? major / minor : 0.0; }
+  inline double elongation(double major, double minor)
+  {
+    return minor > 0.0 ? major / minor : 0.0;
+  }
   inline double compactness(double area, double major)
   {
     return major > 0.0 ? diameter(area) / major : 0.0;

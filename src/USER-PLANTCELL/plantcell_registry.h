@@ -23,18 +23,26 @@ namespace LAMMPS_NS {
 class PlantCellRegistry {
  public:
   // the per-cell shape quantities of cell_quantities(), in this order
-  enum Quantity { Q_AREA, Q_DIAMETER, Q_PERIMETER, Q_ROUNDNESS, Q_ELONGATION, Q_COMPACTNESS,
-                  Q_FLUID_MASS, NQ };
+  enum Quantity {
+    Q_AREA,
+    Q_DIAMETER,
+    Q_PERIMETER,
+    Q_ROUNDNESS,
+    Q_ELONGATION,
+    Q_COMPACTNESS,
+    Q_FLUID_MASS,
+    NQ
+  };
 
   struct Geometry {
-    std::vector<double> area, perimeter;         // wall polygon (shoelace, counter-clockwise)
-    std::vector<double> cx, cy, major, minor;    // centroid, full axes of the moment ellipse
-    std::vector<double> ref_x, ref_y;            // reference point of the sums (last centroid)
-    std::vector<double> perimeter0, diameter0;   // fresh geometry (first step with a wall)
-    std::vector<double> z;                       // cell height Z, eqn (18)
-    std::vector<double> d_ratio;                 // D / D0, eqn (13): h = D/D0 h0
-    std::vector<int> nfluid;                     // fluid particles
-    std::vector<double> mfluid;                  // fluid mass
+    std::vector<double> area, perimeter;          // wall polygon (shoelace, counter-clockwise)
+    std::vector<double> cx, cy, major, minor;     // centroid, full axes of the moment ellipse
+    std::vector<double> ref_x, ref_y;             // reference point of the sums (last centroid)
+    std::vector<double> perimeter0, diameter0;    // fresh geometry (first step with a wall)
+    std::vector<double> z;                        // cell height Z, eqn (18)
+    std::vector<double> d_ratio;                  // D / D0, eqn (13): h = D/D0 h0
+    std::vector<int> nfluid;                      // fluid particles
+    std::vector<double> mfluid;                   // fluid mass
   };
 
   struct Schedule {
@@ -56,7 +64,7 @@ class PlantCellRegistry {
 
   const Geometry &geometry() const { return geom_; }
   const Schedule &schedule() const { return sched_; }
-  Geometry &geometry_rw() { return geom_; }    // fix plantcell/fluid only
+  Geometry &geometry_rw() { return geom_; }     // fix plantcell/fluid only
   Schedule &schedule_rw() { return sched_; }    // fix plantcell/drying only
 
   // A, D, P, R, EL, C and fluid mass of cell c (see plantcell_polygon.h)

@@ -20,13 +20,22 @@
 namespace LAMMPS_NS {
 namespace PlantCellStability {
 
-  inline double sound_speed(double k_eos, double rho0) { return std::sqrt(7.0 * k_eos / rho0); }
-  inline double cfl(double h, double c0) { return 0.25 * h / c0; }
+  inline double sound_speed(double k_eos, double rho0)
+  {
+    return std::sqrt(7.0 * k_eos / rho0);
+  }
+  inline double cfl(double h, double c0)
+  {
+    return 0.25 * h / c0;
+  }
   inline double viscous(double h, double mu, double rho0)
   {
     return mu > 0.0 ? 0.125 * h * h * rho0 / mu : HUGE_VAL;
   }
-  inline double spring(double m, double k) { return k > 0.0 ? std::sqrt(m / k) : HUGE_VAL; }
+  inline double spring(double m, double k)
+  {
+    return k > 0.0 ? std::sqrt(m / k) : HUGE_VAL;
+  }
 
   // the bounds of a run, HUGE_VAL where a term is absent
   struct Bounds {

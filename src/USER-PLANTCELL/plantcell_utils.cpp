@@ -6,8 +6,8 @@
 #include "plantcell_utils.h"
 
 #include "error.h"
-#include "lammps.h"
 #include "fix.h"
+#include "lammps.h"
 #include "modify.h"
 
 #include <cerrno>

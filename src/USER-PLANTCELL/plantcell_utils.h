@@ -47,8 +47,7 @@ namespace PlantCellUtils {
   // a fix's global restart record: the size in bytes, then the doubles (rank 0 writes)
   void write_restart_record(FILE *fp, const std::vector<double> &values);
 
-  [[noreturn]] void stop(const char *file, int line, class LAMMPS *lmp,
-                         const std::string &message);
+  [[noreturn]] void stop(const char *file, int line, class LAMMPS *lmp, const std::string &message);
 
 }    // namespace PlantCellUtils
 }    // namespace LAMMPS_NS

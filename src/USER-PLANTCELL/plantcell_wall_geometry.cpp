@@ -101,7 +101,8 @@ bool PlantCellWallGeometry::wall_edge(int n, tagint &c, double *pq)
     if (bad_edge.empty())
       bad_edge = fmt::format("{}: wall bond {}-{} of cell {} does not join consecutive wall "
                              "particles (a cell's wall particles have consecutive IDs, "
-                             "counter-clockwise)", style, ta, tb, c);
+                             "counter-clockwise)",
+                             style, ta, tb, c);
     return false;
   }
   double u0[3];
@@ -140,8 +141,8 @@ PlantCellWallGeometry::Deviation PlantCellWallGeometry::update(PlantCellRegistry
     if (!wall_edge(n, c, pq)) continue;
     const double dx = pq[2] - pq[0], dy = pq[3] - pq[1];
     // relative to the cell's reference point (last step's centroid): no cancellation
-    Poly::add_edge(pq[0] - g.ref_x[c], pq[1] - g.ref_y[c], pq[2] - g.ref_x[c],
-                   pq[3] - g.ref_y[c], sqrt(dx * dx + dy * dy), &sums[c], n1);
+    Poly::add_edge(pq[0] - g.ref_x[c], pq[1] - g.ref_y[c], pq[2] - g.ref_x[c], pq[3] - g.ref_y[c],
+                   sqrt(dx * dx + dy * dy), &sums[c], n1);
   }
 
   Deviation dev = {0.0, 0};

@@ -32,6 +32,54 @@ namespace PlantCellWallLaw {
     return alpha(lambda, beta) * lambda * z0;
   }
 
+  // eqn (2) per G Z0 T0: F^e / (G Z0 T0) = lambda - 1 / (alpha^2 lambda^5)
+  inline double stiff_force_ratio(double lambda, double beta)
+  {
+    const double a = alpha(lambda, beta);
+    const double l5 = lambda * lambda * lambda * lambda * lambda;
+    return lambda - 1.0 / (a * a * l5);
+  }
+
+  // the energy of eqn (2) per L0 G Z0 T0: (lambda^2 - 1)/2 - I(lambda), I = int_1^lambda
+  // ds / (alpha(s)^2 s^5) by composite 8-point Gauss-Legendre in ln s (panels of at most 0.05:
+  // relative error below 1e-14 for 0.2 < lambda < 5)
+  inline double stiff_energy_ratio(double lambda, double beta)
+  {
+    static const double xg[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
+                                 0.9602898564975363};
+    static const double wg[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
+                                 0.1012285362903763};
+    const double span = std::log(lambda);
+    const int npanel = 1 + (int) (std::fabs(span) / 0.05);
+    double integral = 0.0;
+    for (int p = 0; p < npanel; p++) {
+      // panel in ln s: s = exp(u), ds = s du
+      const double u0 = span * p / npanel, u1 = span * (p + 1) / npanel;
+      const double mid = 0.5 * (u0 + u1), half = 0.5 * (u1 - u0);
+      for (int g = 0; g < 4; g++)
+        for (int sgn = -1; sgn <= 1; sgn += 2) {
+          const double s = std::exp(mid + sgn * half * xg[g]);
+          const double a = alpha(s, beta);
+          integral += wg[g] * half * s / (a * a * s * s * s * s * s);
+        }
+    }
+    return 0.5 * (lambda * lambda - 1.0) - integral;
+  }
+
+  // the largest pressure a free cylindrical cell of fresh radius r0 holds: the hoop balance
+  // F^e(lambda) = P Z R with Z = alpha lambda Z0 (eqn 18), R = lambda r0 has a root only for
+  // P <= G T0 max_lambda [stiff_force_ratio / (alpha lambda^2)] / r0 (lambda sampled in (1, 5])
+  inline double max_hoop_pressure(double g_mod, double t0, double beta, double r0)
+  {
+    double fmax = 0.0;
+    for (int k = 1; k <= 400; k++) {
+      const double lambda = 1.0 + 0.01 * k;
+      const double f = stiff_force_ratio(lambda, beta) / (alpha(lambda, beta) * lambda * lambda);
+      fmax = f > fmax ? f : fmax;
+    }
+    return g_mod * t0 * fmax / r0;
+  }
+
 }    // namespace PlantCellWallLaw
 }    // namespace LAMMPS_NS
 
