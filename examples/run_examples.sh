@@ -19,7 +19,7 @@ scratch=${PLANTCELL_BUILD:-$here/../build}/examples-$mode-$ranks
 for n in "${names[@]}"; do
   if [ "$n" = single-cell ]; then
     # one cell inflating to turgor: the deck's own defaults at full resolution; quick as in
-    # tests/python/test_sph.py (48 wall particles, 40,000 steps of 4 ns). Only a log.
+    # tests/python/test_fix_osmosis.py (48 wall particles, 40,000 steps of 4 ns). Only a log.
     if [ "$mode" = full ]; then nw=96; v=(); else nw=48; v=(-var steps 40000 -var dt 4e-9); fi
     rm -rf "$scratch/$n" && mkdir -p "$scratch/$n"
     cp "$here/$n/in.$n" "$scratch/$n/"

@@ -45,9 +45,13 @@ def series(name, mode="full", ranks=2):
               f"{float(s['C']):.3f} | {float(s['area_change_last10pct']):.1e} |")
 
 
-def last_state(name, mode, ranks):
+def last_state(name, mode, ranks, state="5"):
+    """The row of a state (default the last of the five), or None (not reached)."""
     p = HERE / name / f"results-{mode}-{ranks}ranks" / f"{name}.csv"
-    return rows(p)[-1] if p.exists() else None
+    if not p.exists():
+        return None
+    found = [r for r in rows(p) if r["state"] == state]
+    return found[0] if found else None
 
 
 def one_vs_two():
@@ -58,6 +62,8 @@ def one_vs_two():
                  "wrinkling19"):
         a, b = last_state(name, "quick", 1), last_state(name, "quick", 2)
         if not (a and b):
+            print(f"| {name} | stopped before X/X0 = 0.3 at {'1' if not a else '2'} rank(s): "
+                  "see its log.lammps | | | | | |")
             continue
         cols = ("A", "D", "P", "R", "moisture")
         diff = max(abs(float(a[k]) / float(b[k]) - 1.0) for k in cols)
