@@ -22,6 +22,17 @@ set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree (default: Debian's sourc
 option(PLANTCELL_BUILD_LAMMPS "Build a LAMMPS with PLANTCELL compiled in" ON)
 option(PLANTCELL_BUILD_TESTS "Build and register the tests" ON)
 set(PLANTCELL_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python used for LAMMPS and pytest")
+# Sanitizer build (tools/sanitize.sh): e.g. -DPLANTCELL_SANITIZE=address,undefined compiles and
+# links LAMMPS, the plugin and the tests with -fsanitize=<list>; empty (default): no change.
+set(PLANTCELL_SANITIZE "" CACHE STRING "Sanitizers for LAMMPS, plugin and tests (-fsanitize=)")
+if(PLANTCELL_SANITIZE)
+  set(plantcell_san_flags
+      "-fsanitize=${PLANTCELL_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=undefined")
+  foreach(v CMAKE_C_FLAGS CMAKE_CXX_FLAGS CMAKE_EXE_LINKER_FLAGS CMAKE_SHARED_LINKER_FLAGS
+            CMAKE_MODULE_LINKER_FLAGS)
+    string(APPEND ${v} " ${plantcell_san_flags}")
+  endforeach()
+endif()
 cmake_host_system_information(RESULT PLANTCELL_NPROC QUERY NUMBER_OF_LOGICAL_CORES)
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
@@ -51,6 +62,12 @@ if(PLANTCELL_BUILD_LAMMPS)
       -DPython_EXECUTABLE=${PLANTCELL_PYTHON} -DPYTHON_EXECUTABLE=${PLANTCELL_PYTHON}
       -DWITH_PNG=on -DWITH_JPEG=off -DWITH_FFMPEG=off -DWITH_GZIP=on
       -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER})
+  if(PLANTCELL_SANITIZE)    # same flags and build type as ours (later -D wins)
+    list(APPEND PLANTCELL_LAMMPS_OPTIONS -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+         "-DCMAKE_C_FLAGS=${CMAKE_C_FLAGS}" "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+         "-DCMAKE_EXE_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
+         "-DCMAKE_SHARED_LINKER_FLAGS=${CMAKE_SHARED_LINKER_FLAGS}")
+  endif()
   message(STATUS "PLANTCELL: configuring LAMMPS in ${PLANTCELL_LAMMPS_BINARY_DIR}")
   execute_process(COMMAND ${CMAKE_COMMAND} -S "${overlay}/cmake" -B "${PLANTCELL_LAMMPS_BINARY_DIR}"
                           ${PLANTCELL_LAMMPS_OPTIONS}

@@ -244,7 +244,8 @@ void PairPlantCellLJ::coeff(int narg, char **arg)
         error->all(FLERR, "{}: cells must be same, other or any, got '{}'", STYLE, arg[iarg + 1]);
       iarg += 2;
     }
-    if (nparsed == MAXTERM) error->all(FLERR, "{}: at most {} terms per type pair", STYLE, MAXTERM);
+    if (nparsed == MAXTERM)    // (int): a value, not a reference to the class constant
+      error->all(FLERR, "{}: at most {} terms per type pair", STYLE, (int) MAXTERM);
     for (int k = 0; k < nparsed; k++)
       if (parsed[k].branch == t.branch &&
           (parsed[k].cells == t.cells || parsed[k].cells == CELLS_ANY || t.cells == CELLS_ANY))
