@@ -4,9 +4,13 @@ Each case is a 500-atom LJ liquid (stock styles: lj/cut, fix nve), --steps steps
 on the project's 2-core machine), with its own velocity seed. The sweeps run in a temporary
 folder, each into a results file of its own (so nothing is reused), in turns: workers 1, 2,
 1, 2, ... for --repeats rounds, with a copy of lmp and liblammps taken at the start (a rebuild
-of build/ meanwhile does not disturb them). Prints the wall time of each sweep, the CPU time
-other processes took meanwhile (from /proc/stat: the measurement is only clean if that is
-near 0) and the ratio t(1 worker) / t(2 workers); writes results/sweep_throughput.csv.
+of build/ meanwhile does not disturb them). Each round also runs the same cases as bare lmp
+processes, one and two at a time, without the runner: what the machine itself gives. Prints
+the wall time of each sweep, how much of it the workers' slots held a case ("slots busy": the
+sum of the cases' wall times over workers x the sweep's; the rest is the runner's start-up and
+the gaps between cases), the CPU time other processes took meanwhile (from /proc/stat: a
+measurement is only clean if that is near 0) and the ratios t(1 worker) / t(2 workers);
+writes results/sweep_throughput.csv.
 
     . build/env.sh && /usr/bin/python3 bench/sweep_throughput.py [--steps 18000] [--repeats 2]
 """
@@ -90,6 +94,26 @@ def sweep_time(folder, workers, steps, cases, lmp, env):
     return wall, mean, max(other, 0.0)
 
 
+def bare_time(folder, workers, steps, cases, lmp, env):
+    """The same cases as bare lmp processes, ``workers`` at a time; return (wall s, other CPU s)."""
+    folder.mkdir(parents=True)
+    (folder / "in.lj").write_text(DECK)
+    busy, own, start = busy_seconds(), own_seconds(), time.monotonic()
+    seeds, running = [1000 + i for i in range(cases)], []
+    while seeds or running:
+        while seeds and len(running) < workers:
+            running.append(subprocess.Popen([str(lmp), "-in", "in.lj", "-log", "none", "-screen", "none",
+                                             "-var", "seed", str(seeds.pop(0)), "-var", "steps", str(steps)],
+                                            cwd=folder, env=env))
+        for proc in [p for p in running if p.poll() is not None]:
+            if proc.returncode != 0:
+                raise RuntimeError(f"lmp failed in {folder}")
+            running.remove(proc)
+        time.sleep(0.05)
+    wall = time.monotonic() - start
+    return wall, max((busy_seconds() - busy) - (own_seconds() - own), 0.0)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--steps", type=int, default=18000, help="steps per case (default 18000)")
@@ -101,20 +125,30 @@ def main(argv=None):
     with tempfile.TemporaryDirectory(prefix="sweep-throughput-") as tmp:
         lmp, env = snapshot_lmp(pathlib.Path(tmp) / "bin")
         for rep in range(args.repeats):
-            for workers in (1, 2):
-                wall, mean, other = sweep_time(pathlib.Path(tmp) / f"r{rep}-w{workers}", workers,
-                                               args.steps, args.cases, lmp, env)
-                rows.append({"repeat": rep + 1, "workers": workers, "cases": args.cases,
-                             "steps": args.steps, "sweep_wall_s": round(wall, 2),
-                             "mean_case_wall_s": round(mean, 2), "other_cpu_s": round(other, 1)})
-                print(f"repeat {rep + 1}, {workers} worker(s): {args.cases} cases in {wall:.1f} s "
-                      f"(mean case {mean:.2f} s; other processes {other:.1f} CPU s)", flush=True)
-    one = sum(r["sweep_wall_s"] for r in rows if r["workers"] == 1)
-    two = sum(r["sweep_wall_s"] for r in rows if r["workers"] == 2)
+            for how, workers in (("sweep", 1), ("sweep", 2), ("bare", 1), ("bare", 2)):
+                folder = pathlib.Path(tmp) / f"r{rep}-{how}{workers}"
+                if how == "sweep":
+                    wall, mean, other = sweep_time(folder, workers, args.steps, args.cases, lmp, env)
+                else:
+                    (wall, other), mean = bare_time(folder, workers, args.steps, args.cases, lmp, env), None
+                busy = None if mean is None else mean * args.cases / (wall * workers)
+                rows.append({"repeat": rep + 1, "how": how, "workers": workers, "cases": args.cases,
+                             "steps": args.steps, "wall_s": round(wall, 2),
+                             "mean_case_wall_s": None if mean is None else round(mean, 2),
+                             "slots_busy": None if busy is None else round(busy, 4),
+                             "other_cpu_s": round(other, 1)})
+                print(f"repeat {rep + 1}, {how} {workers} at a time: {args.cases} cases in {wall:.1f} s"
+                      + ("" if mean is None else f" (mean case {mean:.2f} s, slots busy {100 * busy:.1f} %)")
+                      + f"; other processes {other:.1f} CPU s", flush=True)
+
+    def total(how, workers):
+        return sum(r["wall_s"] for r in rows if r["how"] == how and r["workers"] == workers)
+
     other = sum(r["other_cpu_s"] for r in rows)
-    print(f"throughput 2 workers / 1 worker: {one / two:.2f}x ({args.cases} cases of {args.steps} "
-          f"steps, 500 atoms, {args.repeats} rounds, {os.cpu_count()} cores; other processes "
-          f"{other:.1f} CPU s in {one + two:.0f} s)")
+    print(f"throughput 2 workers / 1 worker: plantcell.sweep {total('sweep', 1) / total('sweep', 2):.2f}x, "
+          f"bare lmp {total('bare', 1) / total('bare', 2):.2f}x ({args.cases} cases of {args.steps} steps, "
+          f"500 atoms, {args.repeats} rounds, {os.cpu_count()} cores; other processes {other:.1f} CPU s "
+          f"in {sum(r['wall_s'] for r in rows):.0f} s)")
     out = pathlib.Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     with open(out, "w", newline="") as fh:

@@ -6,7 +6,6 @@ The decks are a few dozen LJ atoms with stock LAMMPS styles only, writing one CS
 "state" (after each of two runs) with ``print ... append``.
 """
 
-import os
 import pathlib
 import signal
 import sqlite3
@@ -87,6 +86,18 @@ def rows(db, query, *args):
         con.close()
 
 
+def processes_in(folder):
+    """PIDs of the processes whose command line names ``folder`` (a case's lmp)."""
+    found = []
+    for cmdline in pathlib.Path("/proc").glob("[0-9]*/cmdline"):
+        try:
+            if str(folder) in cmdline.read_text():
+                found.append(cmdline.parent.name)
+        except OSError:
+            pass
+    return found
+
+
 @pytest.fixture(scope="module")
 def grid(tmp_path_factory):
     """A 2x2 grid (n x temp) run once with 2 workers: (sweep file, DB, counts)."""
@@ -134,7 +145,6 @@ def test_failing_cases_are_recorded_and_the_sweep_goes_on(tmp_path):
     path = write_sweep(tmp_path, """\
 deck = "deck/in.lj"
 results = "lj.csv"
-timeout = 2
 [grid]
 style = ["lj/cut", "nosuch/style"]
 [[cases]]
@@ -142,17 +152,12 @@ halt_below = 100
 [[cases]]
 zero = 1
 [[cases]]
-steps = 100000000
-[[cases]]
 name = "elsewhere"
 """)
-    counts = run(path)
-    assert counts == {"run": 6, "reused": 0, "completed": 1, "stopped": 5}
-    got = {(c["v_style"], c["v_halt_below"], c["v_zero"], c["v_steps"]): c
-           for c in rows(path.with_suffix(".sqlite"), "SELECT * FROM cases") if c["v_name"] is None}
-    elsewhere = rows(path.with_suffix(".sqlite"), "SELECT * FROM cases WHERE v_name = 'elsewhere'")[0]
-    assert (elsewhere["cause"], elsewhere["message"]) == ("results", "the deck wrote no results file lj.csv")
-    assert elsewhere["exit_status"] == 0 and elsewhere["particle_steps"] == 2 * 200 * 32
+    db = path.with_suffix(".sqlite")
+    assert run(path) == {"run": 5, "reused": 0, "completed": 1, "stopped": 4}
+    got = {(c["v_style"], c["v_halt_below"], c["v_zero"], c["v_name"]): c
+           for c in rows(db, "SELECT * FROM cases")}
     assert got[("lj/cut", None, None, None)]["outcome"] == "completed"
     bad = got[("nosuch/style", None, None, None)]
     assert (bad["outcome"], bad["cause"]) == ("stopped", "error")
@@ -160,29 +165,32 @@ name = "elsewhere"
     halted = got[(None, 100, None, None)]
     assert (halted["outcome"], halted["cause"], halted["stop_step"]) == ("stopped", "error", 50)
     assert "Fix halt condition" in halted["message"]
+    # the halted case wrote no state: it has no rows
+    assert rows(db, "SELECT count(*) AS n FROM states WHERE case_id = ?", halted["case_id"])[0]["n"] == 0
     divided = got[(None, None, 1, None)]          # an error on one rank: MPI_Abort
     assert divided["cause"] == "error" and "Divide by 0" in divided["message"]
     assert divided["exit_status"] != 0
-    slow = got[(None, None, None, 100000000)]
-    assert (slow["cause"], slow["message"]) == ("timeout", "timeout after 2 s")
-    assert slow["stop_step"] > 0 and 2 <= slow["wall_s"] < 10
-    # the halted case wrote no state: it has no rows, the completed one has both
-    assert rows(path.with_suffix(".sqlite"), "SELECT count(*) AS n FROM states WHERE case_id = ?",
-                halted["case_id"])[0]["n"] == 0
+    elsewhere = got[(None, None, None, "elsewhere")]
+    assert (elsewhere["cause"], elsewhere["message"]) == ("results", "the deck wrote no results file lj.csv")
+    assert elsewhere["exit_status"] == 0 and elsewhere["particle_steps"] == 2 * 200 * 32
     # a rerun keeps the stopped cases unless asked to retry them
     assert run(path)["run"] == 0
-    assert run(path, retry=True, timeout=0.5)["run"] == 5
+    assert run(path, retry=True) == {"run": 4, "reused": 1, "completed": 0, "stopped": 4}
 
 
-def _lmp_processes_in(folder):
-    found = []
-    for cmdline in pathlib.Path("/proc").glob("[0-9]*/cmdline"):
-        try:
-            if str(folder) in cmdline.read_text():
-                found.append(cmdline.parent.name)
-        except OSError:
-            pass
-    return found
+def test_a_case_past_its_timeout_is_stopped(tmp_path):
+    path = write_sweep(tmp_path, """\
+deck = "deck/in.lj"
+results = "lj.csv"
+timeout = 1.5
+[grid]
+steps = [100000000]
+""")
+    assert run(path)["stopped"] == 1
+    slow = rows(path.with_suffix(".sqlite"), "SELECT * FROM cases")[0]
+    assert (slow["cause"], slow["message"]) == ("timeout", "timeout after 1.5 s")
+    assert slow["stop_step"] > 0 and 1.5 <= slow["wall_s"] < 10
+    assert not processes_in(tmp_path / "cases")
 
 
 def test_killed_sweep_reruns_no_finished_case(tmp_path):
@@ -209,9 +217,9 @@ temp = [1.0, 1.2, 1.4]
     assert sorted(c["outcome"] for c in before.values()) == ["completed", "running"]
     # the killed runner's case dies with it
     deadline = time.monotonic() + 10
-    while _lmp_processes_in(tmp_path / "cases") and time.monotonic() < deadline:
+    while processes_in(tmp_path / "cases") and time.monotonic() < deadline:
         time.sleep(0.1)
-    assert not _lmp_processes_in(tmp_path / "cases")
+    assert not processes_in(tmp_path / "cases")
     finished = next(c for c in before.values() if c["outcome"] == "completed")
     log = pathlib.Path(finished["directory"]) / "log.lammps"
     mtime = log.stat().st_mtime_ns
