@@ -22,21 +22,8 @@ TOTAL = 3 * STEPS
 
 
 def fixes(csv_path):
-    """The schedule's fixes and settings (re-issued after read_restart). The lists are rebuilt
-    as soon as a particle moved half the skin, so no list misses a pair: with stale lists that
-    miss pairs (LAMMPS' default delay of 10 steps), two runs that rebuild at different steps
-    differ by the missed pairs, not by round-off."""
-    return f"""
-comm_modify vel yes
-neighbor 1e-6 bin
-neigh_modify delay 0 every 1 check yes
-fix fluid all plantcell/fluid wall 1 fluid 2 turgor 200e3 height 1e-4
-fix osmosis all plantcell/osmosis permeability 2.5e-6
-fix drying all plantcell/drying states {STATES} steps {STEPS} internal pc_internal output {csv_path}
-fix nve all nve
-fix 2d all enforce2d
-timestep 3e-9
-"""
+    """The schedule's fixes and settings (re-issued after read_restart)."""
+    return cs.schedule_fixes(csv_path, states=STATES, steps=STEPS)
 
 
 def rows(path):

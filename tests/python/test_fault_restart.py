@@ -22,19 +22,7 @@ TOTAL = 3 * STEPS
 
 
 def fixes():
-    return f"""
-comm_modify vel yes
-neighbor 1e-6 bin
-neigh_modify delay 0 every 1 check yes
-fix fluid all plantcell/fluid wall 1 fluid 2 turgor 200e3 height 1e-4
-fix osmosis all plantcell/osmosis permeability 2.5e-6
-fix drying all plantcell/drying states 1.0 0.8 0.6 steps {STEPS} internal pc_internal output run.csv
-fix nve all nve
-fix 2d all enforce2d
-timestep 3e-9
-thermo 100
-thermo_modify flush yes
-"""
+    return cs.schedule_fixes("run.csv", steps=STEPS) + "thermo 100\nthermo_modify flush yes\n"
 
 
 def start(wd, deck, nprocs=1):
