@@ -4,8 +4,10 @@ Each case is a 500-atom LJ liquid (stock styles: lj/cut, fix nve), --steps steps
 on the project's 2-core machine), with its own velocity seed. The sweeps run in a temporary
 folder, each into a results file of its own (so nothing is reused), in turns: workers 1, 2,
 1, 2, ... for --repeats rounds, with a copy of lmp and liblammps taken at the start (a rebuild
-of build/ meanwhile does not disturb them). Each round also runs the same cases as bare lmp
-processes, one and two at a time, without the runner: what the machine itself gives. Prints
+of build/ meanwhile does not disturb them). With --bare each round also runs the same cases as
+bare lmp processes, one and two at a time, without the runner: what the machine itself gives
+(each in a session of its own, as the runner starts them, so that both get the same share of
+the CPUs next to other processes under the kernel's autogroup scheduling). Prints
 the wall time of each sweep, how much of it the workers' slots held a case ("slots busy": the
 sum of the cases' wall times over workers x the sweep's; the rest is the runner's start-up and
 the gaps between cases), the CPU time other processes took meanwhile (from /proc/stat: a
@@ -104,7 +106,7 @@ def bare_time(folder, workers, steps, cases, lmp, env):
         while seeds and len(running) < workers:
             running.append(subprocess.Popen([str(lmp), "-in", "in.lj", "-log", "none", "-screen", "none",
                                              "-var", "seed", str(seeds.pop(0)), "-var", "steps", str(steps)],
-                                            cwd=folder, env=env))
+                                            cwd=folder, env=env, start_new_session=True))
         for proc in [p for p in running if p.poll() is not None]:
             if proc.returncode != 0:
                 raise RuntimeError(f"lmp failed in {folder}")
@@ -119,13 +121,14 @@ def main(argv=None):
     ap.add_argument("--steps", type=int, default=18000, help="steps per case (default 18000)")
     ap.add_argument("--cases", type=int, default=8, help="cases per sweep (default 8)")
     ap.add_argument("--repeats", type=int, default=2, help="rounds of 1 and 2 workers (default 2)")
+    ap.add_argument("--bare", action="store_true", help="also time bare lmp processes")
     ap.add_argument("--out", default=pathlib.Path(__file__).parent / "results" / "sweep_throughput.csv")
     args = ap.parse_args(argv)
     rows = []
     with tempfile.TemporaryDirectory(prefix="sweep-throughput-") as tmp:
         lmp, env = snapshot_lmp(pathlib.Path(tmp) / "bin")
         for rep in range(args.repeats):
-            for how, workers in (("sweep", 1), ("sweep", 2), ("bare", 1), ("bare", 2)):
+            for how, workers in (("sweep", 1), ("sweep", 2)) + (("bare", 1), ("bare", 2)) * args.bare:
                 folder = pathlib.Path(tmp) / f"r{rep}-{how}{workers}"
                 if how == "sweep":
                     wall, mean, other = sweep_time(folder, workers, args.steps, args.cases, lmp, env)
@@ -145,10 +148,10 @@ def main(argv=None):
         return sum(r["wall_s"] for r in rows if r["how"] == how and r["workers"] == workers)
 
     other = sum(r["other_cpu_s"] for r in rows)
-    print(f"throughput 2 workers / 1 worker: plantcell.sweep {total('sweep', 1) / total('sweep', 2):.2f}x, "
-          f"bare lmp {total('bare', 1) / total('bare', 2):.2f}x ({args.cases} cases of {args.steps} steps, "
-          f"500 atoms, {args.repeats} rounds, {os.cpu_count()} cores; other processes {other:.1f} CPU s "
-          f"in {sum(r['wall_s'] for r in rows):.0f} s)")
+    bare = f", bare lmp {total('bare', 1) / total('bare', 2):.2f}x" if args.bare else ""
+    print(f"throughput 2 workers / 1 worker: plantcell.sweep {total('sweep', 1) / total('sweep', 2):.2f}x"
+          f"{bare} ({args.cases} cases of {args.steps} steps, 500 atoms, {args.repeats} rounds, "
+          f"{os.cpu_count()} cores; other processes {other:.1f} CPU s in {sum(r['wall_s'] for r in rows):.0f} s)")
     out = pathlib.Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     with open(out, "w", newline="") as fh:
