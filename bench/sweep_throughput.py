@@ -1,20 +1,21 @@
 """Throughput of plantcell.sweep: the same 8 CPU-bound cases with --workers 1 and --workers 2.
 
-Each case is a 500-atom LJ liquid (stock styles: lj/cut, fix nve), --steps steps (about 5 s
+Each case is a 500-atom LJ liquid (stock styles: lj/cut, fix nve), --steps steps (about 4 s
 on the project's 2-core machine), with its own velocity seed. The sweeps run in a temporary
 folder, each into a results file of its own (so nothing is reused), in turns: workers 1, 2,
 1, 2, ... for --repeats rounds, with a copy of lmp and liblammps taken at the start (a rebuild
 of build/ meanwhile does not disturb them). With --bare each round also runs the same cases as
 bare lmp processes, one and two at a time, without the runner: what the machine itself gives
-(each in a session of its own, as the runner starts them, so that both get the same share of
-the CPUs next to other processes under the kernel's autogroup scheduling). Prints
-the wall time of each sweep, how much of it the workers' slots held a case ("slots busy": the
-sum of the cases' wall times over workers x the sweep's; the rest is the runner's start-up and
-the gaps between cases), the CPU time other processes took meanwhile (from /proc/stat: a
-measurement is only clean if that is near 0) and the ratios t(1 worker) / t(2 workers);
-writes results/sweep_throughput.csv.
+(each in a session of its own as the runner starts them, so that both get the same share of
+the CPUs next to other processes under the kernel's autogroup scheduling).
 
-    . build/env.sh && /usr/bin/python3 bench/sweep_throughput.py [--steps 18000] [--repeats 2]
+Prints the wall time of each sweep; how much of it the workers' slots held a case ("slots
+busy": the sum of the cases' wall times over workers x the sweep's, the rest being the
+runner's start-up and the gaps between cases); the CPU time other processes took meanwhile
+(from /proc/stat: a measurement is clean only if that is near 0); and the ratios
+t(1 worker) / t(2 workers). Writes results/sweep_throughput.csv.
+
+    . build/env.sh && /usr/bin/python3 bench/sweep_throughput.py [--steps 18000] [--repeats 2] [--bare]
 """
 
 import argparse
