@@ -36,6 +36,14 @@ def frames(path, columns=()):
             num += 1
             return line
 
+        def expect(step, item, shown=None):
+            """The next header line, which must start with `item`; returns it."""
+            line = read(step, f"'{item}'")
+            if not line.startswith(item):
+                raise ValueError(f"{path}, line {num}: frame at timestep {step}: expected "
+                                 f"'{shown or item}', got {_quote(line)}")
+            return line
+
         while True:
             line = fh.readline()
             if not line:
@@ -61,10 +69,7 @@ def frames(path, columns=()):
             except ValueError:
                 raise ValueError(f"{path}, line {num}: the timestep must be a whole number, got "
                                  f"{_quote(value)}") from None
-            item = read(step, "'ITEM: NUMBER OF ATOMS'")
-            if not item.startswith("ITEM: NUMBER OF ATOMS"):
-                raise ValueError(f"{path}, line {num}: frame at timestep {step}: expected 'ITEM: "
-                                 f"NUMBER OF ATOMS', got {_quote(item)}")
+            expect(step, "ITEM: NUMBER OF ATOMS")
             value = read(step, "the number of atoms")
             try:
                 n = int(value)
@@ -73,16 +78,10 @@ def frames(path, columns=()):
             except ValueError:
                 raise ValueError(f"{path}, line {num}: frame at timestep {step}: the number of atoms "
                                  f"must be a whole number >= 0, got {_quote(value)}") from None
-            item = read(step, "'ITEM: BOX BOUNDS'")
-            if not item.startswith("ITEM: BOX BOUNDS"):
-                raise ValueError(f"{path}, line {num}: frame at timestep {step}: expected 'ITEM: "
-                                 f"BOX BOUNDS', got {_quote(item)}")
+            expect(step, "ITEM: BOX BOUNDS")
             for _ in range(3):
                 read(step, "the end of the box bounds")
-            item = read(step, "'ITEM: ATOMS'")
-            if not item.startswith("ITEM: ATOMS"):
-                raise ValueError(f"{path}, line {num}: frame at timestep {step}: expected 'ITEM: "
-                                 f"ATOMS ...', got {_quote(item)}")
+            item = expect(step, "ITEM: ATOMS", "ITEM: ATOMS ...")
             cols = item.split()[2:]
             if not cols:
                 raise ValueError(f"{path}, line {num}: frame at timestep {step}: 'ITEM: ATOMS' "
