@@ -94,7 +94,14 @@ void PlantCellUtils::stop(const char *file, int line, LAMMPS *lmp, const std::st
     if (lmp->screen) fflush(lmp->screen);
   }
   MPI_Barrier(lmp->world);
-  lmp->error->all(file, line, message);
+  // 29Sep2021's error->all writes the ERROR line to the log without flushing it; under mpirun a
+  // rank that exits first can get rank 0 killed before exit() flushes, losing the line
+  try {
+    lmp->error->all(file, line, message);
+  } catch (...) {
+    if (me == 0 && lmp->logfile) fflush(lmp->logfile);
+    throw;
+  }
   throw;    // not reached: error->all does not return
 }
 
