@@ -32,6 +32,10 @@
 using namespace LAMMPS_NS;
 
 static const char STYLE[] = "Bond plantcell/wall";
+// a wall element longer than this x its rest length is blowing up: at Table 1's wall the
+// tension there is ~10x the fresh turgor load, and the bond is still inside the 1.5 x L0
+// communication bound (no "bond atoms missing" yet)
+static constexpr double BLOWUP_STRETCH = 1.4;
 
 enum { L0 = 0, LT0 = 1 };    // columns of the per-bond store
 
@@ -200,6 +204,14 @@ void BondPlantCellWall::compute(int eflag, int vflag)
     const double x_moist = moisture_of(i1, type);
     bond_state(i1, i2, r, type, x_moist, l0, lt0);
     const double lambda = r / l0;
+    if (lambda > BLOWUP_STRETCH && cells) {
+      cells->report_failure(fmt::format("{}: wall element {}-{} of cell {} stretched {:.3g} x its "
+                                        "rest length at step {} (no physical state comes near "
+                                        "{} x): the wall is blowing up",
+                                        STYLE, atom->tag[i1], atom->tag[i2], atom->molecule[i1],
+                                        lambda, update->ntimestep, BLOWUP_STRETCH),
+                            true);
+    }
 
     // eqns (2)-(3): neo-Hookean stiff force; eqn (8): contraction (once L'0 is known)
     double tension = stiff_force(type, lambda);

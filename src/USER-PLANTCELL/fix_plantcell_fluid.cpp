@@ -180,7 +180,6 @@ void FixPlantCellFluid::fetch_atom_state()
       error->all(FLERR, "{}: per-atom value d_{} is missing (fix {}: do not unfix it)", STYLE,
                  ATOM_COLUMNS[k], PlantCellAtomStore::FIX_ID);
   }
-  int flag, cols;
   force_state->fetch(STYLE);
 }
 
@@ -379,6 +378,7 @@ void FixPlantCellFluid::final_integrate()
 
 void FixPlantCellFluid::end_of_step()
 {
+  checks->check_motion(*registry);
   if (check_every > 0 && update->ntimestep % check_every == 0) {
     leaks_last = checks->count_leaks(registry->ncell());
     if (leaks_last > 0)

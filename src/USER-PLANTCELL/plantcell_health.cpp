@@ -9,9 +9,12 @@
 
 #include "atom.h"
 #include "bond.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "lmptype.h"
+#include "neighbor.h"
 #include "plantcell_registry.h"
 #include "plantcell_utils.h"
 #include "update.h"
@@ -77,8 +80,15 @@ std::string PlantCellHealth::likely_cause(const PlantCellRegistry &cells)
 void PlantCellHealth::check_step(const PlantCellWallGeometry::Deviation &dev,
                                  const PlantCellRegistry &cells)
 {
-  if (dev.value >= PlantCellWallGeometry::FAILURE)    // a style's failure, on rank dev.tag
-    PlantCellUtils::error_if_any(FLERR, lmp, cells.failure());
+  if (dev.value >= PlantCellWallGeometry::FAILURE) {    // a style's failure, on rank dev.tag
+    int blowup = cells.failure_is_blowup() ? 1 : 0;
+    MPI_Allreduce(MPI_IN_PLACE, &blowup, 1, MPI_INT, MPI_MAX, world);
+    const std::string cause = blowup ? likely_cause(cells) : std::string();    // collective
+    const std::string &mine = cells.failure();
+    PlantCellUtils::error_if_any(FLERR, lmp,
+                                 (mine.empty() || !cells.failure_is_blowup()) ? mine
+                                                                              : mine + ": " + cause);
+  }
   if (dev.value >= PlantCellWallGeometry::NONFINITE)
     PlantCellUtils::stop(FLERR, lmp,
                          fmt::format("{}: non-finite position, velocity or density at atom {} "
@@ -97,6 +107,41 @@ void PlantCellHealth::check_step(const PlantCellWallGeometry::Deviation &dev,
                            fmt::format("{}: cell {} wall area {} <= 0 at step {}: wall IDs must "
                                        "run counter-clockwise, or the wall folded over",
                                        style, c, g.area[c], update->ntimestep));
+}
+
+/* ----------------------------------------------------------------------
+   |v| dt against the skin, every atom: at the physical speeds of drying (um/ms) a particle
+   moves ~1e-12 m per step, so one that would cross the skin in a step is blowing up
+------------------------------------------------------------------------- */
+
+void PlantCellHealth::check_motion(const PlantCellRegistry &cells)
+{
+  double **v = atom->v;
+  struct {
+    double value;
+    int rank;
+  } fast = {0.0, comm->me}, all;
+  int index = -1;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double v2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+    if (v2 > fast.value || !std::isfinite(v2)) {
+      fast.value = std::isfinite(v2) ? v2 : HUGE_VAL;
+      index = i;
+    }
+  }
+  MPI_Allreduce(&fast, &all, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  const double skin = neighbor->skin;
+  const double step = sqrt(all.value) * update->dt;
+  if (!(step > skin) || skin <= 0.0) return;
+  tagint tag = (comm->me == all.rank && index >= 0) ? atom->tag[index] : 0;
+  MPI_Allreduce(MPI_IN_PLACE, &tag, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  const std::string cause = likely_cause(cells);    // collective
+  PlantCellUtils::stop(FLERR, lmp,
+                       fmt::format("{}: atom {} moves {:.3g} m per step at step {}, more than "
+                                   "the neighbour skin {:.3g} (|v| = {:.3g} m/s): the run is "
+                                   "blowing up: {}",
+                                   style, tag, step, update->ntimestep, skin, sqrt(all.value),
+                                   cause));
 }
 
 /* ----------------------------------------------------------------------

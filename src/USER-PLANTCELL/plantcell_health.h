@@ -33,6 +33,9 @@ class PlantCellHealth : protected Pointers {
   // every step, after the reduction: stop on a non-finite value, a density outside
   // rho0 (1 +- tolerance) or a wall polygon with no area
   void check_step(const PlantCellWallGeometry::Deviation &dev, const PlantCellRegistry &cells);
+  // a particle that would move more than the neighbour skin in the next step: pairs would be
+  // missed and particles lost (LAMMPS' "bond atoms missing"); stops with the likely cause
+  void check_motion(const PlantCellRegistry &cells);
   // fluid particles outside their own cell's wall polygon (even-odd rule)
   int count_leaks(int ncell);
   // wall particles inside another cell's wall polygon

@@ -80,12 +80,22 @@ class PlantCellRegistry {
   // A failure a style found on this rank inside its compute (a folded wall, coinciding
   // particles, ...): reported here instead of error->one, so that fix plantcell/fluid raises
   // it on all ranks at its next check, with the message in the log; the first one is kept.
-  void report_failure(const std::string &message) const
+  // 'blowup': the failure is a symptom (a wall element stretched far beyond any physical
+  // state), and fix plantcell/fluid adds what most likely caused it.
+  void report_failure(const std::string &message, bool blowup = false) const
   {
-    if (failure_.empty()) failure_ = message;
+    if (failure_.empty()) {
+      failure_ = message;
+      blowup_ = blowup;
+    }
   }
   const std::string &failure() const { return failure_; }
-  void clear_failure() const { failure_.clear(); }
+  bool failure_is_blowup() const { return blowup_; }
+  void clear_failure() const
+  {
+    failure_.clear();
+    blowup_ = false;
+  }
 
  private:
   int n_ = 0;
@@ -93,6 +103,7 @@ class PlantCellRegistry {
   Geometry geom_;
   Schedule sched_;
   mutable std::string failure_;
+  mutable bool blowup_ = false;
 };
 
 }    // namespace LAMMPS_NS

@@ -3,8 +3,8 @@ and the message is in log.lammps when the screen output goes to a file.
 
 The 7-cell tissue (48 wall particles per cell unless stated) under `mpirun lmp`, one case per
 cause: a time step above the fluid's CFL bound, a turgor too high for the wall, a wall bond
-across two cells, a tissue too coarse for its pectin gap (cells start in contact), and a
-blown-up fluid density.
+across two cells, a tissue too coarse for its pectin gap (cells start in contact), a
+blown-up fluid density, and (one drying cell) a wall that blows up in the driest state.
 """
 
 import os
@@ -32,11 +32,15 @@ run {steps}
 """
 
 
-def run_failing(tmp_path, nprocs, n_wall=48, turgor=200e3, dt=3e-9, steps=2000, extra=""):
-    """Run the deck with screen output to a file; return (log text, screen text)."""
-    data, _ = cs.make_cell(tmp_path, n_wall=n_wall, rings=1)
-    deck = (cs.read_tissue_commands(data).replace("extra/special", "extra/bond/per/atom 2 extra/special")
-            + extra + FIXES.format(turgor=repr(turgor), dt=repr(dt), steps=steps))
+def run_failing(tmp_path, nprocs, n_wall=48, turgor=200e3, dt=3e-9, steps=2000, extra="",
+                formulation="length", deck=None):
+    """Run the deck (default: the 7-cell tissue with FIXES) with screen output to a file;
+    return (log text, screen text)."""
+    if deck is None:
+        data, _ = cs.make_cell(tmp_path, n_wall=n_wall, rings=1, formulation=formulation)
+        deck = (cs.read_tissue_commands(data).replace("extra/special",
+                                                      "extra/bond/per/atom 2 extra/special")
+                + extra + FIXES.format(turgor=repr(turgor), dt=repr(dt), steps=steps))
     wd = pathlib.Path(tmp_path) / f"np{nprocs}"
     wd.mkdir(exist_ok=True)
     (wd / "in.deck").write_text(deck)
@@ -74,6 +78,20 @@ def test_turgor_too_high(tmp_path, nprocs):
     assert_stopped(log, "Fix plantcell/fluid:", "too high for the wall")
 
 
+@pytest.mark.parametrize("nprocs", NPROCS)
+def test_wall_blows_up_in_the_driest_state(tmp_path, nprocs):
+    # one 24-particle cell, Table 1's k_wc per element: dt = 8 ns is below the wall bound of
+    # the fresh wall (13.2 ns) but above that of the wall at X/X0 = 0.4 (its mass x 0.4):
+    # 7.24 ns. Without the motion check, a wall particle leaves the box ("Bond atoms missing")
+    deck = ("variable name index cell\nvariable rings index 0\nvariable nwall index 24\n"
+            "variable dt index 8e-9\nvariable steps index 30000\nvariable images index no\n"
+            "variable formulation index paper\n"
+            + (cs.ROOT / "examples" / "common" / "drying.in").read_text())
+    log, _ = run_failing(tmp_path, nprocs, deck=deck)
+    assert_stopped(log, "Fix plantcell/fluid:", "more than the neighbour skin", "blowing up",
+                   "the time step 8e-09 exceeds the 7.244e-09 bound of the wall")
+
+
 def pectin_pair(n_wall=48):
     """Two wall particles of neighbouring cells that a pectin spring (bond type 2) joins."""
     t = cs.tissue.build(rings=1, n_wall=n_wall)
@@ -91,7 +109,8 @@ def test_wall_bond_across_cells(tmp_path, nprocs):
 
 @pytest.mark.parametrize("nprocs", NPROCS)
 def test_tissue_too_coarse(tmp_path, nprocs):
-    log, _ = run_failing(tmp_path, nprocs, n_wall=24)
+    # the cell-cell range max(T_p/2, 0.65 L0) reaches the pectin partners (both formulations)
+    log, _ = run_failing(tmp_path, nprocs, n_wall=24, formulation="paper")
     assert_stopped(log, "Pair plantcell/lj:", "the cells start in contact")
 
 

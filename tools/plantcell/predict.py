@@ -23,7 +23,7 @@ def alpha(lam, beta=0.5):
 
 
 def perimeter_ratio(x, lam_t, n_wall=96, d0=150e-6, p_t0=200e3, g=18e6, z0=100e-6, t0=6e-6,
-                    k_wc=4e4, a=0.2, b=0.9, pressure=None):
+                    k_wc=4e4, a=0.2, b=0.9, pressure=None, k_wc_length=None):
     """Predicted P/P0 of a cell dried to X/X0 = x whose fresh wall stretch was lam_t.
 
     Parameters
@@ -34,6 +34,10 @@ def perimeter_ratio(x, lam_t, n_wall=96, d0=150e-6, p_t0=200e3, g=18e6, z0=100e-
         Fresh-state stretch of the wall elements, fresh perimeter / builder perimeter (1).
     n_wall, d0 : int, float
         Wall particles per cell and cell diameter (m): give the element width L0.
+    k_wc_length : float, optional
+        The contraction coefficient per unit wall length (N; the parameter file's
+        ``pc_k_wc_L``, builder formulation 'length'): replaces k_wc L0, so that the result
+        does not depend on n_wall but through lam_t.
     pressure : float, optional
         The cell's pressure (Pa) if not its turgor x p_t0 (e.g. a run's measured mean: with
         fix plantcell/drying 'water mass' the drained cells hold almost none).
@@ -52,11 +56,12 @@ def perimeter_ratio(x, lam_t, n_wall=96, d0=150e-6, p_t0=200e3, g=18e6, z0=100e-
     load = x * p_t0 if pressure is None else pressure
     l0 = 6.0 * _tissue.hexagon_side(d0) / n_wall
     c = 1.0 - a / b * (1.0 - x)
+    kl = k_wc * l0 if k_wc_length is None else k_wc_length
     r_fresh = lam_t * n_wall * l0 / (2.0 * math.pi)
 
     def residual(lam):
         fe = g * z0 * t0 * (lam - 1.0 / (alpha(lam) ** 2 * lam ** 5))
-        fc = k_wc * l0 * (lam - c * lam_t) if x < 1.0 else 0.0
+        fc = kl * (lam - c * lam_t) if x < 1.0 else 0.0
         return fe + fc - load * z0 * r_fresh * lam / lam_t
 
     lo, hi = 0.3, 2.0

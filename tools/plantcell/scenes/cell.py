@@ -13,12 +13,13 @@ ROOT = pt.source_root()
 DECK = ROOT / "examples" / "single-cell" / "in.single-cell"
 
 
-def make_cell(tmp_path, n_wall=48, rings=0):
-    """Build a data file (+ .coeffs) for a tissue; returns its path."""
+def make_cell(tmp_path, n_wall=48, rings=0, formulation="length"):
+    """Build a data file (+ .coeffs, the builder's ``formulation``) for a tissue; returns its
+    path and the tissue."""
     t = tissue.build(rings=rings, n_wall=n_wall)
     data = pathlib.Path(tmp_path) / f"cell{n_wall}.data"
     tissue.write_data(t, data)
-    tissue.write_coefficients(t, str(data) + ".coeffs")
+    tissue.write_coefficients(t, str(data) + ".coeffs", formulation)
     return data, t
 
 
