@@ -8,12 +8,15 @@
    X_c = X_i (1 - H r_c (1 - X_i)) (case hardening H, radial position r_c), P_T = X_c P_T0 and
    the wall masses; its first 'settle' fraction runs with bending and contraction off, then the
    contraction is ramped in. With 'water mass' each cell from the second state on has a target
-   fluid mass that fix plantcell/osmosis drains it to. At the end of each state: one log line,
-   one row of the per-state table, and the leak and intrusion counts.
+   fluid mass that fix plantcell/osmosis drains it to. A state runs N steps, or with 'steady'
+   until no internal cell's area and mean pressure change by more than TOL over a window (N is
+   then the cap). At the end of each state: one log line, one row of the per-state table, and
+   the leak and intrusion counts; with 'halt' the run stops when the last state ends.
 
-   Every value the forces of step n use is a function of n alone (apply(), called before the
-   forces), so a run continued from a restart, or split into several 'run' commands, takes
-   the same steps as one uninterrupted run.
+   Every value the forces of step n use is a function of n and of the steps at which the
+   states started (apply(), called before the forces); those steps and the window references
+   are in the restart file, so a run continued from a restart, or split into several 'run'
+   commands, takes the same steps as one uninterrupted run.
 ------------------------------------------------------------------------- */
 
 #include "fix_plantcell_drying.h"
@@ -28,12 +31,14 @@
 #include "plantcell_health.h"
 #include "plantcell_registry.h"
 #include "plantcell_utils.h"
+#include "timer.h"
 #include "update.h"
 
 #include <cctype>
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 using namespace LAMMPS_NS;
@@ -43,19 +48,26 @@ using Registry = PlantCellRegistry;
 static const char STYLE[] = "Fix plantcell/drying";
 static const char CSV_HEADER[] =
     "state,X_nominal,time,P_T,P_mean,moisture,A,A_sd,D,D_sd,P,P_sd,R,R_sd,EL,EL_sd,C,C_sd,"
-    "area_change_last10pct,leaks,intrusions,density_deviation,density_rms\n";
+    "area_change_last10pct,leaks,intrusions,density_deviation,density_rms,steps,steady,window_dA,"
+    "window_dP\n";
 static const char CELLS_HEADER[] =
     "state,X_nominal,cell,internal,radial,cx,cy,A,D,P,R,EL,C,fluid_mass,X,P_mean\n";
+// 'steady': the pressure change of a cell is relative to max(|P|, this x P_T0), so that a cell
+// drained to (almost) zero pressure is not held by changes of a few Pa
+static constexpr double PRESSURE_FLOOR = 1e-3;
 
 /* ----------------------------------------------------------------------
-   fix ID group plantcell/drying states X1 X2 ... steps N [settle F] [hardening H]
-        [wall_mass scale|fixed] [water turgor|mass] [internal group-ID] [output file]
+   fix ID group plantcell/drying states X1 X2 ... steps N [settle F [first|all]]
+        [steady TOL WINDOW] [halt yes|no] [hardening H] [wall_mass scale|fixed]
+        [water turgor|mass] [internal group-ID] [output file]
 ------------------------------------------------------------------------- */
 
 FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), fluid(nullptr), steps_per_state(0), settle_fraction(0.25), hardening(0.0),
-    scale_wall_mass(1), water_mass(0), internal_group(-1), state(-1), state_start(0), prev_start(0),
-    last_step(-1), area_at_90(0.0), csv(nullptr), csv_cells(nullptr)
+    settle_first_only(0), scale_wall_mass(1), water_mass(0), internal_group(-1), state(-1),
+    state_start(0), prev_start(0), last_step(-1), area_at_90(0.0), steady_tol(0.0),
+    steady_window(0), halt_flag(-1), halted(0), window_ref(0), window_da(-1.0), window_dp(-1.0),
+    csv(nullptr), csv_cells(nullptr)
 {
   using namespace PlantCellUtils;
   int iarg = 3;
@@ -105,6 +117,26 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
       if (!(settle_fraction >= 0.0 && settle_fraction < 1.0))
         error->all(FLERR, "{}: settle (fraction of a state) must be in [0, 1), got {}", STYLE,
                    settle_fraction);
+      // optional: which states settle (all, the default, or the first only)
+      if (iarg + 2 < narg &&
+          (strcmp(arg[iarg + 2], "first") == 0 || strcmp(arg[iarg + 2], "all") == 0)) {
+        settle_first_only = (strcmp(arg[iarg + 2], "first") == 0) ? 1 : 0;
+        iarg++;
+      }
+    } else if (strcmp(key, "steady") == 0) {
+      steady_tol = numeric(FLERR, error, STYLE, "steady TOL", value(key));
+      if (!(steady_tol > 0.0 && steady_tol < 1.0))
+        error->all(FLERR, "{}: steady: tolerance TOL must be in (0, 1), got {}", STYLE, steady_tol);
+      if (iarg + 2 >= narg)
+        error->all(FLERR, "{}: keyword 'steady' needs TOL and WINDOW (steps)", STYLE);
+      const double w = numeric(FLERR, error, STYLE, "steady WINDOW", arg[iarg + 2]);
+      if (w != floor(w) || w < 1 || w > 1e15)
+        error->all(FLERR, "{}: steady: WINDOW (steps) must be an integer in [1, 1e15], got {}",
+                   STYLE, w);
+      steady_window = (bigint) w;
+      iarg++;
+    } else if (strcmp(key, "halt") == 0) {
+      halt_flag = either(key, "yes", "no");
     } else if (strcmp(key, "hardening") == 0) {
       hardening = numeric(FLERR, error, STYLE, "hardening", value(key));
       if (!(hardening >= 0.0 && hardening <= 1.0))
@@ -132,6 +164,19 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
                STYLE, arg[1]);
   if (steps_per_state == 0)
     error->all(FLERR, "{}: keyword 'states' needs 'steps' (steps per state)", STYLE);
+  if (halt_flag < 0) halt_flag = (steady_tol > 0.0) ? 1 : 0;
+  if (steady_tol > 0.0) {
+    if (steady_window > steps_per_state)
+      error->all(FLERR, "{}: steady: WINDOW {} is longer than a state's cap (steps {})", STYLE,
+                 steady_window, steps_per_state);
+    // the first check is at the end of the settling and contraction ramp: one window must fit
+    // between it and the cap, else the criterion could never end a state
+    for (int i = 0; i < MIN(2, (int) states.size()); i++)
+      if (ramp_end(i) + steady_window > steps_per_state)
+        error->all(FLERR,
+                   "{}: steady: WINDOW {} + state {}'s settling and ramp ({} steps) > cap {}",
+                   STYLE, steady_window, i + 1, ramp_end(i), steps_per_state);
+  }
   fluid =
       dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
   if (!fluid)
@@ -161,7 +206,7 @@ FixPlantCellDrying::~FixPlantCellDrying()
 
 int FixPlantCellDrying::setmask()
 {
-  return PRE_FORCE | END_OF_STEP;
+  return PRE_FORCE | END_OF_STEP | POST_RUN;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -210,9 +255,33 @@ void FixPlantCellDrying::init()
 
 /* ---------------------------------------------------------------------- */
 
-bigint FixPlantCellDrying::settle_steps() const
+bigint FixPlantCellDrying::settle_steps(int i) const
 {
+  if (settle_first_only && i > 0) return 0;
   return llround(settle_fraction * steps_per_state);
+}
+
+/* ----------------------------------------------------------------------
+   water mass: the steps over which state i's target mass is ramped (2 x settle, or half the
+   state without settling)
+------------------------------------------------------------------------- */
+
+double FixPlantCellDrying::mass_ramp(int i) const
+{
+  const double f = (settle_first_only && i > 0) ? 0.0 : settle_fraction;
+  return (f > 0.0) ? 2.0 * f * steps_per_state : 0.5 * steps_per_state;
+}
+
+/* ----------------------------------------------------------------------
+   steps into state i after which nothing of the schedule changes any more: the end of the
+   settling and contraction ramp, and with 'water mass' of the target mass ramp
+------------------------------------------------------------------------- */
+
+bigint FixPlantCellDrying::ramp_end(int i) const
+{
+  bigint k = 2 * settle_steps(i);
+  if (water_mass && i >= 1) k = MAX(k, (bigint) ceil(mass_ramp(i)));
+  return k;
 }
 
 /* ----------------------------------------------------------------------
@@ -227,14 +296,13 @@ double FixPlantCellDrying::cell_moisture(int i, int c) const
 
 /* ----------------------------------------------------------------------
    water mass: the fluid mass cell c should have at step k of state i >= 1, relative to the
-   first state's final mass: ramped linearly from the last state's X to this one's over the
-   settling and contraction ramp (2 x settle, or half the state without settling), then held
+   first state's final mass: ramped linearly from the last state's X to this one's over
+   mass_ramp(i) steps, then held
 ------------------------------------------------------------------------- */
 
 double FixPlantCellDrying::target_mass_ratio(int i, int c, bigint k) const
 {
-  const double ramp = (settle_fraction > 0.0) ? 2.0 * settle_fraction * steps_per_state
-                                              : 0.5 * steps_per_state;
+  const double ramp = mass_ramp(i);
   const double s = MIN(1.0, (double) k / MAX(1.0, ramp));
   const double x_prev = cell_moisture(i - 1, c), x_now = cell_moisture(i, c);
   return (x_prev + s * (x_now - x_prev)) / cell_moisture(0, c);
@@ -258,7 +326,7 @@ void FixPlantCellDrying::apply(bigint n)
   const bigint kprev = MIN(n - 1 - start, steps_per_state);
   Registry &cells = fluid->cells_rw();
   Registry::Schedule &s = cells.schedule_rw();
-  const bigint settle = settle_steps();
+  const bigint settle = settle_steps(i);
   if (settle > 0) {
     s.bending_on = s.contraction_on = (kprev >= settle) ? 1 : 0;
     s.contraction_scale = (kprev >= settle) ? MIN(1.0, (double) (kprev - settle) / settle) : 0.0;
@@ -367,13 +435,23 @@ void FixPlantCellDrying::start_state(int i)
     for (int k = 0; k < atom->nlocal; k++)
       if (atom->type[k] == wtype)
         atom->rmass[k] = atom->mass[wtype] * cell_moisture(i, atom->molecule[k]);
+    fluid->wall_mass_changed();    // 'dt auto': the step follows the lighter wall at once
   }
-  const bigint settle = settle_steps();
+  area_at_90 = 0.0;    // set at step round(0.9 N) of this state, if it gets there
+  window_ref = 0;
+  window_da = window_dp = -1.0;
+  const bigint settle = settle_steps(i);
   if (comm->me == 0)
     utils::logmesg(
-        lmp, "{}: state {} of {}: X/X0 = {:.4g}, P_T = {:.6g}, {} steps{}\n", STYLE, i + 1,
-        states.size(), states[i], states[i] * fluid->cells().turgor0(), steps_per_state,
-        settle > 0 ? fmt::format(" (first {} settling: bending and contraction off)", settle) : "");
+        lmp, "{}: state {} of {}: X/X0 = {:.4g}, P_T = {:.6g}, {}{} steps{}{}\n", STYLE, i + 1,
+        states.size(), states[i], states[i] * fluid->cells().turgor0(),
+        steady_tol > 0.0 ? "at most " : "", steps_per_state,
+        settle > 0 ? fmt::format(" (first {} settling: bending and contraction off)", settle) : "",
+        steady_tol > 0.0 ? fmt::format(", steady when no internal cell's area and mean pressure "
+                                       "change by more than {:.3g} over {} steps, checked from "
+                                       "step {} of the state",
+                                       steady_tol, steady_window, ramp_end(i))
+                         : "");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -381,11 +459,29 @@ void FixPlantCellDrying::start_state(int i)
 void FixPlantCellDrying::end_of_step()
 {
   const bigint n = update->ntimestep;
-  if (n == last_step) return;    // done already (a second 'run' starts at this step)
-  last_step = n;
-  if (state < 0 || state >= (int) states.size()) return;
-  const bigint k = n - state_start;
-  const bigint settle = settle_steps();
+  if (n != last_step) {    // else done already (a second 'run' starts at this step)
+    last_step = n;
+    if (state >= 0 && state < (int) states.size()) advance();
+  }
+  // as fix halt does: the run loop stops before its next step (all ranks: the state is global)
+  if (halt_flag && !halted && state >= (int) states.size()) {
+    halted = 1;
+    if (comm->me == 0)
+      utils::logmesg(lmp, "{}: run stopped at step {}: the schedule is complete (halt yes)\n",
+                     STYLE, n);
+    timer->force_timeout();
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the schedule at the end of step n: settling done, area at 90 %, the steady-state window,
+   the end of the state (at the criterion or at N steps) and the start of the next
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::advance()
+{
+  const bigint k = update->ntimestep - state_start;
+  const bigint settle = settle_steps(state);
   if (k == settle && settle > 0 && comm->me == 0)
     utils::logmesg(lmp,
                    "{}: state {}: settling done, bending on, contraction ramped in over {} "
@@ -396,22 +492,71 @@ void FixPlantCellDrying::end_of_step()
     fluid->cells().internal_means(std::vector<double>(), absolute, dummy);
     area_at_90 = absolute[Registry::Q_AREA];
   }
-  if (k == steps_per_state) {
-    end_state();
-    if (state + 1 < (int) states.size())
-      start_state(state + 1);
-    else {
-      state = (int) states.size();    // done: the last state's values stay
-      if (comm->me == 0) utils::logmesg(lmp, "{}: moisture schedule complete\n", STYLE);
-    }
+  bool steady = false;
+  if (steady_tol > 0.0 && k >= ramp_end(state) && (k - ramp_end(state)) % steady_window == 0)
+    steady = window_check();
+  if (!steady && k < steps_per_state) return;
+  end_state(steady);
+  if (state + 1 < (int) states.size()) {
+    start_state(state + 1);
+    if (steady_tol > 0.0 && ramp_end(state) == 0) window_check();    // its first reference
+  } else {
+    state = (int) states.size();    // done: the last state's values stay
+    if (comm->me == 0) utils::logmesg(lmp, "{}: moisture schedule complete\n", STYLE);
   }
 }
 
 /* ----------------------------------------------------------------------
-   end of a state: record (the first state is the fresh reference), check, report
+   'steady': each internal cell's area and mean pressure against the last check of this state;
+   true if none changed by TOL or more (relative; the pressure against max(|P|, floor)). The
+   first check of a state only records the values.
 ------------------------------------------------------------------------- */
 
-void FixPlantCellDrying::end_state()
+bool FixPlantCellDrying::window_check()
+{
+  const Registry &cells = fluid->cells();
+  const int ncell = cells.ncell();
+  const auto &g = cells.geometry();
+  const auto &internal = cells.schedule().internal;
+  const double floor = PRESSURE_FLOOR * cells.turgor0();
+  fluid->fluid_statistics();    // collective; once per step
+  window_area.resize(ncell + 1, 0.0);
+  window_pressure.resize(ncell + 1, 0.0);
+  double change[2] = {0.0, 0.0};    // largest |dA|/A, |dP|/max(|P|, floor)
+  for (int c = 1; c <= ncell; c++) {
+    if (!internal[c] || !(g.area[c] > 0.0)) continue;
+    const double a = g.area[c], p = fluid->mean_pressure(c);
+    const double a0 = window_area[c], p0 = window_pressure[c];
+    change[0] = MAX(change[0], a0 > 0.0 ? fabs(a - a0) / a0 : 1.0);
+    change[1] = MAX(change[1], fabs(p - p0) / MAX(fabs(p0), floor));
+    window_area[c] = a;
+    window_pressure[c] = p;
+  }
+  const bool compared = window_ref != 0;
+  window_ref = 1;
+  if (!compared) return false;
+  MPI_Bcast(change, 2, MPI_DOUBLE, 0, world);    // every rank decides alike
+  window_da = change[0];
+  window_dp = change[1];
+  return window_da < steady_tol && window_dp < steady_tol;
+}
+
+/* ----------------------------------------------------------------------
+   a run this fix stopped: later runs may run again (as fix halt's 'error continue')
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::post_run()
+{
+  if (halted) timer->reset_timeout();
+  halted = 0;
+}
+
+/* ----------------------------------------------------------------------
+   end of a state (by the steady-state criterion or at N steps): record (the first state is the
+   fresh reference), check, report
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::end_state(bool steady)
 {
   using R = Registry;
   Registry &cells = fluid->cells_rw();
@@ -427,7 +572,21 @@ void FixPlantCellDrying::end_state()
   double mean[R::NQ], sd[R::NQ], absolute[R::NQ], dummy[R::NQ];
   cells.internal_means(fresh, mean, sd);
   cells.internal_means(std::vector<double>(), absolute, dummy);
-  const double change = (area_at_90 > 0.0) ? (absolute[R::Q_AREA] - area_at_90) / area_at_90 : 0.0;
+  // a state that ended before 90 % of N (by the criterion) has no last-10 % change
+  const double change = (area_at_90 > 0.0) ? (absolute[R::Q_AREA] - area_at_90) / area_at_90
+                                           : std::numeric_limits<double>::quiet_NaN();
+  const bigint taken = update->ntimestep - state_start;
+  std::string how;
+  if (steady_tol > 0.0) {
+    const std::string last =
+        (window_da < 0.0) ? std::string("no window compared")
+                          : fmt::format("largest change over the last {} steps: |dA|/A = {:.2e}, "
+                                        "|dP|/P = {:.2e}",
+                                        steady_window, window_da, window_dp);
+    how = steady ? fmt::format(", steady (criterion: {} < {:.3g})", last, steady_tol)
+                 : fmt::format(", cap reached (criterion not met: {}, tolerance {:.3g})", last,
+                               steady_tol);
+  }
   const auto &g = cells.geometry();
   const auto &internal = cells.schedule().internal;
   double psum = 0.0, np = 0.0;
@@ -440,19 +599,21 @@ void FixPlantCellDrying::end_state()
   const double x = states[state];
   if (comm->me == 0) {
     utils::logmesg(lmp,
-                   "{}: end of state {} (X/X0 = {:.4g}): A/A0 = {:.4f} +- {:.4f}, D/D0 = {:.4f}, "
-                   "P/P0 = {:.4f}, R/R0 = {:.4f}, EL/EL0 = {:.4f}, C/C0 = {:.4f}, moisture "
-                   "(fluid mass) {:.4f}, mean P = {:.6g}, area change over the last 10 % {:.2e}, "
-                   "leaks {}, intrusions {}\n",
-                   STYLE, state + 1, x, mean[R::Q_AREA], sd[R::Q_AREA], mean[R::Q_DIAMETER],
-                   mean[R::Q_PERIMETER], mean[R::Q_ROUNDNESS], mean[R::Q_ELONGATION],
-                   mean[R::Q_COMPACTNESS], mean[R::Q_FLUID_MASS], pm, change, leaks, intrusions);
+                   "{}: end of state {} (X/X0 = {:.4g}) after {} steps{}: A/A0 = {:.4f} +- {:.4f}, "
+                   "D/D0 = {:.4f}, P/P0 = {:.4f}, R/R0 = {:.4f}, EL/EL0 = {:.4f}, C/C0 = {:.4f}, "
+                   "moisture (fluid mass) {:.4f}, mean P = {:.6g}, area change over the last 10 % "
+                   "{:.2e}, leaks {}, intrusions {}\n",
+                   STYLE, state + 1, x, taken, how, mean[R::Q_AREA], sd[R::Q_AREA],
+                   mean[R::Q_DIAMETER], mean[R::Q_PERIMETER], mean[R::Q_ROUNDNESS],
+                   mean[R::Q_ELONGATION], mean[R::Q_COMPACTNESS], mean[R::Q_FLUID_MASS], pm, change,
+                   leaks, intrusions);
     if (csv) {
       fmt::print(csv, "{},{},{},{},{},{}", state + 1, x, update->ntimestep * update->dt,
                  x * cells.turgor0(), pm, mean[R::Q_FLUID_MASS]);
       for (int k = 0; k < R::Q_FLUID_MASS; k++) fmt::print(csv, ",{},{}", mean[k], sd[k]);
-      fmt::print(csv, ",{},{},{},{},{}\n", change, leaks, intrusions, fluid->density_deviation(),
-                 fluid->density_rms());
+      fmt::print(csv, ",{},{},{},{},{},{},{},{},{}\n", change, leaks, intrusions,
+                 fluid->density_deviation(), fluid->density_rms(), taken, steady ? 1 : 0, window_da,
+                 window_dp);
       fflush(csv);
     }
     if (csv_cells) {
@@ -485,7 +646,8 @@ double FixPlantCellDrying::compute_vector(int n)
 }
 
 /* ----------------------------------------------------------------------
-   global restart: where the schedule is, per cell the radial position and the fresh reference
+   global restart: where the schedule is, per cell the radial position and the fresh reference,
+   and the last window check of the steady-state criterion
 ------------------------------------------------------------------------- */
 
 void FixPlantCellDrying::write_restart(FILE *fp)
@@ -501,6 +663,14 @@ void FixPlantCellDrying::write_restart(FILE *fp)
     buf.push_back(c < (int) radial.size() ? radial[c] : 0.0);
     for (int k = 0; k < Registry::NQ; k++)
       buf.push_back(fresh.empty() ? 0.0 : fresh[Registry::NQ * c + k]);
+  }
+  // 'steady': this state's last window check (its reference values and changes)
+  buf.push_back((double) window_ref);
+  buf.push_back(window_da);
+  buf.push_back(window_dp);
+  for (int c = 1; c <= ncell; c++) {
+    buf.push_back(c < (int) window_area.size() ? window_area[c] : 0.0);
+    buf.push_back(c < (int) window_pressure.size() ? window_pressure[c] : 0.0);
   }
   PlantCellUtils::write_restart_record(fp, buf);
 }
@@ -528,6 +698,15 @@ void FixPlantCellDrying::restart(char *buf)
       const double v = list[m++];
       if (have_fresh) fresh[Registry::NQ * c + k] = v;
     }
+  }
+  window_ref = (int) list[m++];
+  window_da = list[m++];
+  window_dp = list[m++];
+  window_area.assign(ncell + 1, 0.0);
+  window_pressure.assign(ncell + 1, 0.0);
+  for (int c = 1; c <= ncell; c++) {
+    window_area[c] = list[m++];
+    window_pressure[c] = list[m++];
   }
   if (state > (int) states.size())
     error->all(FLERR, "{}: restart file is at state {}, this schedule has {} states", STYLE,

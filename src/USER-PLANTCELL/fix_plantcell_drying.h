@@ -34,6 +34,7 @@ class FixPlantCellDrying : public Fix {
   void setup_pre_force(int) override;
   void pre_force(int) override;
   void end_of_step() override;
+  void post_run() override;
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
@@ -41,26 +42,40 @@ class FixPlantCellDrying : public Fix {
  protected:
   class FixPlantCellFluid *fluid;
   std::vector<double> states;    // X/X0 of each state
-  bigint steps_per_state;
+  bigint steps_per_state;        // N: the steps of a state, the cap of one with 'steady'
   double settle_fraction, hardening;
+  int settle_first_only;    // 'settle F first': only the first state settles
   int scale_wall_mass;
   int water_mass;    // 1: drain cells to X/X0 of their mass; 0: to their turgor (paper)
   int internal_group;
-  int state;                     // current state, -1 before the schedule, states.size() when done
-  bigint state_start;            // step at which it started
-  bigint prev_start;             // step at which the state before it started
-  bigint last_step;              // last step whose end_of_step() ran
-  double area_at_90;             // mean internal area at 90 % of the state
+  int state;             // current state, -1 before the schedule, states.size() when done
+  bigint state_start;    // step at which it started
+  bigint prev_start;     // step at which the state before it started
+  bigint last_step;      // last step whose end_of_step() ran
+  double area_at_90;     // mean internal area at 90 % of the state
+  // 'steady TOL WINDOW': a state ends once no internal cell's area and mean pressure changed
+  // by more than TOL (relative) over WINDOW steps; N is then the cap
+  double steady_tol;    // 0: off
+  bigint steady_window;
+  int halt_flag;                  // stop the run when the schedule is complete
+  int halted;                     // this fix forced the run to stop (undone in post_run)
+  int window_ref;                 // 1: window_area/pressure hold this state's last check
+  double window_da, window_dp;    // changes over the last window of the state, -1 none yet
+  std::vector<double> window_area, window_pressure;    // per cell, at the last check
   std::vector<double> radial;    // per cell: radial position in the tissue, 0 centre .. 1 edge
   std::string csv_path;
   FILE *csv, *csv_cells;
 
   void apply(bigint step);
   void start_state(int);
-  void end_state();
+  void advance();
+  void end_state(bool steady);
+  bool window_check();
   double cell_moisture(int i, int c) const;
   double target_mass_ratio(int i, int c, bigint k) const;
-  bigint settle_steps() const;
+  bigint settle_steps(int i) const;
+  double mass_ramp(int i) const;
+  bigint ramp_end(int i) const;
   void open_output(bool resume);
 };
 

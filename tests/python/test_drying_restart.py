@@ -7,6 +7,11 @@ continues it.
 
 Schedule: 7 cells, 48 wall particles per cell, X/X0 = 1.0, 0.8, 0.6 with 1000 steps of 3 ns
 per state (settling 250 steps, contraction ramp 250 steps).
+
+With 'steady' (states that end at the steady-state criterion): a single cell, X/X0 = 1.0, 0.8,
+0.6, 'settle 0.05 first steady 3e-4 1000', cap 100,000 steps per state (settling 5,000 steps
+in the first state only); restarted in the last window before the check that ends a state,
+so that the state's end depends on the reference values the restart file carries.
 """
 
 import csv
@@ -38,8 +43,9 @@ def assert_same_table(got, ref, rel):
     for rg, rr in zip(got, ref):
         for key in rr:
             floor = rel * 1e-4 if key in ("cx", "cy") else 1e-300
-            assert float(rg[key]) == pytest.approx(float(rr[key]), rel=rel, abs=floor), \
-                (rr["state"], key)
+            # nan: the area change over the last 10 % of a state that ended before 90 % of N
+            assert float(rg[key]) == pytest.approx(float(rr[key]), rel=rel, abs=floor,
+                                                   nan_ok=True), (rr["state"], key)
 
 
 def assert_same_tables(out, ref, rel=1e-8):
@@ -126,3 +132,56 @@ def test_data_file_mid_schedule_continues(tissue):
     finally:
         lmp.close()
     assert [r["state"] for r in rows(tmp / "cont.csv")] == ["1"]
+
+
+STEADY_CAP = 100000
+WINDOW = 1000
+
+
+def steady_fixes(csv_path):
+    """A single cell's schedule whose states end at the steady-state criterion."""
+    text = cs.schedule_fixes(csv_path, states=STATES, steps=STEADY_CAP, dt=4e-9)
+    assert f" output {csv_path}" in text
+    return text.replace(f" output {csv_path}",
+                        f" settle 0.05 first steady 3e-4 {WINDOW} output {csv_path}")
+
+
+@pytest.fixture(scope="module")
+def steady_cell(tmp_path_factory):
+    """The single cell's data file and the uninterrupted run's tables (every state ended by
+    the criterion, each after at least three windows)."""
+    tmp = tmp_path_factory.mktemp("steady")
+    data, _ = cs.make_cell(tmp, n_wall=48, rings=0)
+    run_fresh(cs.read_tissue_commands(data) + steady_fixes(tmp / "ref.csv"),
+              f"run {3 * STEADY_CAP} post no")
+    ref = (rows(tmp / "ref.csv"), rows(str(tmp / "ref.csv") + ".cells"))
+    assert [r["steady"] for r in ref[0]] == ["1", "1", "1"]
+    assert all(int(r["steps"]) >= 3 * WINDOW for r in ref[0])
+    return data, tmp, ref
+
+
+@pytest.mark.parametrize("state", [1, 2], ids=["state-1", "state-2"])
+def test_restart_in_the_last_window_of_a_steady_state(steady_cell, state):
+    """Restart half a window before the check at which the criterion ends state 1 (after its
+    settling and ramp) or state 2 (no settling): the check that ends the state compares with
+    the reference values of the check before the restart, which only the restart file holds.
+    The continued run ends every state at the step the uninterrupted run did, with the same
+    table to 1e-8, and halts when the schedule is complete."""
+    data, tmp, ref = steady_cell
+    steps = [int(r["steps"]) for r in ref[0]]
+    stop = sum(steps[:state]) - WINDOW // 2
+    where = f"state{state}"
+    out = tmp / f"{where}.csv"
+    restart = tmp / f"{where}.restart"
+    run_fresh(cs.read_tissue_commands(data) + steady_fixes(out), f"run {stop} post no",
+              f"write_restart {restart}", f"run {3 * WINDOW} post no")
+    lmp = pt.new_lammps()
+    try:
+        pt.run_commands(lmp, f"read_restart {restart}\nvariable pot getenv LAMMPS_POTENTIALS\n"
+                        f"include ${{pot}}/apple.plantcell\ninclude {data}.coeffs\n"
+                        + steady_fixes(out))
+        lmp.command(f"run {3 * STEADY_CAP - stop} post no")
+        assert lmp.extract_global("ntimestep") == sum(steps)
+    finally:
+        lmp.close()
+    assert_same_tables(out, ref)

@@ -4,6 +4,7 @@ input, and the 7-cell drying curves at 1 and 2 ranks. Restart of a schedule is i
 test_drying_restart.py."""
 
 import csv
+import re
 
 import numpy as np
 import pytest
@@ -117,6 +118,24 @@ BAD_FIX = [
     ("output run.csv", "keyword 'states' (the X/X0 list) is required"),
     ("steps 100", "keyword 'states' (the X/X0 list) is required"),
     ("states 1.0 steps 10 water wet", "water must be turgor or mass, got 'wet'"),
+    ("states 1.0 steps 10 steady 0 5", "steady: tolerance TOL must be in (0, 1), got 0"),
+    ("states 1.0 steps 10 steady -1e-3 5", "steady: tolerance TOL must be in (0, 1), got -0.001"),
+    ("states 1.0 steps 10 steady 1 5", "steady: tolerance TOL must be in (0, 1), got 1"),
+    ("states 1.0 steps 10 steady tight 5", "steady TOL must be a finite number, got 'tight'"),
+    ("states 1.0 steps 10 steady 1e-4", "keyword 'steady' needs TOL and WINDOW (steps)"),
+    ("states 1.0 steps 10 steady 1e-4 0", "steady: WINDOW (steps) must be an integer in [1, 1e15], "
+                                          "got 0"),
+    ("states 1.0 steps 10 steady 1e-4 2.5",
+     "WINDOW (steps) must be an integer in [1, 1e15], got 2.5"),
+    ("states 1.0 steps 10 steady 1e-4 halt", "steady WINDOW must be a finite number, got 'halt'"),
+    ("states 1.0 steps 100 settle 0 steady 1e-4 200",
+     "steady: WINDOW 200 is longer than a state's cap (steps 100)"),
+    ("states 1.0 steps 100 steady 1e-4 60",
+     "steady: WINDOW 60 + state 1's settling and ramp (50 steps) > cap 100"),
+    ("states 1.0 0.5 steps 100 settle 0 water mass steady 1e-4 60",
+     "WINDOW 60 + state 2's settling and ramp (50 steps) > cap 100"),
+    ("states 1.0 steps 10 halt maybe", "halt must be yes or no, got 'maybe'"),
+    ("states 1.0 steps 10 settle 0.25 second", "unknown keyword 'second'"),
 ]
 
 SCHEDULE_BOX = scenes.box_commands(SI, 50e-6, ntypes=2) + \
@@ -178,3 +197,220 @@ def test_tissue_curves_one_vs_two_ranks(tmp_path, water):
     d = pplot.read_run(tmp_path / "np1" / "run" / "t7.csv")
     pplot.add_prediction(tmp_path / "np1" / "run" / "t7.csv", d, n_wall=48)
     np.testing.assert_allclose(d["P"], d["P_predicted"], atol=0.02)
+
+
+# --- states that run to steady state: 'steady TOL WINDOW', the step cap, 'halt' ---------------
+
+def steady_deck(tmp_path, states, steps, extra):
+    """A single cell (48 wall particles, 128 fluid) under the schedule ``states`` with ``steps``
+    per state (the cap with 'steady') and the fix options ``extra``; dt 4 ns. Writes
+    run.csv and run.csv.cells in ``tmp_path``."""
+    data, _ = cs.make_cell(tmp_path, n_wall=48, rings=0)
+    return cs.read_tissue_commands(data) + f"""
+comm_modify vel yes
+neighbor 1e-6 bin
+neigh_modify delay 0 every 1 check yes
+fix fluid all plantcell/fluid wall 1 fluid 2 turgor 200e3 height 1e-4
+fix osmosis all plantcell/osmosis permeability 2.5e-6
+fix drying all plantcell/drying states {states} steps {steps} internal pc_internal &
+    output {tmp_path / 'run.csv'} {extra}
+fix nve all nve
+fix 2d all enforce2d
+timestep 4e-9
+"""
+
+
+def steady_cell(tmp_path, states, steps, extra, log=None):
+    """An in-process instance with :func:`steady_deck` read (log file ``log``, else none)."""
+    lmp = pt.new_lammps(["-log", str(log)] if log else None)
+    pt.run_commands(lmp, steady_deck(tmp_path, states, steps, extra))
+    return lmp
+
+
+def table(tmp_path):
+    with open(tmp_path / "run.csv") as f:
+        rows = list(csv.DictReader(f))
+    with open(tmp_path / "run.csv.cells") as f:
+        return rows, list(csv.DictReader(f))
+
+
+def k_wc_element(lmp):
+    """The contraction coefficient k_wc per wall element (N/m) the builder's coefficients set:
+    pc_k_wc_e where the builder defines it (wall laws per unit length), else Table 1's pc_k_wc."""
+    for name in ("pc_k_wc_e", "pc_k_wc"):
+        value = lmp.extract_variable(name)
+        if value is not None:
+            return value
+    raise AssertionError("no pc_k_wc_e or pc_k_wc variable")
+
+
+def closed_form_misses(cells, k_wc):
+    """How far a single cell's table is from the closed-form steady state of each state:
+    relative misses of (state 1) the mean pressure against P_T (eqn 19 drives the cell to its
+    turgor) and the diameter against the hoop balance at P_T (plantcell.scenes.cell), (state 2,
+    X/X0 = 0.6) the mean pressure against 0.6 P_T and the perimeter ratio against the wall law
+    with contraction at 0.6 P_T (plantcell.predict, fresh stretch from state 1)."""
+    from plantcell import predict, tissue
+    fresh, dried = cells
+    d_hoop, _ = cs.hoop_prediction(48, 200e3)
+    lam_t = float(fresh["P"]) / (6 * tissue.hexagon_side(150e-6))
+    ratio = (predict.perimeter_ratio(0.6, lam_t, n_wall=48, pressure=120e3, k_wc=k_wc)
+             / predict.perimeter_ratio(1.0, lam_t, n_wall=48, pressure=200e3, k_wc=k_wc))
+    return {"P_mean 1": abs(float(fresh["P_mean"]) / 200e3 - 1),
+            "D 1": abs(float(fresh["D"]) / d_hoop - 1),
+            "P_mean 2": abs(float(dried["P_mean"]) / 120e3 - 1),
+            "P/P0 2": abs(float(dried["P"]) / float(fresh["P"]) / ratio - 1)}
+
+
+STEADY_TOLERANCE = {"P_mean 1": 1e-3, "D 1": 5e-3, "P_mean 2": 1e-2, "P/P0 2": 5e-3}
+
+
+def test_steady_states_reach_the_closed_form(tmp_path):
+    """A single cell dried 1.0 -> 0.6 with 'steady 1e-4 2000' (the first state settling 7,500
+    steps), cap 150,000 steps per state: each state ends at the criterion well before the cap,
+    at the closed-form steady state (see closed_form_misses): the turgor reached to 0.1 % in
+    state 1 and to 1 % in state 2, the hoop balance's diameter and the wall law's perimeter
+    ratio to 0.5 % (measured: 0.3 %, 0.3 %; the pressure of state 2 to 1e-5 with the builder's
+    per-length wall laws, to 0.8 % with Table 1's per-element ones, whose dried cell buckles
+    and takes up water slowly: the criterion bounds the rate of change, not the distance to
+    the steady state). The same schedule with states of 3,000 steps (settle 0.25, no
+    criterion) misses every one by more than 3x its tolerance: cut short, the states are not
+    steady."""
+    misses = {}
+    for name, steps, extra in (("steady", 150000, "settle 0.05 first steady 1e-4 2000"),
+                               ("fixed", 3000, "settle 0.25")):
+        out = tmp_path / name
+        out.mkdir()
+        lmp = steady_cell(out, "1.0 0.6", steps, extra)
+        try:
+            lmp.command(f"run {2 * steps} post no")
+            end = lmp.extract_global("ntimestep")
+            k_wc = k_wc_element(lmp)
+        finally:
+            lmp.close()
+        rows, cells = table(out)
+        assert [int(r["leaks"]) for r in rows] == [0, 0]
+        if name == "steady":
+            assert [r["steady"] for r in rows] == ["1", "1"]
+            taken = [int(r["steps"]) for r in rows]
+            assert all(2 * 2000 < n < steps // 2 for n in taken), taken
+            assert end == sum(taken)                    # halted when the schedule completed
+            assert all(0 <= float(r[k]) < 1e-4 for r in rows for k in ("window_dA", "window_dP"))
+        misses[name] = closed_form_misses(cells, k_wc)
+    for key, tol in STEADY_TOLERANCE.items():
+        assert misses["steady"][key] < tol, (key, misses)
+    for key, tol in STEADY_TOLERANCE.items():
+        assert misses["fixed"][key] > 3 * tol, (key, misses["fixed"][key])
+
+
+def test_state_at_the_cap_reports_cap(tmp_path):
+    """A criterion that cannot be met (TOL 1e-9) within a cap of 3,000 steps: both states end at
+    the cap, the table says so (steps 3000, steady 0, the last window's changes > TOL) and so
+    does the log line; the run still halts when the schedule completes."""
+    log = tmp_path / "log.lammps"
+    lmp = steady_cell(tmp_path, "1.0 0.8", 3000, "settle 0.05 first steady 1e-9 500", log=log)
+    try:
+        lmp.command("run 10000 post no")
+        assert lmp.extract_global("ntimestep") == 6000
+    finally:
+        lmp.close()
+    rows, _ = table(tmp_path)
+    assert [(r["steps"], r["steady"]) for r in rows] == [("3000", "0"), ("3000", "0")]
+    assert all(float(r["window_dA"]) > 1e-9 or float(r["window_dP"]) > 1e-9 for r in rows)
+    text = log.read_text()
+    for i in (1, 2):
+        assert re.search(rf"end of state {i} \(X/X0 = [\d.]+\) after 3000 steps, cap reached "
+                         r"\(criterion not met: largest change over the last 500 steps", text)
+    assert "run stopped at step 6000: the schedule is complete (halt yes)" in text
+
+
+def state_ends(path, nstates):
+    """The step at which each state ended, from a 'fix print' of f_drying[1] every step (a
+    state ends at the end of the step that first prints the next state's number)."""
+    seen = {}
+    for line in path.read_text().splitlines():
+        if line.startswith("#"):
+            continue
+        step, current = line.split()
+        seen.setdefault(int(float(current)), int(step))
+    return [seen[i] for i in range(2, nstates + 2)]
+
+
+def test_steps_column_is_the_steps_taken_and_the_run_halts(tmp_path):
+    """Single cell, 1.0 0.8 0.6, 'steady 1e-3 500', cap 30,000: the steps column of every state
+    equals the steps between the state changes seen by a 'fix print' of f_drying[1] at every
+    step (and the time column, step x dt); the run of the upper bound 3 x 30,000 steps stops
+    when the last state ends (halt yes is the default with steady); a later run takes no step;
+    with 'halt no' the same schedule gives the same table and the run goes on to the bound."""
+    ends = {}
+    for halt in ("yes", "no"):
+        out = tmp_path / halt
+        out.mkdir()
+        lmp = steady_cell(out, "1.0 0.8 0.6", 30000,
+                          f"settle 0.05 first steady 1e-3 500 halt {halt}")
+        try:
+            lmp.command(f'fix trace all print 1 "$(step) $(f_drying[1])" file {out / "trace.txt"} '
+                        "screen no")
+            lmp.command("run 90000 post no")
+            ends[halt] = lmp.extract_global("ntimestep")
+            lmp.command("run 1000 post no")
+            after = lmp.extract_global("ntimestep")
+        finally:
+            lmp.close()
+        rows, _ = table(out)
+        steps = [int(r["steps"]) for r in rows]
+        assert [r["steady"] for r in rows] == ["1", "1", "1"]
+        assert all(0 < n < 30000 for n in steps)
+        boundaries = list(np.cumsum(steps))
+        assert state_ends(out / "trace.txt", 3) == boundaries
+        np.testing.assert_allclose([float(r["time"]) for r in rows], np.array(boundaries) * 4e-9,
+                                   rtol=1e-12)
+        if halt == "yes":
+            assert ends[halt] == boundaries[-1] == after      # halted; the next run took no step
+            first = rows
+        else:
+            assert ends[halt] == 90000 and after == 91000
+            assert [r["steps"] for r in rows] == [r["steps"] for r in first]
+            for r, f in zip(rows, first):
+                assert float(r["A"]) == pytest.approx(float(f["A"]), rel=1e-12)
+
+
+def test_fixed_states_report_their_steps(tmp_path):
+    """Without 'steady' a state runs exactly N steps as before: the table reports steps N,
+    steady 0 and no window (-1), and the run is not stopped at the end of the schedule."""
+    lmp = steady_cell(tmp_path, "1.0 0.8", 300, "")
+    try:
+        lmp.command("run 1000 post no")
+        assert lmp.extract_global("ntimestep") == 1000
+    finally:
+        lmp.close()
+    rows, _ = table(tmp_path)
+    assert [(r["steps"], r["steady"], r["window_dA"], r["window_dP"]) for r in rows] == \
+        [("300", "0", "-1", "-1")] * 2
+    assert all(np.isfinite(float(r["area_change_last10pct"])) for r in rows)
+
+
+@pytest.mark.mpi
+def test_steady_states_one_vs_two_ranks(tmp_path):
+    """The criterion decides alike on every rank (rank 0's changes are broadcast): the single
+    cell dried 1.0 -> 0.8 with 'steady 1e-4 2000' at 1 and 2 ranks ends both states at the
+    criterion and halts at the end of the schedule; the states take the same steps within a
+    window and end at the same area and pressure within 0.1 % (the runs are not bitwise equal:
+    the summation order differs between decompositions)."""
+    res = {}
+    for n in (1, 2):
+        wd = tmp_path / f"np{n}"
+        wd.mkdir()
+        deck = steady_deck(wd, "1.0 0.8", 150000, "settle 0.05 first steady 1e-4 2000")
+        pt.run_deck_mpi(deck + "run 300000\n", wd, n, dump=None)
+        rows, _ = table(wd)
+        log = (wd / "log.lammps").read_text()
+        end = sum(int(r["steps"]) for r in rows)
+        assert f"run stopped at step {end}: the schedule is complete" in log
+        assert [r["steady"] for r in rows] == ["1", "1"]
+        res[n] = rows
+    pt.assert_decomposed(tmp_path / "np2")
+    for r1, r2 in zip(res[1], res[2]):
+        assert abs(int(r1["steps"]) - int(r2["steps"])) <= 2000
+        for q in ("A", "P", "P_mean"):
+            assert float(r2[q]) == pytest.approx(float(r1[q]), rel=1e-3), q
