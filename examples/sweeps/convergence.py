@@ -10,7 +10,8 @@ measured pressure; A/A0 = (P/P0)^2 for the round cell). ``tissue``: per formulat
 the internal-cell means at each wall resolution N, the Richardson extrapolation from the three
 finest N (observed order p = log2 of the ratio of successive differences; with two, p = 2 is
 assumed), each N's error against it, and the case's core-seconds. Prints markdown and writes
-``<sweep>-convergence.csv`` beside the results file.
+``<sweep>-convergence.csv`` beside the results file; ``--chart PNG`` draws cost (core-seconds)
+against the largest error in A/A0, Pareto front marked, and writes ``<sweep>-chart.csv``.
 """
 
 import argparse
@@ -166,7 +167,8 @@ def main(argv=None):
     ap.add_argument("kind", choices=("cell", "tissue"))
     ap.add_argument("db", type=pathlib.Path)
     ap.add_argument("--chart", type=pathlib.Path,
-                    help="also draw the cost-error chart (PNG) and write its CSV beside it")
+                    help="also draw the cost-error chart (PNG); its CSV goes beside the results "
+                         "file, <sweep>-chart.csv")
     args = ap.parse_args(argv)
     if not args.db.is_file():
         ap.error(f"no results file {args.db}")
@@ -191,7 +193,8 @@ def main(argv=None):
         reference = ("the closed form" if args.kind == "cell"
                      else "the Richardson reference of its formulation")
         chart(points, args.chart, f"{args.db.stem}: error against {reference}")
-        with open(args.chart.with_suffix(".csv"), "w", newline="") as f:
+        with open(args.db.with_name(re.sub(r"\.sqlite$", "", args.db.name) + "-chart.csv"), "w",
+                  newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(points[0]))
             w.writeheader()
             w.writerows(points)

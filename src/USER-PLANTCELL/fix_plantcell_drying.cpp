@@ -11,7 +11,8 @@
    fluid mass that fix plantcell/osmosis drains it to. A state runs N steps, or with 'steady'
    until no internal cell's area and mean pressure change by more than TOL over a window (N is
    then the cap). At the end of each state: one log line, one row of the per-state table, and
-   the leak and intrusion counts; with 'halt' the run stops when the last state ends.
+   the leak and intrusion counts; with 'halt' the run stops when the last state ends ('halt
+   state': at the end of every state).
 
    Every value the forces of step n use is a function of n and of the steps at which the
    states started (apply(), called before the forces); those steps and the window references
@@ -58,7 +59,7 @@ static constexpr double PRESSURE_FLOOR = 1e-3;
 
 /* ----------------------------------------------------------------------
    fix ID group plantcell/drying states X1 X2 ... steps N [settle F [first|all]]
-        [steady TOL WINDOW] [halt yes|no] [hardening H] [wall_mass scale|fixed]
+        [steady TOL WINDOW] [halt yes|no|state] [hardening H] [wall_mass scale|fixed]
         [water turgor|mass] [internal group-ID] [output file]
 ------------------------------------------------------------------------- */
 
@@ -66,8 +67,8 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), fluid(nullptr), steps_per_state(0), settle_fraction(0.25), hardening(0.0),
     settle_first_only(0), scale_wall_mass(1), water_mass(0), internal_group(-1), state(-1),
     state_start(0), prev_start(0), last_step(-1), area_at_90(0.0), steady_tol(0.0),
-    steady_window(0), halt_flag(-1), halted(0), window_ref(0), window_da(-1.0), window_dp(-1.0),
-    csv(nullptr), csv_cells(nullptr)
+    steady_window(0), halt_flag(-1), halted(0), last_end(-1), halt_step(-1), window_ref(0),
+    window_da(-1.0), window_dp(-1.0), csv(nullptr), csv_cells(nullptr)
 {
   using namespace PlantCellUtils;
   int iarg = 3;
@@ -136,7 +137,13 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
       steady_window = (bigint) w;
       iarg++;
     } else if (strcmp(key, "halt") == 0) {
-      halt_flag = either(key, "yes", "no");
+      const char *v = value(key);
+      if (strcmp(v, "state") == 0)
+        halt_flag = HALT_STATE;
+      else if (strcmp(v, "yes") == 0 || strcmp(v, "no") == 0)
+        halt_flag = (strcmp(v, "yes") == 0) ? 1 : 0;
+      else
+        error->all(FLERR, "{}: halt must be yes, no or state, got '{}'", STYLE, v);
     } else if (strcmp(key, "hardening") == 0) {
       hardening = numeric(FLERR, error, STYLE, "hardening", value(key));
       if (!(hardening >= 0.0 && hardening <= 1.0))
@@ -463,12 +470,18 @@ void FixPlantCellDrying::end_of_step()
     last_step = n;
     if (state >= 0 && state < (int) states.size()) advance();
   }
-  // as fix halt does: the run loop stops before its next step (all ranks: the state is global)
-  if (halt_flag && !halted && state >= (int) states.size()) {
+  // as fix halt does: the run loop stops before its next step (all ranks: the state is global).
+  // 'halt state': also at the end of every state, once (not again at the next run's setup)
+  const bool complete = state >= (int) states.size();
+  const bool ended_now = (halt_flag == HALT_STATE && last_end == n && n != halt_step);
+  if (halt_flag && !halted && (complete || ended_now)) {
     halted = 1;
+    halt_step = n;
     if (comm->me == 0)
-      utils::logmesg(lmp, "{}: run stopped at step {}: the schedule is complete (halt yes)\n",
-                     STYLE, n);
+      utils::logmesg(lmp, "{}: run stopped at step {}: {}\n", STYLE, n,
+                     complete ? (halt_flag == HALT_STATE ? "the schedule is complete (halt state)"
+                                                         : "the schedule is complete (halt yes)")
+                              : "a state ended (halt state)");
     timer->force_timeout();
   }
 }
@@ -558,6 +571,7 @@ void FixPlantCellDrying::post_run()
 
 void FixPlantCellDrying::end_state(bool steady)
 {
+  last_end = update->ntimestep;
   using R = Registry;
   Registry &cells = fluid->cells_rw();
   const int ncell = cells.ncell();
@@ -608,7 +622,7 @@ void FixPlantCellDrying::end_state(bool steady)
                    mean[R::Q_ELONGATION], mean[R::Q_COMPACTNESS], mean[R::Q_FLUID_MASS], pm, change,
                    leaks, intrusions);
     if (csv) {
-      fmt::print(csv, "{},{},{},{},{},{}", state + 1, x, update->ntimestep * update->dt,
+      fmt::print(csv, "{},{},{},{},{},{}", state + 1, x, fluid->elapsed_time(),
                  x * cells.turgor0(), pm, mean[R::Q_FLUID_MASS]);
       for (int k = 0; k < R::Q_FLUID_MASS; k++) fmt::print(csv, ",{},{}", mean[k], sd[k]);
       fmt::print(csv, ",{},{},{},{},{},{},{},{},{}\n", change, leaks, intrusions,

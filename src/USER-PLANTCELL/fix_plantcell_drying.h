@@ -57,8 +57,12 @@ class FixPlantCellDrying : public Fix {
   // by more than TOL (relative) over WINDOW steps; N is then the cap
   double steady_tol;    // 0: off
   bigint steady_window;
-  int halt_flag;                  // stop the run when the schedule is complete
+  enum { HALT_STATE = 2 };
+  int halt_flag;                  // 1: stop the run when the schedule is complete, 2: also at
+                                  // the end of every state
   int halted;                     // this fix forced the run to stop (undone in post_run)
+  bigint last_end;                // step at which the last state ended
+  bigint halt_step;               // step at which this fix last stopped a run
   int window_ref;                 // 1: window_area/pressure hold this state's last check
   double window_da, window_dp;    // changes over the last window of the state, -1 none yet
   std::vector<double> window_area, window_pressure;    // per cell, at the last check

@@ -31,6 +31,7 @@
 #include "plantcell_polygon.h"
 #include "plantcell_registry.h"
 #include "plantcell_sph_kernel.h"
+#include "plantcell_time_step.h"
 #include "plantcell_utils.h"
 #include "plantcell_wall_geometry.h"
 #include "update.h"
@@ -46,16 +47,17 @@ static const char *const ATOM_COLUMNS[] = {"pc_rhostar", "pc_drhostar", "pc_visc
 
 /* ----------------------------------------------------------------------
    fix ID group plantcell/fluid fluid Tf height Z0 [wall Tw] [turgor P_T] [beta B]
-                                [check N] [density_tolerance d]
+                                [check N] [density_tolerance d] [dt fixed|auto F]
 ------------------------------------------------------------------------- */
 
 FixPlantCellFluid::FixPlantCellFluid(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), ftype(0), wtype(0), beta(0.5), rho_ref(0.0), k_mod(0.0), dtf(0.0),
     check_every(100), leaks_last(0), max_deviation(0.0), rms_density(0.0), stats_step(-1), irho(-1),
-    idrho(-1), ivisc(-1), registry(nullptr), geometry(nullptr), checks(nullptr), osmosis(nullptr)
+    idrho(-1), ivisc(-1), registry(nullptr), geometry(nullptr), checks(nullptr), osmosis(nullptr),
+    time_step(nullptr), elapsed(0.0), restored_dt(0.0)
 {
   using namespace PlantCellUtils;
-  double turgor = 0.0, z0 = 0.0, density_tol = 0.05;
+  double turgor = 0.0, z0 = 0.0, density_tol = 0.05, dt_safety = 0.0;
   int iarg = 3;
   auto value = [&](const char *key) -> const char * {
     if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword '{}' needs a value", STYLE, key);
@@ -89,6 +91,21 @@ FixPlantCellFluid::FixPlantCellFluid(LAMMPS *_lmp, int narg, char **arg) :
       density_tol = numeric(FLERR, error, STYLE, "density_tolerance", value(key));
       if (!(density_tol > 0.0 && density_tol < 1.0))
         error->all(FLERR, "{}: density_tolerance must be in (0, 1), got {}", STYLE, density_tol);
+    } else if (strcmp(key, "dt") == 0) {
+      const char *v = value(key);
+      if (strcmp(v, "auto") == 0) {
+        if (iarg + 2 >= narg)
+          error->all(FLERR, "{}: 'dt auto' needs a safety factor F (dt = F x the smallest "
+                     "bound), e.g. 'dt auto 0.7'", STYLE);
+        dt_safety = numeric(FLERR, error, STYLE, "dt auto", arg[iarg + 2]);
+        if (!(dt_safety > 0.0 && dt_safety <= 1.0))
+          error->all(FLERR, "{}: dt auto safety factor must be in (0, 1], got {}", STYLE,
+                     arg[iarg + 2]);
+        iarg++;
+      } else if (strcmp(v, "fixed") == 0)
+        dt_safety = 0.0;
+      else
+        error->all(FLERR, "{}: dt must be 'fixed' or 'auto F', got '{}'", STYLE, v);
     } else
       error->all(FLERR, "{}: unknown keyword '{}' (see doc/fix_plantcell_fluid.rst)", STYLE, key);
     iarg += 2;
@@ -123,6 +140,7 @@ FixPlantCellFluid::FixPlantCellFluid(LAMMPS *_lmp, int narg, char **arg) :
         auto wall = dynamic_cast<BondPlantCellWall *>(force->bond_match("plantcell/wall"));
         return wall ? wall->max_turgor(r0) : HUGE_VAL;
       });
+  if (dt_safety > 0.0) time_step = new PlantCellTimeStep(lmp, STYLE, dt_safety);
   ncell_grow();
 
   restart_global = 1;
@@ -155,6 +173,7 @@ FixPlantCellFluid::~FixPlantCellFluid()
 {
   delete checks;
   delete force_state;
+  delete time_step;
   delete geometry;
   delete registry;
 }
@@ -296,6 +315,9 @@ PlantCellStability::Bounds FixPlantCellFluid::bounds()
 
 void FixPlantCellFluid::setup(int /*vflag*/)
 {
+  // 'dt auto' continued from a restart file: its dt, whatever 'timestep' the input re-issued
+  if (time_step && restored_dt > 0.0 && restored_dt != update->dt) time_step->set(restored_dt);
+  restored_dt = 0.0;
   const PlantCellStability::Bounds b = bounds();
   if (comm->me == 0)
     utils::logmesg(lmp,
@@ -357,6 +379,7 @@ void FixPlantCellFluid::pre_force(int /*vflag*/)
 
 void FixPlantCellFluid::final_integrate()
 {
+  elapsed += update->dt;
   double *rs = rhostar(), *drs = drhostar();
   double *rmass = atom->rmass;
   int *type = atom->type;
@@ -379,6 +402,9 @@ void FixPlantCellFluid::final_integrate()
 void FixPlantCellFluid::end_of_step()
 {
   checks->check_motion(*registry);
+  if (time_step && update->ntimestep % PlantCellTimeStep::INTERVAL == 0)
+    time_step->adjust(bounds(), update->ntimestep == update->firststep ? "first step"
+                                                                       : "every 100 steps");
   if (check_every > 0 && update->ntimestep % check_every == 0) {
     leaks_last = checks->count_leaks(registry->ncell());
     if (leaks_last > 0)
@@ -387,6 +413,15 @@ void FixPlantCellFluid::end_of_step()
                                        "at step {}",
                                        STYLE, leaks_last, update->ntimestep));
   }
+}
+
+/* ----------------------------------------------------------------------
+   fix plantcell/drying changed the wall mass: with 'dt auto', the step follows at once
+------------------------------------------------------------------------- */
+
+void FixPlantCellFluid::wall_mass_changed()
+{
+  if (time_step) time_step->adjust(bounds(), "the wall mass changed");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -490,7 +525,8 @@ void FixPlantCellFluid::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
   const auto &g = registry->geometry();
-  std::vector<double> buf = {(double) registry->ncell(), (double) force_state->step()};
+  std::vector<double> buf = {(double) registry->ncell(), (double) force_state->step(), elapsed,
+                             update->dt};
   for (int c = 1; c <= registry->ncell(); c++)
     buf.insert(buf.end(), {g.perimeter0[c], g.diameter0[c], g.ref_x[c], g.ref_y[c]});
   PlantCellUtils::write_restart_record(fp, buf);
@@ -503,8 +539,10 @@ void FixPlantCellFluid::restart(char *buf)
   if (n != registry->ncell())
     error->all(FLERR, "{}: restart file has {} cells, this system {}", STYLE, n, registry->ncell());
   force_state->set_step((bigint) list[1]);
+  elapsed = list[2];
+  restored_dt = list[3];
   auto &g = registry->geometry_rw();
-  for (int c = 1, m = 2; c <= n; c++) {
+  for (int c = 1, m = 4; c <= n; c++) {
     g.perimeter0[c] = list[m++];
     g.diameter0[c] = list[m++];
     g.ref_x[c] = list[m++];

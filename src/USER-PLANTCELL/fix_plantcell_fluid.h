@@ -71,6 +71,10 @@ class FixPlantCellFluid : public Fix {
   double density_deviation() const { return max_deviation; }
   int ncell_grow();    // grow the registry to the largest molecule ID; returns the count
   struct PlantCellStability::Bounds bounds();    // time-step bounds now (collective)
+  void wall_mass_changed();    // fix plantcell/drying scaled the wall masses (collective)
+  // simulated time since the first run's setup: the sum of the steps' dt (with 'dt auto' dt
+  // changes; LAMMPS 29Sep2021 keeps no elapsed time in restart files), continued by restarts
+  double elapsed_time() const { return elapsed; }
 
   // per-cell array columns
   enum {
@@ -98,6 +102,9 @@ class FixPlantCellFluid : public Fix {
   class FixPlantCellOsmosis *osmosis;
   std::vector<double> p_mean, dm;
   class PlantCellForceState *force_state;
+  class PlantCellTimeStep *time_step;    // 'dt auto F', else null
+  double elapsed;                        // see elapsed_time()
+  double restored_dt;                    // 'dt auto': the restart file's dt, until setup
 
   void fetch_atom_state();
 };

@@ -17,6 +17,7 @@
 #include "domain.h"
 #include "neigh_request.h"
 #include "neighbor.h"
+#include "output.h"
 
 #ifndef LAMMPS_VERSION_NUMBER
 #error "PLANTCELL: LAMMPS_VERSION_NUMBER (yyyymmdd) is not defined; rerun the package's Install.sh"
@@ -99,6 +100,17 @@ namespace PlantCellCompat {
     domain->minimum_image(FLERR, dx, dy, dz);
 #else
     domain->minimum_image(dx, dy, dz);
+#endif
+  }
+
+  // newer LAMMPS (2Aug2023 and 4Feb2025, not 29Sep2021) let output refresh its time-based
+  // intervals when dt changes (fix dt/reset calls it)
+  inline void output_reset_dt(Output *output)
+  {
+#if LAMMPS_VERSION_NUMBER >= 20230802
+    output->reset_dt();
+#else
+    (void) output;
 #endif
   }
 

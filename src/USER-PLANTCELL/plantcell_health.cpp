@@ -23,6 +23,11 @@
 
 using namespace LAMMPS_NS;
 
+// dt / smallest bound up to which every case of the stability map of a drying cell ran
+// (examples/sweeps/stability-cell.toml: fixed dt stable at 0.5-0.75 of the driest state's
+// bound, 'dt auto 0.7' stable at 24, 48 and 96 wall particles, 0.85 not at 24)
+static constexpr double STABLE_FRACTION = 0.7;
+
 /* ---------------------------------------------------------------------- */
 
 PlantCellHealth::PlantCellHealth(LAMMPS *_lmp, const char *_style, PlantCellWallGeometry *_geometry,
@@ -47,6 +52,13 @@ std::string PlantCellHealth::likely_cause(const PlantCellRegistry &cells)
     return fmt::format("the time step {:.4g} exceeds the {:.4g} bound of the {}: reduce dt "
                        "(bounds: fluid {:.3g}, viscous {:.3g}, wall {:.3g})",
                        dt, b.smallest(), b.binding(), b.fluid, b.viscous, b.wall);
+  if (dt > STABLE_FRACTION * b.smallest())
+    return fmt::format("the time step {:.4g} is {:.2f} x the {:.4g} bound of the {}; drying "
+                       "runs are stable up to about {} x it (the stability map, "
+                       "doc/fix_plantcell_fluid.rst): reduce dt, or use 'dt auto {}' "
+                       "(bounds: fluid {:.3g}, viscous {:.3g}, wall {:.3g})",
+                       dt, dt / b.smallest(), b.smallest(), b.binding(), STABLE_FRACTION,
+                       STABLE_FRACTION, b.fluid, b.viscous, b.wall);
   const auto &g = cells.geometry();
   double stretch = 0.0;
   int cell = 0;
@@ -85,9 +97,8 @@ void PlantCellHealth::check_step(const PlantCellWallGeometry::Deviation &dev,
     MPI_Allreduce(MPI_IN_PLACE, &blowup, 1, MPI_INT, MPI_MAX, world);
     const std::string cause = blowup ? likely_cause(cells) : std::string();    // collective
     const std::string &mine = cells.failure();
-    PlantCellUtils::error_if_any(FLERR, lmp,
-                                 (mine.empty() || !cells.failure_is_blowup()) ? mine
-                                                                              : mine + ": " + cause);
+    const bool add_cause = !mine.empty() && cells.failure_is_blowup();
+    PlantCellUtils::error_if_any(FLERR, lmp, add_cause ? mine + ": " + cause : mine);
   }
   if (dev.value >= PlantCellWallGeometry::NONFINITE)
     PlantCellUtils::stop(FLERR, lmp,

@@ -92,6 +92,35 @@ def test_restart_continues_the_schedule(tissue, stop):
     assert_same_tables(out, ref)
 
 
+@pytest.fixture(scope="module")
+def auto_tissue(tmp_path_factory):
+    """As ``tissue`` with 'dt auto 0.7': the uninterrupted run's tables."""
+    tmp = tmp_path_factory.mktemp("restart-auto")
+    data, _ = cs.make_cell(tmp, n_wall=48, rings=1)
+    run_fresh(cs.read_tissue_commands(data) + auto_fixes(tmp / "ref.csv"), f"run {TOTAL} post no")
+    return data, tmp, (rows(tmp / "ref.csv"), rows(str(tmp / "ref.csv") + ".cells"))
+
+
+def auto_fixes(csv_path):
+    return cs.schedule_fixes(csv_path, states=STATES, steps=STEPS, fluid_options="dt auto 0.7")
+
+
+@pytest.mark.parametrize("stop", [150, STEPS], ids=["between-checks", "state-boundary"])
+def test_restart_with_automatic_time_step(auto_tissue, stop):
+    """dt is set at fixed steps (every 100, and when a state changes the wall mass) and is in
+    the restart file: a restart between two checks or where the wall mass changes continues
+    with the uninterrupted run's steps."""
+    data, tmp, ref = auto_tissue
+    out = tmp / f"stop{stop}.csv"
+    restart = tmp / f"stop{stop}.restart"
+    run_fresh(cs.read_tissue_commands(data) + auto_fixes(out), f"run {stop} post no",
+              f"write_restart {restart}")
+    run_fresh(f"read_restart {restart}\nvariable pot getenv LAMMPS_POTENTIALS\n"
+              f"include ${{pot}}/apple.plantcell\ninclude {data}.coeffs\n" + auto_fixes(out),
+              f"run {TOTAL - stop} post no")
+    assert_same_tables(out, ref)
+
+
 def test_two_runs_equal_one(tissue):
     """run N + run N = run 2N, to the round-off of the neighbour-list rebuild at the second
     run's setup (the schedule's values for a step depend on the step alone)."""

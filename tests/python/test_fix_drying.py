@@ -134,7 +134,7 @@ BAD_FIX = [
      "steady: WINDOW 60 + state 1's settling and ramp (50 steps) > cap 100"),
     ("states 1.0 0.5 steps 100 settle 0 water mass steady 1e-4 60",
      "WINDOW 60 + state 2's settling and ramp (50 steps) > cap 100"),
-    ("states 1.0 steps 10 halt maybe", "halt must be yes or no, got 'maybe'"),
+    ("states 1.0 steps 10 halt maybe", "halt must be yes, no or state, got 'maybe'"),
     ("states 1.0 steps 10 settle 0.25 second", "unknown keyword 'second'"),
 ]
 
@@ -414,3 +414,32 @@ def test_steady_states_one_vs_two_ranks(tmp_path):
         assert abs(int(r1["steps"]) - int(r2["steps"])) <= 2000
         for q in ("A", "P", "P_mean"):
             assert float(r2[q]) == pytest.approx(float(r1[q]), rel=1e-3), q
+
+
+def test_halt_state_stops_each_run_where_its_state_ends(tmp_path):
+    """'halt state': each 'run' of the upper bound stops at the step at which a state ends
+    (the steps column's running sum), the next run goes on to the next state's end, and the
+    table equals that of one run ('halt yes'): a run continued at the step another stopped
+    at is exact. After the last state the loop's condition, f_drying[1] > 3, holds."""
+    tables = {}
+    for halt in ("yes", "state"):
+        out = tmp_path / halt
+        out.mkdir()
+        lmp = steady_cell(out, "1.0 0.8 0.6", 30000,
+                          f"settle 0.05 first steady 1e-3 500 halt {halt}")
+        try:
+            stops = []
+            for _ in range(3 if halt == "state" else 1):
+                lmp.command("run 90000 post no")
+                stops.append(lmp.extract_global("ntimestep"))
+            current = lmp.extract_fix("drying", 0, 1, 0)
+        finally:
+            lmp.close()
+        rows, _ = table(out)
+        tables[halt] = rows
+        boundaries = list(np.cumsum([int(r["steps"]) for r in rows]))
+        assert stops == (boundaries if halt == "state" else boundaries[-1:])
+        assert current == 4
+    for r, f in zip(tables["state"], tables["yes"]):
+        for key in ("steps", "A", "P", "time", "P_mean"):
+            assert float(r[key]) == pytest.approx(float(f[key]), rel=1e-10), key

@@ -65,6 +65,11 @@ FIX_BAD = [
     ("fix d all plantcell/fluid fluid 1 height 1e-4 colour red", "unknown keyword 'colour'"),
     ("fix d all plantcell/fluid fluid 1 height 1e-4 density_tolerance 2", "density_tolerance must be in (0, 1)"),
     ("fix d all plantcell/fluid fluid 1 height", "keyword 'height' needs a value"),
+    ("fix d all plantcell/fluid fluid 1 height 1e-4 dt auto", "'dt auto' needs a safety factor F"),
+    ("fix d all plantcell/fluid fluid 1 height 1e-4 dt auto 0", "dt auto safety factor must be in (0, 1], got 0"),
+    ("fix d all plantcell/fluid fluid 1 height 1e-4 dt auto 1.5", "dt auto safety factor must be in (0, 1], got 1.5"),
+    ("fix d all plantcell/fluid fluid 1 height 1e-4 dt auto x", "dt auto"),
+    ("fix d all plantcell/fluid fluid 1 height 1e-4 dt adaptive", "dt must be 'fixed' or 'auto F', got 'adaptive'"),
 ]
 
 

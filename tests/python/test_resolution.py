@@ -30,6 +30,8 @@ def dried_cell(tmp_path, n_wall, formulation="length"):
             f"variable dt index {dt!r}\nvariable steps index {steps}\n"
             "variable states index \"1.0 0.3\"\nvariable nstates index 2\n"
             f"variable images index no\nvariable formulation index {formulation}\n"
+            # states of fixed length, each settling a quarter (as measured in the Howto)
+            "variable steady_tol index 0\nvariable settle index 0.25\n"
             + (cs.ROOT / "examples" / "common" / "drying.in").read_text())
     wd = tmp_path / f"n{n_wall}-{formulation}"
     pt.run_deck_mpi(deck, wd, 1, dump=None)

@@ -85,7 +85,8 @@ def test_wall_blows_up_in_the_driest_state(tmp_path, nprocs):
     # 7.24 ns. Without the motion check, a wall particle leaves the box ("Bond atoms missing")
     deck = ("variable name index cell\nvariable rings index 0\nvariable nwall index 24\n"
             "variable dt index 8e-9\nvariable steps index 30000\nvariable images index no\n"
-            "variable formulation index paper\n"
+            "variable formulation index paper\nvariable steady_tol index 0\n"
+            "variable settle index 0.25\n"
             + (cs.ROOT / "examples" / "common" / "drying.in").read_text())
     log, _ = run_failing(tmp_path, nprocs, deck=deck)
     assert_stopped(log, "Fix plantcell/fluid:", "more than the neighbour skin", "blowing up",

@@ -47,6 +47,17 @@ def read_cells(path, columns=CELLS_COLUMNS):
     return cli.read_csv(path, columns, what="fix plantcell/drying .cells file")
 
 
+def k_wc_length(path):
+    """The contraction per unit wall length of a run whose builder wrote the wall laws per
+    unit length (``<name>.data.coeffs`` beside ``<name>.csv`` says ``pc_formulation string
+    length``), else None (Table 1's k_wc per element, formulation 'paper' or an older file)."""
+    from . import params
+    coeffs = pathlib.Path(path).with_suffix(".data.coeffs")
+    if coeffs.is_file() and "pc_formulation string length" in coeffs.read_text():
+        return params.read()[0]["pc_k_wc_L"]
+    return None
+
+
 def add_prediction(path, d, n_wall, d0=150e-6):
     """Add 'P_predicted' (the wall law's P/P0, see plantcell.predict) to a run's data, from the
     fresh internal-cell perimeters in the run's .cells file and each state's mean pressure."""
@@ -63,10 +74,12 @@ def add_prediction(path, d, n_wall, d0=150e-6):
         raise ValueError(f"{cells_path}: no internal cell in state 1 (the fresh state)")
     p0 = 6.0 * tissue.hexagon_side(d0)               # the builder's hexagon perimeter
     lam_t = float(np.mean([float(r["P"]) for r in rows])) / p0
+    kw = {"k_wc_length": k_wc_length(path)}
     # at the pressure each state measured (its turgor with 'water turgor', about 0 for drained
     # cells with 'water mass')
-    fresh = predict.perimeter_ratio(1.0, lam_t, n_wall=n_wall, d0=d0, pressure=d["P_mean"][0])
-    d["P_predicted"] = np.array([predict.perimeter_ratio(x, lam_t, n_wall=n_wall, d0=d0, pressure=p)
+    fresh = predict.perimeter_ratio(1.0, lam_t, n_wall=n_wall, d0=d0, pressure=d["P_mean"][0], **kw)
+    d["P_predicted"] = np.array([predict.perimeter_ratio(x, lam_t, n_wall=n_wall, d0=d0, pressure=p,
+                                                         **kw)
                                  / fresh for x, p in zip(d["X_nominal"], d["P_mean"])])
     return lam_t
 

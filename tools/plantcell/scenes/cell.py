@@ -88,7 +88,7 @@ def hoop_prediction(n_wall, p, z0=100e-6, g=18e6, t0=6e-6, d0=150e-6, beta=0.5):
     return math.sqrt(4 * area / math.pi), lam
 
 
-def schedule_fixes(csv_path, states="1.0 0.8 0.6", steps=1000, dt=3e-9):
+def schedule_fixes(csv_path, states="1.0 0.8 0.6", steps=1000, dt=3e-9, fluid_options=""):
     """The 7-cell tissue's fixes and settings for a short drying schedule (what a deck re-issues
     after read_restart). The lists are rebuilt as soon as a particle moved half the skin, so
     no list misses a pair: with stale lists (LAMMPS' default delay of 10 steps) two runs that
@@ -97,7 +97,7 @@ def schedule_fixes(csv_path, states="1.0 0.8 0.6", steps=1000, dt=3e-9):
 comm_modify vel yes
 neighbor 1e-6 bin
 neigh_modify delay 0 every 1 check yes
-fix fluid all plantcell/fluid wall 1 fluid 2 turgor 200e3 height 1e-4
+fix fluid all plantcell/fluid wall 1 fluid 2 turgor 200e3 height 1e-4 {fluid_options}
 fix osmosis all plantcell/osmosis permeability 2.5e-6
 fix drying all plantcell/drying states {states} steps {steps} internal pc_internal output {csv_path}
 fix nve all nve
