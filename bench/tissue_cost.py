@@ -60,8 +60,11 @@ def tissue_deck(warmup, steps, recipe=RECIPE):
     text = TISSUE.read_text().replace("../common/drying.in", str(recipe))
     if str(recipe) not in text:
         raise SystemExit(f"{TISSUE} does not include ../common/drying.in any more")
+    # the recipe's defaults run states to steady state with dt auto and one settling state;
+    # here: states of fixed length, each settling a quarter, at the examples' former 2 ns
     head = (f"variable nstates index 0\nvariable images index no\n"
-            f"variable steps index {4 * warmup}\nvariable thermo_every index 1000000000\n")
+            f"variable steps index {4 * warmup}\nvariable thermo_every index 1000000000\n"
+            "variable steady_tol index 0\nvariable settle index 0.25\nvariable dt index 2e-9\n")
     return head + text + f"\nrun {warmup}\nrun {steps}\n"
 
 

@@ -1,18 +1,21 @@
 #!/usr/bin/env bash
 # The README's main job: the 19-cell tissue dried from X/X0 = 1.0 to 0.3.
 # Expects build/env.sh to be sourced (tools/run demo does that).
-#   examples/demo.sh          full resolution (96 wall particles per cell), 2 MPI ranks
-#   examples/demo.sh quick    reduced resolution (48 per cell), for a quick look
+#   examples/demo.sh [quick]  48 wall particles per cell, 2 MPI ranks: within 1 % of the
+#                             converged answer (README, "Accuracy, cost and the time step")
+#   examples/demo.sh full     96 per cell (0.1 %; finer walls in the pictures), ~10 x the cost
+# The deck's defaults (examples/common/drying.in): each state runs to steady state, the time
+# step is chosen by fix plantcell/fluid (dt auto 0.7), the first state settles.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-mode=${1:-full}
+mode=${1:-quick}
 # everything, pictures included, goes to build/demo/ (never into examples/)
 out=${PLANTCELL_DEMO_OUT:-${PLANTCELL_BUILD:-$here/../build}/demo}
 py=${PLANTCELL_PYTHON:-python3}
 ranks=$(( $(nproc) >= 2 ? 2 : 1 ))
 case "$mode" in
-  full)  nwall=96; vars=(-var nwall 96 -var dt 2e-9 -var steps 40000) ;;
-  quick) nwall=48; vars=(-var nwall 48 -var dt 3e-9 -var steps 25000) ;;
+  full)  nwall=96; vars=(-var nwall 96) ;;
+  quick) nwall=48; vars=(-var nwall 48) ;;
   *) echo "usage: $0 [full|quick]" >&2; exit 2 ;;
 esac
 run=$out/tissue19-$mode

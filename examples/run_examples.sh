@@ -10,8 +10,8 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 mode=${1:-quick}; ranks=${2:-2}; shift $(( $# >= 2 ? 2 : $# ))
 names=("$@"); [ ${#names[@]} -gt 0 ] || names=(single-cell tissue7 tissue19 tissue37 voids18 voids36 hardening19 wrinkling19)
 case "$mode" in
-  full)  vars=(-var nwall 96 -var dt 2e-9 -var steps 40000) ;;
-  quick) vars=(-var nwall 48 -var dt 3e-9 -var steps 25000) ;;
+  full)  vars=(-var nwall 96) ;;
+  quick) vars=(-var nwall 48) ;;
   *) echo "usage: $0 [quick|full] [ranks] [name ...]" >&2; exit 2 ;;
 esac
 py=${PLANTCELL_PYTHON:-python3}
@@ -36,9 +36,6 @@ for n in "${names[@]}"; do
     continue
   fi
   v=("${vars[@]}")
-  # outer cells of the hardening run dry to X/X0 = 0.2: their walls weigh a fifth, and the
-  # quick step (3 ns) is then at the edge of stability (it stopped once at 1 rank): use 2 ns
-  if [ "$n" = hardening19 ] && [ "$mode" = quick ]; then v=(-var nwall 48 -var dt 2e-9 -var steps 37500); fi
   rm -rf "$scratch/$n" && mkdir -p "$scratch/$n" "$scratch/common"
   cp "$here/common/drying.in" "$scratch/common/"
   cp "$here/$n/$n.in" "$scratch/$n/"

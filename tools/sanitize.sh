@@ -4,8 +4,8 @@
 #   1. the C++ tests (ctest cpp.unit and the harness.* force-style cases), leak checking on;
 #   2. the fast Python tests (pytest -m "not mpi and not slow") in a Python with libasan
 #      preloaded, leak checking off (CPython keeps its interned objects until exit by design);
-#   3. one short tissue run (examples/tissue7, 48 wall particles, 2 states x 200 steps) with the
-#      sanitized lmp on 1 and 2 MPI ranks, leak checking on;
+#   3. one short tissue run (examples/tissue7, 48 wall particles, 2 states x 200 steps, dt
+#      auto) with the sanitized lmp on 1 and 2 MPI ranks, leak checking on;
 #   4. valgrind memcheck on the same run with the default build's lmp (when both are there).
 # Any sanitizer or memcheck report fails the script (exit 1) and is printed.
 #
@@ -104,7 +104,7 @@ tissue_run() {  # tissue_run <dir> <launcher...>: the short tissue7 run in <dir>
   rm -rf "$dir" && mkdir -p "$dir/tissue7" "$dir/common"
   cp "$root/examples/common/drying.in" "$dir/common/"
   cp "$root/examples/tissue7/tissue7.in" "$dir/tissue7/"
-  (cd "$dir/tissue7" && "$@" -in tissue7.in -var nwall 48 -var steps 200 -var nstates 2 \
+  (cd "$dir/tissue7" && "$@" -in tissue7.in -var nwall 48 -var steps 200 -var nstates 2 -var steady_tol 0 \
      -var images no -log log.lammps -nocite > screen.txt 2>&1)
 }
 

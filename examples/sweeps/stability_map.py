@@ -5,7 +5,8 @@ smallest of the fluid CFL and the wall's sqrt(m X / k) in the driest state) draw
 
     python3 examples/sweeps/stability_map.py examples/sweeps/stability-cell.sqlite [--out map.png]
 
-Cases with a deck variable ``dt_auto`` = F > 0 (fix plantcell/fluid 'dt auto F') are drawn
+Cases with no fixed dt and a deck variable ``dt_safety`` = F (fix plantcell/fluid 'dt auto F')
+are drawn
 beside the fixed-dt ones at F. Writes ``<sweep>-map.csv`` (one row per case: water, nwall,
 bound_factor, dt, dt_auto, outcome, the check that stopped it, the states it completed) and the PNG beside the results file, and prints
 the largest stable factor per (water, N).
@@ -41,7 +42,8 @@ def rows(db):
         var = json.loads(c["variables"])
         states = con.execute("SELECT count(*) FROM states WHERE case_id = ?",
                              (c["case_id"],)).fetchone()[0]
-        auto = float(var.get("dt_auto", 0) or 0)
+        # 'dt auto F': the deck's dt_safety = F with no fixed dt (dt_auto in the first map)
+        auto = float(var.get("dt_safety", var.get("dt_auto", 0)) or 0) if "dt" not in var else 0.0
         out.append({"water": var.get("water", "turgor"), "nwall": int(var["nwall"]),
                     "bound_factor": auto if auto > 0 else float(var["bound_factor"]),
                     "dt": float(var["dt"]) if "dt" in var else float("nan"),

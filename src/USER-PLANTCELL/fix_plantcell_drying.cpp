@@ -68,7 +68,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
     settle_first_only(0), scale_wall_mass(1), water_mass(0), internal_group(-1), state(-1),
     state_start(0), prev_start(0), last_step(-1), area_at_90(0.0), steady_tol(0.0),
     steady_window(0), halt_flag(-1), halted(0), last_end(-1), halt_step(-1), window_ref(0),
-    window_da(-1.0), window_dp(-1.0), csv(nullptr), csv_cells(nullptr)
+    window_da(-1.0), window_dp(-1.0), window_samples(0), csv(nullptr), csv_cells(nullptr)
 {
   using namespace PlantCellUtils;
   int iarg = 3;
@@ -446,6 +446,7 @@ void FixPlantCellDrying::start_state(int i)
   }
   area_at_90 = 0.0;    // set at step round(0.9 N) of this state, if it gets there
   window_ref = 0;
+  window_samples = 0;
   window_da = window_dp = -1.0;
   const bigint settle = settle_steps(i);
   if (comm->me == 0)
@@ -506,13 +507,17 @@ void FixPlantCellDrying::advance()
     area_at_90 = absolute[Registry::Q_AREA];
   }
   bool steady = false;
-  if (steady_tol > 0.0 && k >= ramp_end(state) && (k - ramp_end(state)) % steady_window == 0)
-    steady = window_check();
+  if (steady_tol > 0.0 && k == ramp_end(state)) window_reset();
+  if (steady_tol > 0.0 && k > ramp_end(state)) {
+    const bigint since = k - ramp_end(state);
+    if (since % sample_every() == 0) window_sample();
+    if (since % steady_window == 0) steady = window_check();
+  }
   if (!steady && k < steps_per_state) return;
   end_state(steady);
   if (state + 1 < (int) states.size()) {
     start_state(state + 1);
-    if (steady_tol > 0.0 && ramp_end(state) == 0) window_check();    // its first reference
+    if (steady_tol > 0.0 && ramp_end(state) == 0) window_reset();    // its first window
   } else {
     state = (int) states.size();    // done: the last state's values stay
     if (comm->me == 0) utils::logmesg(lmp, "{}: moisture schedule complete\n", STYLE);
@@ -520,31 +525,64 @@ void FixPlantCellDrying::advance()
 }
 
 /* ----------------------------------------------------------------------
-   'steady': each internal cell's area and mean pressure against the last check of this state;
-   true if none changed by TOL or more (relative; the pressure against max(|P|, floor)). The
-   first check of a state only records the values.
+   'steady': each internal cell's area and mean pressure averaged over a window (sampled every
+   sample_every() steps: the mean pressure carries the fluid's acoustic noise) against the
+   previous window's average; steady if none changed by TOL or more (relative; the pressure
+   against max(|P|, floor)). The first window of a state only gives the reference.
 ------------------------------------------------------------------------- */
 
-bool FixPlantCellDrying::window_check()
+bigint FixPlantCellDrying::sample_every() const
+{
+  return MAX((bigint) 1, MIN((bigint) WINDOW_SAMPLES_EVERY, steady_window));
+}
+
+void FixPlantCellDrying::window_reset()
+{
+  const int n1 = fluid->cells().ncell() + 1;
+  window_sum_area.assign(n1, 0.0);
+  window_sum_pressure.assign(n1, 0.0);
+  window_samples = 0;
+  window_ref = 0;
+}
+
+void FixPlantCellDrying::window_sample()
 {
   const Registry &cells = fluid->cells();
   const int ncell = cells.ncell();
   const auto &g = cells.geometry();
   const auto &internal = cells.schedule().internal;
-  const double floor = PRESSURE_FLOOR * cells.turgor0();
   fluid->fluid_statistics();    // collective; once per step
+  window_sum_area.resize(ncell + 1, 0.0);
+  window_sum_pressure.resize(ncell + 1, 0.0);
+  for (int c = 1; c <= ncell; c++) {
+    if (!internal[c]) continue;
+    window_sum_area[c] += g.area[c];
+    window_sum_pressure[c] += fluid->mean_pressure(c);
+  }
+  window_samples++;
+}
+
+bool FixPlantCellDrying::window_check()
+{
+  const Registry &cells = fluid->cells();
+  const int ncell = cells.ncell();
+  const auto &internal = cells.schedule().internal;
+  const double floor = PRESSURE_FLOOR * cells.turgor0();
   window_area.resize(ncell + 1, 0.0);
   window_pressure.resize(ncell + 1, 0.0);
   double change[2] = {0.0, 0.0};    // largest |dA|/A, |dP|/max(|P|, floor)
+  const double inv = window_samples > 0 ? 1.0 / window_samples : 0.0;
   for (int c = 1; c <= ncell; c++) {
-    if (!internal[c] || !(g.area[c] > 0.0)) continue;
-    const double a = g.area[c], p = fluid->mean_pressure(c);
+    if (!internal[c]) continue;
+    const double a = window_sum_area[c] * inv, p = window_sum_pressure[c] * inv;
     const double a0 = window_area[c], p0 = window_pressure[c];
     change[0] = MAX(change[0], a0 > 0.0 ? fabs(a - a0) / a0 : 1.0);
     change[1] = MAX(change[1], fabs(p - p0) / MAX(fabs(p0), floor));
     window_area[c] = a;
     window_pressure[c] = p;
+    window_sum_area[c] = window_sum_pressure[c] = 0.0;
   }
+  window_samples = 0;
   const bool compared = window_ref != 0;
   window_ref = 1;
   if (!compared) return false;
@@ -682,9 +720,12 @@ void FixPlantCellDrying::write_restart(FILE *fp)
   buf.push_back((double) window_ref);
   buf.push_back(window_da);
   buf.push_back(window_dp);
+  buf.push_back((double) window_samples);
   for (int c = 1; c <= ncell; c++) {
     buf.push_back(c < (int) window_area.size() ? window_area[c] : 0.0);
     buf.push_back(c < (int) window_pressure.size() ? window_pressure[c] : 0.0);
+    buf.push_back(c < (int) window_sum_area.size() ? window_sum_area[c] : 0.0);
+    buf.push_back(c < (int) window_sum_pressure.size() ? window_sum_pressure[c] : 0.0);
   }
   PlantCellUtils::write_restart_record(fp, buf);
 }
@@ -716,11 +757,16 @@ void FixPlantCellDrying::restart(char *buf)
   window_ref = (int) list[m++];
   window_da = list[m++];
   window_dp = list[m++];
+  window_samples = (bigint) list[m++];
   window_area.assign(ncell + 1, 0.0);
   window_pressure.assign(ncell + 1, 0.0);
+  window_sum_area.assign(ncell + 1, 0.0);
+  window_sum_pressure.assign(ncell + 1, 0.0);
   for (int c = 1; c <= ncell; c++) {
     window_area[c] = list[m++];
     window_pressure[c] = list[m++];
+    window_sum_area[c] = list[m++];
+    window_sum_pressure[c] = list[m++];
   }
   if (state > (int) states.size())
     error->all(FLERR, "{}: restart file is at state {}, this schedule has {} states", STYLE,

@@ -254,6 +254,11 @@ def test_report_writes_a_picture_and_a_table(grid, tmp_path):
     assert [row.split(" | ")[2] for row in table[2:]] == ["1", "1.5", "1", "1.5"]
     curves = sweep.report(db, "temp", "wall_s", by="n")
     assert [(c[1], len(c[2])) for c in curves] == [(2, 2), (3, 2)]
+    # --where keeps the cases with that input value: one curve of 2 points
+    curves = sweep.report(db, "temp", "wall_s", by="n", where=["n=3"])
+    assert [(c[1], len(c[2])) for c in curves] == [(3, 2)]
+    assert cli("report", db, "--x", "temp", "--y", "pe", "--where", "n") == (
+        2, "python3 -m plantcell.sweep: error: --where n: expected VAR=VALUE\n")
 
 
 def cli(*args):

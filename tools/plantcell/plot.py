@@ -84,8 +84,10 @@ def add_prediction(path, d, n_wall, d0=150e-6):
     return lam_t
 
 
-def plot(runs, out_png, title=None):
-    """Draw the six panels for ``runs`` ({label: data}) into ``out_png``."""
+def plot(runs, out_png, title=None, x="moisture"):
+    """Draw the six panels for ``runs`` ({label: data}) into ``out_png``, against the moisture
+    each state reached (``x="moisture"``, the fluid mass relative to the fresh state: the
+    paper's axis, each point labelled with its nominal X/X0) or the nominal X/X0."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -93,16 +95,22 @@ def plot(runs, out_png, title=None):
     fig, axes = plt.subplots(2, 3, figsize=(12, 7), sharex=True)
     for ax, (q, label) in zip(axes.ravel(), QUANTITIES):
         for name, d in runs.items():
-            ax.errorbar(d["X_nominal"], d[q], yerr=d[q + "_sd"], marker="o", capsize=3, label=name)
+            xs = d[x] if x in d else d["X_nominal"]
+            ax.errorbar(xs, d[q], yerr=d[q + "_sd"], marker="o", capsize=3, label=name)
             if q == "P" and "P_predicted" in d:
-                ax.plot(d["X_nominal"], d["P_predicted"], "k:", marker="x",
+                ax.plot(xs, d["P_predicted"], "k:", marker="x",
                         label=f"{name}: wall law (plantcell.predict)")
+            if x != "X_nominal" and q == "A":
+                for xv, yv, nominal in zip(xs, d[q], d["X_nominal"]):
+                    ax.annotate(f"{nominal:g}", (xv, yv), xytext=(4, -10),
+                                textcoords="offset points", fontsize=7, color="grey")
         ax.axhline(EXPERIMENT_END[q], color="k", ls="--", lw=1, label="Gala apple, end of drying")
         ax.set_title(label, fontsize=10)
         ax.invert_xaxis()
         ax.grid(alpha=0.3)
     for ax in axes[1]:
-        ax.set_xlabel("X/X$_0$ (nominal moisture)")
+        ax.set_xlabel("X/X$_0$ (nominal moisture)" if x == "X_nominal" else
+                      "moisture reached (grey: nominal X/X$_0$)")
     axes[0, 0].legend(fontsize=8)
     if title:
         fig.suptitle(title)
@@ -189,6 +197,9 @@ def main(argv=None):
                     help="also draw per-ring curves of the first run's .cells file into PNG")
     ap.add_argument("--n-wall", type=cli.integer(6, MAX_N_WALL, multiple_of=6, name="n_wall"),
                     default=96, help="wall particles per cell of the runs (for the predicted perimeter)")
+    ap.add_argument("--x", choices=("moisture", "nominal"), default="moisture",
+                    help="x axis: the moisture each state reached (default, the paper's axis) "
+                         "or the nominal X/X0")
     args = ap.parse_args(argv)
     out_csv = pathlib.Path(args.out).with_suffix(".csv")
     inputs = [pathlib.Path(p).resolve() for p in args.csv]
@@ -215,7 +226,7 @@ def main(argv=None):
     except (OSError, ValueError) as err:
         ap.fail("--rings", str(err))
     try:
-        plot(runs, args.out, args.title)
+        plot(runs, args.out, args.title, "moisture" if args.x == "moisture" else "X_nominal")
     except OSError as err:
         ap.fail("--out", f"cannot write it ({err.strerror or err})", args.out)
     for ring, d in curves.items():

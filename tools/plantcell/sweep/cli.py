@@ -89,6 +89,8 @@ def parser():
                     help="format of the table on stdout (default csv)")
     rp.add_argument("--include-stopped", action="store_true",
                     help="use stopped cases too (their rows up to the stop)")
+    rp.add_argument("--where", nargs="+", default=[], metavar="VAR=VALUE",
+                    help="only the cases whose input variable VAR has VALUE")
     return ap
 
 
@@ -120,7 +122,8 @@ def main(argv=None):
     args = parser().parse_args(argv)
     try:
         if args.command == "report":
-            curves = report(args.db, args.x, args.y, args.state, args.by, args.include_stopped)
+            curves = report(args.db, args.x, args.y, args.state, args.by, args.include_stopped,
+                            args.where)
             if not curves:
                 raise UsageError(f"DB {args.db}: no completed case has both {args.x} and {args.y}")
             print_table(curves, args.x, args.y, args.by, args.table)

@@ -34,7 +34,16 @@ def _column(db, option, name):
                      f"(it has: {', '.join(known)})")
 
 
-def report(db_path, x, y, state=None, by=None, include_stopped=False):
+def _matches(case, column, value):
+    """Whether a case's input variable equals ``value`` (numbers compared as numbers)."""
+    have = case.get(column)
+    try:
+        return have is not None and float(have) == float(value)
+    except (TypeError, ValueError):
+        return str(have) == value
+
+
+def report(db_path, x, y, state=None, by=None, include_stopped=False, where=()):
     """The points of y against x in a results file, in curves.
 
     With a column of the results CSVs every state of every case is a point, unless ``state``
@@ -53,6 +62,8 @@ def report(db_path, x, y, state=None, by=None, include_stopped=False):
         A curve (and a colour) per value of this variable or column.
     include_stopped : bool
         Use stopped cases too (their results rows up to the stop), not only completed ones.
+    where : sequence of str
+        ``VAR=VALUE`` filters: only the cases whose input variable VAR has that value.
 
     Returns
     -------
@@ -71,6 +82,14 @@ def report(db_path, x, y, state=None, by=None, include_stopped=False):
         outcomes = ("completed", "stopped" if include_stopped else "completed")
         cases = {r["case_id"]: dict(r) for r in db.con.execute(
             "SELECT * FROM cases WHERE outcome IN (?, ?)", outcomes)}
+        for condition in where:
+            name, sep, value = condition.partition("=")
+            if not sep or not name:
+                raise UsageError(f"--where {condition}: expected VAR=VALUE")
+            column, table = _column(db, "--where", name)
+            if table != "cases":
+                raise UsageError(f"--where {name}: a results column, not an input variable")
+            cases = {cid: c for cid, c in cases.items() if _matches(c, column, value)}
         states = db.states(cases)
     finally:
         db.close()
