@@ -66,13 +66,26 @@ def run_fresh(text, *commands):
         lmp.close()
 
 
+def reference(tmp, schedule):
+    """The data file, the folder and the uninterrupted run's tables with the fixes
+    ``schedule(csv_path)``."""
+    data, _ = cs.make_cell(tmp, n_wall=48, rings=1)
+    run_fresh(cs.read_tissue_commands(data) + schedule(tmp / "ref.csv"), f"run {TOTAL} post no")
+    return data, tmp, (rows(tmp / "ref.csv"), rows(str(tmp / "ref.csv") + ".cells"))
+
+
+def continue_from(restart, data, schedule, out, steps):
+    """read_restart, then the styles' coefficients and the fixes again, and run on."""
+    # hybrid pair and bond styles keep no coefficients in restart files: re-read them
+    run_fresh(f"read_restart {restart}\nvariable pot getenv LAMMPS_POTENTIALS\n"
+              f"include ${{pot}}/apple.plantcell\ninclude {data}.coeffs\n" + schedule(out),
+              f"run {steps} post no")
+
+
 @pytest.fixture(scope="module")
 def tissue(tmp_path_factory):
     """The data file and the uninterrupted run's tables."""
-    tmp = tmp_path_factory.mktemp("restart")
-    data, _ = cs.make_cell(tmp, n_wall=48, rings=1)
-    run_fresh(cs.read_tissue_commands(data) + fixes(tmp / "ref.csv"), f"run {TOTAL} post no")
-    return data, tmp, (rows(tmp / "ref.csv"), rows(str(tmp / "ref.csv") + ".cells"))
+    return reference(tmp_path_factory.mktemp("restart"), fixes)
 
 
 @pytest.mark.parametrize("stop", [100, 400, STEPS, 2 * STEPS + 600],
@@ -84,10 +97,7 @@ def test_restart_continues_the_schedule(tissue, stop):
     # rows written after the restart file...
     run_fresh(cs.read_tissue_commands(data) + fixes(out), f"run {stop} post no",
               f"write_restart {restart}", f"run {STEPS // 4} post no")
-    # hybrid pair and bond styles keep no coefficients in restart files: re-read them
-    run_fresh(f"read_restart {restart}\nvariable pot getenv LAMMPS_POTENTIALS\n"
-              f"include ${{pot}}/apple.plantcell\ninclude {data}.coeffs\n" + fixes(out),
-              f"run {TOTAL - stop} post no")
+    continue_from(restart, data, fixes, out, TOTAL - stop)
     # ... are dropped on resume: every state once, values as the uninterrupted run's
     assert_same_tables(out, ref)
 
@@ -95,10 +105,7 @@ def test_restart_continues_the_schedule(tissue, stop):
 @pytest.fixture(scope="module")
 def auto_tissue(tmp_path_factory):
     """As ``tissue`` with 'dt auto 0.7': the uninterrupted run's tables."""
-    tmp = tmp_path_factory.mktemp("restart-auto")
-    data, _ = cs.make_cell(tmp, n_wall=48, rings=1)
-    run_fresh(cs.read_tissue_commands(data) + auto_fixes(tmp / "ref.csv"), f"run {TOTAL} post no")
-    return data, tmp, (rows(tmp / "ref.csv"), rows(str(tmp / "ref.csv") + ".cells"))
+    return reference(tmp_path_factory.mktemp("restart-auto"), auto_fixes)
 
 
 def auto_fixes(csv_path):
@@ -115,9 +122,7 @@ def test_restart_with_automatic_time_step(auto_tissue, stop):
     restart = tmp / f"stop{stop}.restart"
     run_fresh(cs.read_tissue_commands(data) + auto_fixes(out), f"run {stop} post no",
               f"write_restart {restart}")
-    run_fresh(f"read_restart {restart}\nvariable pot getenv LAMMPS_POTENTIALS\n"
-              f"include ${{pot}}/apple.plantcell\ninclude {data}.coeffs\n" + auto_fixes(out),
-              f"run {TOTAL - stop} post no")
+    continue_from(restart, data, auto_fixes, out, TOTAL - stop)
     assert_same_tables(out, ref)
 
 

@@ -336,6 +336,15 @@ def state_ends(path, nstates):
     return [seen[i] for i in range(2, nstates + 2)]
 
 
+def halting_cell(tmp_path, halt):
+    """The single cell of the halt tests in its own folder: 1.0 0.8 0.6, cap 30,000,
+    'settle 0.05 first steady 1e-3 500 halt <halt>'. Returns (folder, instance)."""
+    out = tmp_path / halt
+    out.mkdir()
+    return out, steady_cell(out, "1.0 0.8 0.6", 30000,
+                            f"settle 0.05 first steady 1e-3 500 halt {halt}")
+
+
 def test_steps_column_is_the_steps_taken_and_the_run_halts(tmp_path):
     """Single cell, 1.0 0.8 0.6, 'steady 1e-3 500', cap 30,000: the steps column of every state
     equals the steps between the state changes seen by a 'fix print' of f_drying[1] at every
@@ -344,10 +353,7 @@ def test_steps_column_is_the_steps_taken_and_the_run_halts(tmp_path):
     with 'halt no' the same schedule gives the same table and the run goes on to the bound."""
     ends = {}
     for halt in ("yes", "no"):
-        out = tmp_path / halt
-        out.mkdir()
-        lmp = steady_cell(out, "1.0 0.8 0.6", 30000,
-                          f"settle 0.05 first steady 1e-3 500 halt {halt}")
+        out, lmp = halting_cell(tmp_path, halt)
         try:
             lmp.command(f'fix trace all print 1 "$(step) $(f_drying[1])" file {out / "trace.txt"} '
                         "screen no")
@@ -423,10 +429,7 @@ def test_halt_state_stops_each_run_where_its_state_ends(tmp_path):
     at is exact. After the last state the loop's condition, f_drying[1] > 3, holds."""
     tables = {}
     for halt in ("yes", "state"):
-        out = tmp_path / halt
-        out.mkdir()
-        lmp = steady_cell(out, "1.0 0.8 0.6", 30000,
-                          f"settle 0.05 first steady 1e-3 500 halt {halt}")
+        out, lmp = halting_cell(tmp_path, halt)
         try:
             stops = []
             for _ in range(3 if halt == "state" else 1):
