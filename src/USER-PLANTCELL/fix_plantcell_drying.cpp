@@ -56,6 +56,10 @@ static const char CELLS_HEADER[] =
 // 'steady': the pressure change of a cell is relative to max(|P|, this x P_T0), so that a cell
 // drained to (almost) zero pressure is not held by changes of a few Pa
 static constexpr double PRESSURE_FLOOR = 1e-3;
+// the pressure's tolerance is this x TOL: near the turgid stretch (lambda - 1 ~ 0.04) a wall
+// moves its area by about 2 x 0.04 = 1/12 of a relative pressure change, and a cell's mean
+// pressure carries a slow sloshing of ~1e-4 of the turgor that window averages do not remove
+static constexpr double PRESSURE_TOL_FACTOR = 10.0;
 
 /* ----------------------------------------------------------------------
    fix ID group plantcell/drying states X1 X2 ... steps N [settle F [first|all]]
@@ -455,10 +459,12 @@ void FixPlantCellDrying::start_state(int i)
         states.size(), states[i], states[i] * fluid->cells().turgor0(),
         steady_tol > 0.0 ? "at most " : "", steps_per_state,
         settle > 0 ? fmt::format(" (first {} settling: bending and contraction off)", settle) : "",
-        steady_tol > 0.0 ? fmt::format(", steady when no internal cell's area and mean pressure "
-                                       "change by more than {:.3g} over {} steps, checked from "
-                                       "step {} of the state",
-                                       steady_tol, steady_window, ramp_end(i))
+        steady_tol > 0.0 ? fmt::format(", steady when no internal cell's window-averaged area "
+                                       "changes by more than {:.3g} and mean pressure by more "
+                                       "than {:.3g} over {} steps, checked from step {} of the "
+                                       "state",
+                                       steady_tol, PRESSURE_TOL_FACTOR * steady_tol,
+                                       steady_window, ramp_end(i))
                          : "");
 }
 
@@ -589,7 +595,7 @@ bool FixPlantCellDrying::window_check()
   MPI_Bcast(change, 2, MPI_DOUBLE, 0, world);    // every rank decides alike
   window_da = change[0];
   window_dp = change[1];
-  return window_da < steady_tol && window_dp < steady_tol;
+  return window_da < steady_tol && window_dp < PRESSURE_TOL_FACTOR * steady_tol;
 }
 
 /* ----------------------------------------------------------------------
@@ -635,9 +641,11 @@ void FixPlantCellDrying::end_state(bool steady)
                           : fmt::format("largest change over the last {} steps: |dA|/A = {:.2e}, "
                                         "|dP|/P = {:.2e}",
                                         steady_window, window_da, window_dp);
-    how = steady ? fmt::format(", steady (criterion: {} < {:.3g})", last, steady_tol)
-                 : fmt::format(", cap reached (criterion not met: {}, tolerance {:.3g})", last,
-                               steady_tol);
+    const double tol_p = PRESSURE_TOL_FACTOR * steady_tol;
+    how = steady ? fmt::format(", steady (criterion: {} < {:.3g}, {:.3g})", last, steady_tol,
+                               tol_p)
+                 : fmt::format(", cap reached (criterion not met: {}, tolerances {:.3g}, {:.3g})",
+                               last, steady_tol, tol_p);
   }
   const auto &g = cells.geometry();
   const auto &internal = cells.schedule().internal;

@@ -262,14 +262,14 @@ def closed_form_misses(cells, k_wc):
             "P/P0 2": abs(float(dried["P"]) / float(fresh["P"]) / ratio - 1)}
 
 
-STEADY_TOLERANCE = {"P_mean 1": 1e-3, "D 1": 5e-3, "P_mean 2": 1e-2, "P/P0 2": 5e-3}
+STEADY_TOLERANCE = {"P_mean 1": 3e-3, "D 1": 5e-3, "P_mean 2": 1e-2, "P/P0 2": 5e-3}
 
 
 def test_steady_states_reach_the_closed_form(tmp_path):
     """A single cell dried 1.0 -> 0.6 with 'steady 1e-4 2000' (the first state settling 7,500
     steps), cap 150,000 steps per state: each state ends at the criterion well before the cap,
-    at the closed-form steady state (see closed_form_misses): the turgor reached to 0.1 % in
-    state 1 and to 1 % in state 2, the hoop balance's diameter and the wall law's perimeter
+    at the closed-form steady state (see closed_form_misses): the turgor reached to 0.3 % in
+    state 1 (the pressure's tolerance is 10 x TOL per window) and to 1 % in state 2, the hoop balance's diameter and the wall law's perimeter
     ratio to 0.5 % (measured: 0.3 %, 0.3 %; the pressure of state 2 to 1e-5 with the builder's
     per-length wall laws, to 0.8 % with Table 1's per-element ones, whose dried cell buckles
     and takes up water slowly: the criterion bounds the rate of change, not the distance to
@@ -295,7 +295,9 @@ def test_steady_states_reach_the_closed_form(tmp_path):
             taken = [int(r["steps"]) for r in rows]
             assert all(2 * 2000 < n < steps // 2 for n in taken), taken
             assert end == sum(taken)                    # halted when the schedule completed
-            assert all(0 <= float(r[k]) < 1e-4 for r in rows for k in ("window_dA", "window_dP"))
+            # the area to TOL, the pressure to 10 x TOL (fix plantcell/drying: PRESSURE_TOL_FACTOR)
+            assert all(0 <= float(r["window_dA"]) < 1e-4 for r in rows)
+            assert all(0 <= float(r["window_dP"]) < 1e-3 for r in rows)
         misses[name] = closed_form_misses(cells, k_wc)
     for key, tol in STEADY_TOLERANCE.items():
         assert misses["steady"][key] < tol, (key, misses)
