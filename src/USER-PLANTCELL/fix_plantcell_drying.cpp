@@ -31,6 +31,7 @@
 #include "modify.h"
 #include "plantcell_health.h"
 #include "plantcell_registry.h"
+#include "plantcell_steady_window.h"
 #include "plantcell_utils.h"
 #include "timer.h"
 #include "update.h"
@@ -55,11 +56,6 @@ static const char CELLS_HEADER[] =
     "state,X_nominal,cell,internal,radial,cx,cy,A,D,P,R,EL,C,fluid_mass,X,P_mean\n";
 // 'steady': the pressure change of a cell is relative to max(|P|, this x P_T0), so that a cell
 // drained to (almost) zero pressure is not held by changes of a few Pa
-static constexpr double PRESSURE_FLOOR = 1e-3;
-// the pressure's tolerance is this x TOL: near the turgid stretch (lambda - 1 ~ 0.04) a wall
-// moves its area by about 2 x 0.04 = 1/12 of a relative pressure change, and a cell's mean
-// pressure carries a slow sloshing of ~1e-4 of the turgor that window averages do not remove
-static constexpr double PRESSURE_TOL_FACTOR = 10.0;
 
 /* ----------------------------------------------------------------------
    fix ID group plantcell/drying states X1 X2 ... steps N [settle F [first|all]]
@@ -71,8 +67,8 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), fluid(nullptr), steps_per_state(0), settle_fraction(0.25), hardening(0.0),
     settle_first_only(0), scale_wall_mass(1), water_mass(0), internal_group(-1), state(-1),
     state_start(0), prev_start(0), last_step(-1), area_at_90(0.0), steady_tol(0.0),
-    steady_window(0), halt_flag(-1), halted(0), last_end(-1), halt_step(-1), window_ref(0),
-    window_da(-1.0), window_dp(-1.0), window_samples(0), csv(nullptr), csv_cells(nullptr)
+    steady_window(0), halt_flag(-1), halted(0), last_end(-1), halt_step(-1), csv(nullptr),
+    csv_cells(nullptr)
 {
   using namespace PlantCellUtils;
   int iarg = 3;
@@ -176,6 +172,8 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
   if (steps_per_state == 0)
     error->all(FLERR, "{}: keyword 'states' needs 'steps' (steps per state)", STYLE);
   if (halt_flag < 0) halt_flag = (steady_tol > 0.0) ? 1 : 0;
+  window.tol = steady_tol;
+  window.window = steady_window;
   if (steady_tol > 0.0) {
     if (steady_window > steps_per_state)
       error->all(FLERR, "{}: steady: WINDOW {} is longer than a state's cap (steps {})", STYLE,
@@ -449,9 +447,7 @@ void FixPlantCellDrying::start_state(int i)
     fluid->wall_mass_changed();    // 'dt auto': the step follows the lighter wall at once
   }
   area_at_90 = 0.0;    // set at step round(0.9 N) of this state, if it gets there
-  window_ref = 0;
-  window_samples = 0;
-  window_da = window_dp = -1.0;
+  window.start_state();
   const bigint settle = settle_steps(i);
   if (comm->me == 0)
     utils::logmesg(
@@ -463,7 +459,8 @@ void FixPlantCellDrying::start_state(int i)
                                        "changes by more than {:.3g} and mean pressure by more "
                                        "than {:.3g} over {} steps, checked from step {} of the "
                                        "state",
-                                       steady_tol, PRESSURE_TOL_FACTOR * steady_tol,
+                                       steady_tol,
+                                       PlantCellSteadyWindow::PRESSURE_TOL_FACTOR * steady_tol,
                                        steady_window, ramp_end(i))
                          : "");
 }
@@ -513,89 +510,22 @@ void FixPlantCellDrying::advance()
     area_at_90 = absolute[Registry::Q_AREA];
   }
   bool steady = false;
-  if (steady_tol > 0.0 && k == ramp_end(state)) window_reset();
+  const int ncell = fluid->cells().ncell();
+  if (steady_tol > 0.0 && k == ramp_end(state)) window.reset(ncell);
   if (steady_tol > 0.0 && k > ramp_end(state)) {
     const bigint since = k - ramp_end(state);
-    if (since % sample_every() == 0) window_sample();
-    if (since % steady_window == 0) steady = window_check();
+    if (since % window.sample_every() == 0) window.sample(fluid);
+    if (since % steady_window == 0) steady = window.check(fluid, world);
   }
   if (!steady && k < steps_per_state) return;
   end_state(steady);
   if (state + 1 < (int) states.size()) {
     start_state(state + 1);
-    if (steady_tol > 0.0 && ramp_end(state) == 0) window_reset();    // its first window
+    if (steady_tol > 0.0 && ramp_end(state) == 0) window.reset(ncell);    // its first window
   } else {
     state = (int) states.size();    // done: the last state's values stay
     if (comm->me == 0) utils::logmesg(lmp, "{}: moisture schedule complete\n", STYLE);
   }
-}
-
-/* ----------------------------------------------------------------------
-   'steady': each internal cell's area and mean pressure averaged over a window (sampled every
-   sample_every() steps: the mean pressure carries the fluid's acoustic noise) against the
-   previous window's average; steady if none changed by TOL or more (relative; the pressure
-   against max(|P|, floor)). The first window of a state only gives the reference.
-------------------------------------------------------------------------- */
-
-bigint FixPlantCellDrying::sample_every() const
-{
-  return MAX((bigint) 1, MIN((bigint) WINDOW_SAMPLES_EVERY, steady_window));
-}
-
-void FixPlantCellDrying::window_reset()
-{
-  const int n1 = fluid->cells().ncell() + 1;
-  window_sum_area.assign(n1, 0.0);
-  window_sum_pressure.assign(n1, 0.0);
-  window_samples = 0;
-  window_ref = 0;
-}
-
-void FixPlantCellDrying::window_sample()
-{
-  const Registry &cells = fluid->cells();
-  const int ncell = cells.ncell();
-  const auto &g = cells.geometry();
-  const auto &internal = cells.schedule().internal;
-  fluid->fluid_statistics();    // collective; once per step
-  window_sum_area.resize(ncell + 1, 0.0);
-  window_sum_pressure.resize(ncell + 1, 0.0);
-  for (int c = 1; c <= ncell; c++) {
-    if (!internal[c]) continue;
-    window_sum_area[c] += g.area[c];
-    window_sum_pressure[c] += fluid->mean_pressure(c);
-  }
-  window_samples++;
-}
-
-bool FixPlantCellDrying::window_check()
-{
-  const Registry &cells = fluid->cells();
-  const int ncell = cells.ncell();
-  const auto &internal = cells.schedule().internal;
-  const double floor = PRESSURE_FLOOR * cells.turgor0();
-  window_area.resize(ncell + 1, 0.0);
-  window_pressure.resize(ncell + 1, 0.0);
-  double change[2] = {0.0, 0.0};    // largest |dA|/A, |dP|/max(|P|, floor)
-  const double inv = window_samples > 0 ? 1.0 / window_samples : 0.0;
-  for (int c = 1; c <= ncell; c++) {
-    if (!internal[c]) continue;
-    const double a = window_sum_area[c] * inv, p = window_sum_pressure[c] * inv;
-    const double a0 = window_area[c], p0 = window_pressure[c];
-    change[0] = MAX(change[0], a0 > 0.0 ? fabs(a - a0) / a0 : 1.0);
-    change[1] = MAX(change[1], fabs(p - p0) / MAX(fabs(p0), floor));
-    window_area[c] = a;
-    window_pressure[c] = p;
-    window_sum_area[c] = window_sum_pressure[c] = 0.0;
-  }
-  window_samples = 0;
-  const bool compared = window_ref != 0;
-  window_ref = 1;
-  if (!compared) return false;
-  MPI_Bcast(change, 2, MPI_DOUBLE, 0, world);    // every rank decides alike
-  window_da = change[0];
-  window_dp = change[1];
-  return window_da < steady_tol && window_dp < PRESSURE_TOL_FACTOR * steady_tol;
 }
 
 /* ----------------------------------------------------------------------
@@ -637,11 +567,11 @@ void FixPlantCellDrying::end_state(bool steady)
   std::string how;
   if (steady_tol > 0.0) {
     const std::string last =
-        (window_da < 0.0) ? std::string("no window compared")
+        (window.da < 0.0) ? std::string("no window compared")
                           : fmt::format("largest change over the last {} steps: |dA|/A = {:.2e}, "
                                         "|dP|/P = {:.2e}",
-                                        steady_window, window_da, window_dp);
-    const double tol_p = PRESSURE_TOL_FACTOR * steady_tol;
+                                        steady_window, window.da, window.dp);
+    const double tol_p = PlantCellSteadyWindow::PRESSURE_TOL_FACTOR * steady_tol;
     how = steady ? fmt::format(", steady (criterion: {} < {:.3g}, {:.3g})", last, steady_tol,
                                tol_p)
                  : fmt::format(", cap reached (criterion not met: {}, tolerances {:.3g}, {:.3g})",
@@ -672,8 +602,8 @@ void FixPlantCellDrying::end_state(bool steady)
                  x * cells.turgor0(), pm, mean[R::Q_FLUID_MASS]);
       for (int k = 0; k < R::Q_FLUID_MASS; k++) fmt::print(csv, ",{},{}", mean[k], sd[k]);
       fmt::print(csv, ",{},{},{},{},{},{},{},{},{}\n", change, leaks, intrusions,
-                 fluid->density_deviation(), fluid->density_rms(), taken, steady ? 1 : 0, window_da,
-                 window_dp);
+                 fluid->density_deviation(), fluid->density_rms(), taken, steady ? 1 : 0, window.da,
+                 window.dp);
       fflush(csv);
     }
     if (csv_cells) {
@@ -724,17 +654,7 @@ void FixPlantCellDrying::write_restart(FILE *fp)
     for (int k = 0; k < Registry::NQ; k++)
       buf.push_back(fresh.empty() ? 0.0 : fresh[Registry::NQ * c + k]);
   }
-  // 'steady': this state's last window check (its reference values and changes)
-  buf.push_back((double) window_ref);
-  buf.push_back(window_da);
-  buf.push_back(window_dp);
-  buf.push_back((double) window_samples);
-  for (int c = 1; c <= ncell; c++) {
-    buf.push_back(c < (int) window_area.size() ? window_area[c] : 0.0);
-    buf.push_back(c < (int) window_pressure.size() ? window_pressure[c] : 0.0);
-    buf.push_back(c < (int) window_sum_area.size() ? window_sum_area[c] : 0.0);
-    buf.push_back(c < (int) window_sum_pressure.size() ? window_sum_pressure[c] : 0.0);
-  }
+  window.pack(buf, ncell);    // 'steady': the window's state
   PlantCellUtils::write_restart_record(fp, buf);
 }
 
@@ -762,20 +682,7 @@ void FixPlantCellDrying::restart(char *buf)
       if (have_fresh) fresh[Registry::NQ * c + k] = v;
     }
   }
-  window_ref = (int) list[m++];
-  window_da = list[m++];
-  window_dp = list[m++];
-  window_samples = (bigint) list[m++];
-  window_area.assign(ncell + 1, 0.0);
-  window_pressure.assign(ncell + 1, 0.0);
-  window_sum_area.assign(ncell + 1, 0.0);
-  window_sum_pressure.assign(ncell + 1, 0.0);
-  for (int c = 1; c <= ncell; c++) {
-    window_area[c] = list[m++];
-    window_pressure[c] = list[m++];
-    window_sum_area[c] = list[m++];
-    window_sum_pressure[c] = list[m++];
-  }
+  m = window.unpack(list, m, ncell);
   if (state > (int) states.size())
     error->all(FLERR, "{}: restart file is at state {}, this schedule has {} states", STYLE,
                state + 1, states.size());

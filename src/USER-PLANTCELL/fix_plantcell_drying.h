@@ -15,6 +15,7 @@ FixStyle(plantcell/drying,FixPlantCellDrying);
 #define LMP_FIX_PLANTCELL_DRYING_H
 
 #include "fix.h"
+#include "plantcell_steady_window.h"
 
 #include <string>
 #include <vector>
@@ -63,12 +64,7 @@ class FixPlantCellDrying : public Fix {
   int halted;                     // this fix forced the run to stop (undone in post_run)
   bigint last_end;                // step at which the last state ended
   bigint halt_step;               // step at which this fix last stopped a run
-  int window_ref;                 // 1: window_area/pressure hold this state's last check
-  double window_da, window_dp;    // changes over the last window of the state, -1 none yet
-  std::vector<double> window_area, window_pressure;    // per cell, the last window's means
-  std::vector<double> window_sum_area, window_sum_pressure;    // per cell, this window's sums
-  bigint window_samples;                                       // samples in those sums
-  static constexpr int WINDOW_SAMPLES_EVERY = 10;              // steps between two samples
+  PlantCellSteadyWindow window;    // 'steady': the criterion's windows
   std::vector<double> radial;    // per cell: radial position in the tissue, 0 centre .. 1 edge
   std::string csv_path;
   FILE *csv, *csv_cells;
@@ -77,10 +73,6 @@ class FixPlantCellDrying : public Fix {
   void start_state(int);
   void advance();
   void end_state(bool steady);
-  bool window_check();
-  void window_reset();
-  void window_sample();
-  bigint sample_every() const;
   double cell_moisture(int i, int c) const;
   double target_mass_ratio(int i, int c, bigint k) const;
   bigint settle_steps(int i) const;
