@@ -21,7 +21,7 @@ import time
 
 import numpy as np
 
-from plantcell import dump, tissue
+from plantcell import coefficients, dump, tissue
 from plantcell.scenes import cell as cs
 
 HERE = pathlib.Path(__file__).resolve().parent
@@ -63,7 +63,7 @@ def main():
         t = tissue.build(rings=0)
         data = pathlib.Path(tmp) / "cell96.data"
         tissue.write_data(t, data)
-        tissue.write_coefficients(t, str(data) + ".coeffs")
+        coefficients.write_coefficients(t, str(data) + ".coeffs")
         for nprocs in (1, 2):
             wd = pathlib.Path(tmp) / f"np{nprocs}"
             wd.mkdir()

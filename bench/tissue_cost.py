@@ -39,8 +39,7 @@ import tempfile
 
 HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent
-sys.path.insert(0, str(HERE))
-import sph_fluid  # noqa: E402  (the fluid box deck, shared so the two benches run the same box)
+import sph_fluid  # noqa: E402  (the fluid box deck, next to this script: shared so the two benches run the same box)
 
 TISSUE = ROOT / "examples" / "tissue19" / "tissue19.in"
 RECIPE = ROOT / "examples" / "common" / "drying.in"

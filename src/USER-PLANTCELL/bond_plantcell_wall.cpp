@@ -59,26 +59,9 @@ BondPlantCellWall::~BondPlantCellWall()
   delete store;
   if (allocated) {
     memory->destroy(setflag);
-    memory->destroy(g_mod);
-    memory->destroy(z0);
-    memory->destroy(t0);
-    memory->destroy(gamma);
-    memory->destroy(k_wc);
-    memory->destroy(beta);
-    memory->destroy(a_wc);
-    memory->destroy(b_wc);
-    memory->destroy(moisture);
+    for (double **arr : coefficient_arrays()) memory->destroy(*arr);
     memory->destroy(r_max);
   }
-}
-
-/* ----------------------------------------------------------------------
-   eqn (3), coded once in plantcell_wall_law.h
-------------------------------------------------------------------------- */
-
-double BondPlantCellWall::alpha(double lambda, double b)
-{
-  return PlantCellWallLaw::alpha(lambda, b);
 }
 
 /* ----------------------------------------------------------------------
@@ -133,16 +116,8 @@ void BondPlantCellWall::bond_state(int i1, int i2, double r, int type, double x,
                                    double &lt0)
 {
   tagint *tag = atom->tag;
-  // the state may sit on either atom: with newton_bond off the bond list takes the pair in
-  // local-index order, which atom sorting changes, and a newton-on run keeps one copy only
-  int owner = i1, slot = store->find(i1, tag[i2]);
-  if (slot < 0 && i2 < atom->nlocal) {
-    const int s2 = store->find(i2, tag[i1]);
-    if (s2 >= 0) {
-      owner = i2;
-      slot = s2;
-    }
-  }
+  int owner;
+  int slot = store->locate(i1, i2, atom->nlocal, tag, owner);
   if (slot < 0) slot = store->claim(i1, tag[i2]);
   double &rest = store->value(owner, slot, L0);
   double &turgid = store->value(owner, slot, LT0);
@@ -277,15 +252,7 @@ void BondPlantCellWall::allocate()
 {
   allocated = 1;
   const int np1 = atom->nbondtypes + 1;
-  memory->create(g_mod, np1, "bond:G");
-  memory->create(z0, np1, "bond:Z0");
-  memory->create(t0, np1, "bond:T0");
-  memory->create(gamma, np1, "bond:gamma");
-  memory->create(k_wc, np1, "bond:k_wc");
-  memory->create(beta, np1, "bond:beta");
-  memory->create(a_wc, np1, "bond:a");
-  memory->create(b_wc, np1, "bond:b");
-  memory->create(moisture, np1, "bond:moisture");
+  for (double **arr : coefficient_arrays()) memory->create(*arr, np1, "bond:plantcell/wall");
   memory->create(r_max, np1, "bond:r_max");
   memory->create(setflag, np1, "bond:setflag");
   for (int i = 1; i < np1; i++) {
@@ -444,8 +411,7 @@ void BondPlantCellWall::write_restart(FILE *fp)
 {
   write_restart_settings(fp);    // LAMMPS' read_restart does not call the *_settings() hooks
   const int n = atom->nbondtypes;
-  for (double *arr : {g_mod, z0, t0, gamma, k_wc, beta, a_wc, b_wc, moisture})
-    fwrite(&arr[1], sizeof(double), n, fp);
+  for (double **arr : coefficient_arrays()) fwrite(&(*arr)[1], sizeof(double), n, fp);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -455,9 +421,9 @@ void BondPlantCellWall::read_restart(FILE *fp)
   read_restart_settings(fp);
   allocate();
   const int n = atom->nbondtypes;
-  for (double *arr : {g_mod, z0, t0, gamma, k_wc, beta, a_wc, b_wc, moisture}) {
-    if (comm->me == 0) utils::sfread(FLERR, &arr[1], sizeof(double), n, fp, nullptr, error);
-    MPI_Bcast(&arr[1], n, MPI_DOUBLE, 0, world);
+  for (double **arr : coefficient_arrays()) {
+    if (comm->me == 0) utils::sfread(FLERR, &(*arr)[1], sizeof(double), n, fp, nullptr, error);
+    MPI_Bcast(&(*arr)[1], n, MPI_DOUBLE, 0, world);
   }
   for (int i = 1; i <= n; i++) setflag[i] = 1;
 }
@@ -497,12 +463,8 @@ double BondPlantCellWall::single(int type, double rsq, int i, int j, double &ffo
   const double r = sqrt(rsq);
   double l0 = r, lt0 = 0.0;
   // the state sits on the atom that owns the bond; only local atoms carry it
-  const int nlocal = atom->nlocal;
-  int owner = i, slot = (i < nlocal) ? store->find(i, atom->tag[j]) : -1;
-  if (slot < 0 && j < nlocal) {
-    owner = j;
-    slot = store->find(j, atom->tag[i]);
-  }
+  int owner;
+  const int slot = store->locate(i, j, atom->nlocal, atom->tag, owner);
   if (slot >= 0) {
     if (store->value(owner, slot, L0) > 0.0) l0 = store->value(owner, slot, L0);
     lt0 = store->value(owner, slot, LT0);

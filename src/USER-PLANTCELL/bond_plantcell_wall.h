@@ -16,6 +16,8 @@ BondStyle(plantcell/wall,BondPlantCellWall);
 
 #include "bond.h"
 
+#include <array>
+
 namespace LAMMPS_NS {
 
 class BondPlantCellWall : public Bond {
@@ -36,7 +38,6 @@ class BondPlantCellWall : public Bond {
   void *extract(const char *, int &) override;
 
   // the pieces of eqns (2)-(3) and (8), also used by the tests through single()
-  static double alpha(double lambda, double beta);
   double stiff_force(int type, double lambda) const;
   double stiff_energy(int type, double lambda, double l0) const;
   // the wall's time-step bound sqrt(m/k) over all wall elements at their current masses,
@@ -49,6 +50,11 @@ class BondPlantCellWall : public Bond {
 
  protected:
   enum { DAMP_BOND, DAMP_FULL };
+  // the per-type coefficients, in the order of the restart file
+  std::array<double **, 9> coefficient_arrays()
+  {
+    return {&g_mod, &z0, &t0, &gamma, &k_wc, &beta, &a_wc, &b_wc, &moisture};
+  }
   int damping;    // DAMP_BOND: dashpot along the bond (objective); DAMP_FULL: eqn (4) as printed
 
   // per bond type

@@ -36,26 +36,14 @@
 #include "timer.h"
 #include "update.h"
 
-#include <cctype>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <limits>
-#include <sstream>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 using Registry = PlantCellRegistry;
 
 static const char STYLE[] = "Fix plantcell/drying";
-static const char CSV_HEADER[] =
-    "state,X_nominal,time,P_T,P_mean,moisture,A,A_sd,D,D_sd,P,P_sd,R,R_sd,EL,EL_sd,C,C_sd,"
-    "area_change_last10pct,leaks,intrusions,density_deviation,density_rms,steps,steady,window_dA,"
-    "window_dP\n";
-static const char CELLS_HEADER[] =
-    "state,X_nominal,cell,internal,radial,cx,cy,A,D,P,R,EL,C,fluid_mass,X,P_mean\n";
-// 'steady': the pressure change of a cell is relative to max(|P|, this x P_T0), so that a cell
-// drained to (almost) zero pressure is not held by changes of a few Pa
 
 /* ----------------------------------------------------------------------
    fix ID group plantcell/drying states X1 X2 ... steps N [settle F [first|all]]
@@ -64,128 +52,22 @@ static const char CELLS_HEADER[] =
 ------------------------------------------------------------------------- */
 
 FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
-    Fix(_lmp, narg, arg), fluid(nullptr), steps_per_state(0), settle_fraction(0.25), hardening(0.0),
-    settle_first_only(0), scale_wall_mass(1), water_mass(0), internal_group(-1), state(-1),
-    state_start(0), prev_start(0), last_step(-1), area_at_90(0.0), steady_tol(0.0),
-    steady_window(0), halt_flag(-1), halted(0), last_end(-1), halt_step(-1), csv(nullptr),
-    csv_cells(nullptr)
+    Fix(_lmp, narg, arg), fluid(nullptr), internal_group(-1), state(-1), state_start(0),
+    prev_start(0), last_step(-1), area_at_90(0.0), halted(0), last_end(-1), halt_step(-1)
 {
-  using namespace PlantCellUtils;
-  int iarg = 3;
-  auto value = [&](const char *key) -> const char * {
-    if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword '{}' needs a value", STYLE, key);
-    return arg[iarg + 1];
-  };
-  // a keyword with two named values: 1 for the first, 0 for the second
-  auto either = [&](const char *key, const char *yes, const char *no) -> int {
-    const char *v = value(key);
-    if (strcmp(v, yes) == 0) return 1;
-    if (strcmp(v, no) != 0)
-      error->all(FLERR, "{}: {} must be {} or {}, got '{}'", STYLE, key, yes, no, v);
-    return 0;
-  };
-  while (iarg < narg) {
-    const char *key = arg[iarg];
-    if (strcmp(key, "states") == 0) {
-      states.clear();
-      int k = iarg + 1;
-      while (k < narg && (isdigit(arg[k][0]) || arg[k][0] == '.' || arg[k][0] == '-')) {
-        const double x = numeric(FLERR, error, STYLE, "states", arg[k]);
-        if (!(x > 0.0 && x <= 1.0))
-          error->all(FLERR, "{}: moisture state X/X0 must be in (0, 1], got {}", STYLE, x);
-        // rewetting is not modelled: L'0 and eqn (8) describe a wall that dries
-        if (!states.empty() && x > states.back())
-          error->all(FLERR,
-                     "{}: states must not increase, got {} after {} (rewetting is not "
-                     "modelled)",
-                     STYLE, x, states.back());
-        states.push_back(x);
-        k++;
-      }
-      if (states.empty())
-        error->all(FLERR, "{}: keyword 'states' needs a list of X/X0 values, got '{}'", STYLE,
-                   k < narg ? arg[k] : "nothing");
-      iarg = k;
-      continue;
-    } else if (strcmp(key, "steps") == 0) {
-      const double n = numeric(FLERR, error, STYLE, "steps", value(key));
-      if (n != floor(n) || n < 1 || n > 1e15)
-        error->all(FLERR, "{}: steps (per state) must be an integer in [1, 1e15], got {}", STYLE,
-                   n);
-      steps_per_state = (bigint) n;
-    } else if (strcmp(key, "settle") == 0) {
-      settle_fraction = numeric(FLERR, error, STYLE, "settle", value(key));
-      if (!(settle_fraction >= 0.0 && settle_fraction < 1.0))
-        error->all(FLERR, "{}: settle (fraction of a state) must be in [0, 1), got {}", STYLE,
-                   settle_fraction);
-      // optional: which states settle (all, the default, or the first only)
-      if (iarg + 2 < narg &&
-          (strcmp(arg[iarg + 2], "first") == 0 || strcmp(arg[iarg + 2], "all") == 0)) {
-        settle_first_only = (strcmp(arg[iarg + 2], "first") == 0) ? 1 : 0;
-        iarg++;
-      }
-    } else if (strcmp(key, "steady") == 0) {
-      steady_tol = numeric(FLERR, error, STYLE, "steady TOL", value(key));
-      if (!(steady_tol > 0.0 && steady_tol < 1.0))
-        error->all(FLERR, "{}: steady: tolerance TOL must be in (0, 1), got {}", STYLE, steady_tol);
-      if (iarg + 2 >= narg)
-        error->all(FLERR, "{}: keyword 'steady' needs TOL and WINDOW (steps)", STYLE);
-      const double w = numeric(FLERR, error, STYLE, "steady WINDOW", arg[iarg + 2]);
-      if (w != floor(w) || w < 1 || w > 1e15)
-        error->all(FLERR, "{}: steady: WINDOW (steps) must be an integer in [1, 1e15], got {}",
-                   STYLE, w);
-      steady_window = (bigint) w;
-      iarg++;
-    } else if (strcmp(key, "halt") == 0) {
-      const char *v = value(key);
-      if (strcmp(v, "state") == 0)
-        halt_flag = HALT_STATE;
-      else if (strcmp(v, "yes") == 0 || strcmp(v, "no") == 0)
-        halt_flag = (strcmp(v, "yes") == 0) ? 1 : 0;
-      else
-        error->all(FLERR, "{}: halt must be yes, no or state, got '{}'", STYLE, v);
-    } else if (strcmp(key, "hardening") == 0) {
-      hardening = numeric(FLERR, error, STYLE, "hardening", value(key));
-      if (!(hardening >= 0.0 && hardening <= 1.0))
-        error->all(FLERR, "{}: hardening must be in [0, 1], got {}", STYLE, hardening);
-    } else if (strcmp(key, "wall_mass") == 0) {
-      scale_wall_mass = either(key, "scale", "fixed");
-    } else if (strcmp(key, "water") == 0) {
-      water_mass = 1 - either(key, "turgor", "mass");
-    } else if (strcmp(key, "internal") == 0) {
-      const char *v = value(key);
-      internal_group = group->find(v);
-      if (internal_group < 0)
-        error->all(FLERR, "{}: internal: group '{}' does not exist", STYLE, v);
-    } else if (strcmp(key, "output") == 0) {
-      csv_path = value(key);
-    } else
-      error->all(FLERR, "{}: unknown keyword '{}' (see doc/fix_plantcell_drying.rst)", STYLE, key);
-    iarg += 2;
+  parse(error, STYLE, narg, arg, 3);
+  if (!internal_name.empty()) {
+    internal_group = group->find(internal_name);
+    if (internal_group < 0)
+      error->all(FLERR, "{}: internal: group '{}' does not exist", STYLE, internal_name);
   }
-  if (states.empty()) error->all(FLERR, "{}: keyword 'states' (the X/X0 list) is required", STYLE);
   if (igroup != 0)
     error->all(FLERR,
                "{}: use group 'all', got '{}' (it dries every cell; choose the averaged "
                "ones with 'internal')",
                STYLE, arg[1]);
-  if (steps_per_state == 0)
-    error->all(FLERR, "{}: keyword 'states' needs 'steps' (steps per state)", STYLE);
-  if (halt_flag < 0) halt_flag = (steady_tol > 0.0) ? 1 : 0;
   window.tol = steady_tol;
   window.window = steady_window;
-  if (steady_tol > 0.0) {
-    if (steady_window > steps_per_state)
-      error->all(FLERR, "{}: steady: WINDOW {} is longer than a state's cap (steps {})", STYLE,
-                 steady_window, steps_per_state);
-    // the first check is at the end of the settling and contraction ramp: one window must fit
-    // between it and the cap, else the criterion could never end a state
-    for (int i = 0; i < MIN(2, (int) states.size()); i++)
-      if (ramp_end(i) + steady_window > steps_per_state)
-        error->all(FLERR,
-                   "{}: steady: WINDOW {} + state {}'s settling and ramp ({} steps) > cap {}",
-                   STYLE, steady_window, i + 1, ramp_end(i), steps_per_state);
-  }
   fluid =
       dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
   if (!fluid)
@@ -205,11 +87,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
 
 /* ---------------------------------------------------------------------- */
 
-FixPlantCellDrying::~FixPlantCellDrying()
-{
-  if (csv) fclose(csv);
-  if (csv_cells) fclose(csv_cells);
-}
+FixPlantCellDrying::~FixPlantCellDrying() = default;
 
 /* ---------------------------------------------------------------------- */
 
@@ -262,59 +140,13 @@ void FixPlantCellDrying::init()
   radial.resize(n1, 0.0);
 }
 
-/* ---------------------------------------------------------------------- */
-
-bigint FixPlantCellDrying::settle_steps(int i) const
-{
-  if (settle_first_only && i > 0) return 0;
-  return llround(settle_fraction * steps_per_state);
-}
-
 /* ----------------------------------------------------------------------
-   water mass: the steps over which state i's target mass is ramped (2 x settle, or half the
-   state without settling)
-------------------------------------------------------------------------- */
-
-double FixPlantCellDrying::mass_ramp(int i) const
-{
-  const double f = (settle_first_only && i > 0) ? 0.0 : settle_fraction;
-  return (f > 0.0) ? 2.0 * f * steps_per_state : 0.5 * steps_per_state;
-}
-
-/* ----------------------------------------------------------------------
-   steps into state i after which nothing of the schedule changes any more: the end of the
-   settling and contraction ramp, and with 'water mass' of the target mass ramp
-------------------------------------------------------------------------- */
-
-bigint FixPlantCellDrying::ramp_end(int i) const
-{
-  bigint k = 2 * settle_steps(i);
-  if (water_mass && i >= 1) k = MAX(k, (bigint) ceil(mass_ramp(i)));
-  return k;
-}
-
-/* ----------------------------------------------------------------------
-   X/X0 of cell c in state i: X_i (1 - H r_c (1 - X_i)), drier outside with hardening H > 0
+   X/X0 of cell c in state i (PlantCellSchedule::moisture at the cell's radial position)
 ------------------------------------------------------------------------- */
 
 double FixPlantCellDrying::cell_moisture(int i, int c) const
 {
-  const double x = states[i];
-  return x * (1.0 - hardening * radial[c] * (1.0 - x));
-}
-
-/* ----------------------------------------------------------------------
-   water mass: the fluid mass cell c should have at step k of state i >= 1, relative to the
-   first state's final mass: ramped linearly from the last state's X to this one's over
-   mass_ramp(i) steps, then held
-------------------------------------------------------------------------- */
-
-double FixPlantCellDrying::target_mass_ratio(int i, int c, bigint k) const
-{
-  const double ramp = mass_ramp(i);
-  const double s = MIN(1.0, (double) k / MAX(1.0, ramp));
-  const double x_prev = cell_moisture(i - 1, c), x_now = cell_moisture(i, c);
-  return (x_prev + s * (x_now - x_prev)) / cell_moisture(0, c);
+  return moisture(i, radial[c]);
 }
 
 /* ----------------------------------------------------------------------
@@ -349,7 +181,7 @@ void FixPlantCellDrying::apply(bigint n)
     const double xc = cell_moisture(i, c);
     s.moisture[c] = xc;
     s.turgor[c] = xc * cells.turgor0();
-    s.target_mass[c] = drain ? target_mass_ratio(i, c, k) * cells.fresh_fluid_mass(c) : 0.0;
+    s.target_mass[c] = drain ? target_mass_ratio(i, radial[c], k) * cells.fresh_fluid_mass(c) : 0.0;
   }
 }
 
@@ -393,41 +225,20 @@ void FixPlantCellDrying::setup(int /*vflag*/)
     for (int c = 1; c <= ncell; c++) radial[c] = (rmax > 0.0) ? radial[c] / rmax : 0.0;
     open_output(false);
     start_state(0);
-  } else if (!csv)
+  } else if (!table.is_open())
     open_output(true);    // continued from a restart
   end_of_step();
 }
 
 /* ----------------------------------------------------------------------
-   the per-state table and its per-cell companion (rank 0). Resumed from a restart: the rows
-   of the states completed at the restart are kept, later ones (written after the restart
-   file by the run that was stopped) dropped, and the file is appended to.
+   the per-state table (rank 0); resumed from a restart: the states completed at it kept
 ------------------------------------------------------------------------- */
 
 void FixPlantCellDrying::open_output(bool resume)
 {
-  if (csv_path.empty() || comm->me != 0) return;
+  if (comm->me != 0) return;
   const int done = (state < 0) ? 0 : MIN(state, (int) states.size());
-  const std::string paths[2] = {csv_path, csv_path + ".cells"};
-  const char *headers[2] = {CSV_HEADER, CELLS_HEADER};
-  FILE **files[2] = {&csv, &csv_cells};
-  for (int f = 0; f < 2; f++) {
-    std::string kept = headers[f];
-    if (resume) {
-      std::ifstream in(paths[f]);
-      std::string line;
-      if (in && std::getline(in, line))    // header
-        while (std::getline(in, line))
-          if (!line.empty() && atoi(line.c_str()) >= 1 && atoi(line.c_str()) <= done)
-            kept += line + "\n";
-    }
-    *files[f] = fopen(paths[f].c_str(), "w");
-    if (!*files[f])
-      error->one(FLERR, "{}: cannot open output file '{}': {}", STYLE, paths[f],
-                 utils::getsyserror());
-    fputs(kept.c_str(), *files[f]);
-    fflush(*files[f]);
-  }
+  table.open(error, STYLE, csv_path, done, resume);
 }
 
 /* ----------------------------------------------------------------------
@@ -455,14 +266,14 @@ void FixPlantCellDrying::start_state(int i)
         states.size(), states[i], states[i] * fluid->cells().turgor0(),
         steady_tol > 0.0 ? "at most " : "", steps_per_state,
         settle > 0 ? fmt::format(" (first {} settling: bending and contraction off)", settle) : "",
-        steady_tol > 0.0 ? fmt::format(", steady when no internal cell's window-averaged area "
-                                       "changes by more than {:.3g} and mean pressure by more "
-                                       "than {:.3g} over {} steps, checked from step {} of the "
-                                       "state",
-                                       steady_tol,
-                                       PlantCellSteadyWindow::PRESSURE_TOL_FACTOR * steady_tol,
-                                       steady_window, ramp_end(i))
-                         : "");
+        steady_tol > 0.0
+            ? fmt::format(", steady when no internal cell's window-averaged area "
+                          "changes by more than {:.3g} and mean pressure by more "
+                          "than {:.3g} over {} steps, checked from step {} of the "
+                          "state",
+                          steady_tol, PlantCellSteadyWindow::PRESSURE_TOL_FACTOR * steady_tol,
+                          steady_window, ramp_end(i))
+            : "");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -572,8 +383,7 @@ void FixPlantCellDrying::end_state(bool steady)
                                         "|dP|/P = {:.2e}",
                                         steady_window, window.da, window.dp);
     const double tol_p = PlantCellSteadyWindow::PRESSURE_TOL_FACTOR * steady_tol;
-    how = steady ? fmt::format(", steady (criterion: {} < {:.3g}, {:.3g})", last, steady_tol,
-                               tol_p)
+    how = steady ? fmt::format(", steady (criterion: {} < {:.3g}, {:.3g})", last, steady_tol, tol_p)
                  : fmt::format(", cap reached (criterion not met: {}, tolerances {:.3g}, {:.3g})",
                                last, steady_tol, tol_p);
   }
@@ -597,32 +407,35 @@ void FixPlantCellDrying::end_state(bool steady)
                    mean[R::Q_DIAMETER], mean[R::Q_PERIMETER], mean[R::Q_ROUNDNESS],
                    mean[R::Q_ELONGATION], mean[R::Q_COMPACTNESS], mean[R::Q_FLUID_MASS], pm, change,
                    leaks, intrusions);
-    if (csv) {
-      fmt::print(csv, "{},{},{},{},{},{}", state + 1, x, fluid->elapsed_time(),
-                 x * cells.turgor0(), pm, mean[R::Q_FLUID_MASS]);
-      for (int k = 0; k < R::Q_FLUID_MASS; k++) fmt::print(csv, ",{},{}", mean[k], sd[k]);
-      fmt::print(csv, ",{},{},{},{},{},{},{},{},{}\n", change, leaks, intrusions,
-                 fluid->density_deviation(), fluid->density_rms(), taken, steady ? 1 : 0, window.da,
-                 window.dp);
-      fflush(csv);
+    std::string row = fmt::format("{},{},{},{},{},{}", state + 1, x, fluid->elapsed_time(),
+                                  x * cells.turgor0(), pm, mean[R::Q_FLUID_MASS]);
+    for (int k = 0; k < R::Q_FLUID_MASS; k++) row += fmt::format(",{},{}", mean[k], sd[k]);
+    row += fmt::format(",{},{},{},{},{},{},{},{},{}\n", change, leaks, intrusions,
+                       fluid->density_deviation(), fluid->density_rms(), taken, steady ? 1 : 0,
+                       window.da, window.dp);
+    table.write(PlantCellStateTable::STATES, row);
+    std::string rows;
+    double q[R::NQ];
+    for (int c = 1; c <= ncell; c++) {
+      cells.cell_quantities(c, q);
+      rows += fmt::format("{},{},{},{},{},{},{}", state + 1, x, c, internal[c], radial[c], g.cx[c],
+                          g.cy[c]);
+      for (int k = 0; k < R::NQ; k++) rows += fmt::format(",{}", q[k]);
+      rows += fmt::format(",{},{}\n", cells.schedule().moisture[c], fluid->mean_pressure(c));
     }
-    if (csv_cells) {
-      double q[R::NQ];
-      for (int c = 1; c <= ncell; c++) {
-        cells.cell_quantities(c, q);
-        fmt::print(csv_cells, "{},{},{},{},{},{},{}", state + 1, x, c, internal[c], radial[c],
-                   g.cx[c], g.cy[c]);
-        for (int k = 0; k < R::NQ; k++) fmt::print(csv_cells, ",{}", q[k]);
-        fmt::print(csv_cells, ",{},{}\n", cells.schedule().moisture[c], fluid->mean_pressure(c));
-      }
-      fflush(csv_cells);
-    }
+    table.write(PlantCellStateTable::CELLS, rows);
   }
-  if (leaks > 0 || intrusions > 0)
+  if (leaks > 0 || intrusions > 0) {
+    PlantCellHealth &health = fluid->health();
+    const std::string cause = health.likely_cause(cells);    // collective
+    std::string where;
+    for (const std::string &w : {health.leak_where(), health.intrusion_where()})
+      if (!w.empty()) where += (where.empty() ? "" : "; ") + w;
     PlantCellUtils::stop(FLERR, lmp,
                          fmt::format("{}: state {}: {} fluid leak(s), {} wall particle(s) inside "
-                                     "other cells",
-                                     STYLE, state + 1, leaks, intrusions));
+                                     "other cells ({}): {}",
+                                     STYLE, state + 1, leaks, intrusions, where, cause));
+  }
 }
 
 /* ----------------------------------------------------------------------

@@ -51,70 +51,12 @@ static const char *const ATOM_COLUMNS[] = {"pc_rhostar", "pc_drhostar", "pc_visc
 ------------------------------------------------------------------------- */
 
 FixPlantCellFluid::FixPlantCellFluid(LAMMPS *_lmp, int narg, char **arg) :
-    Fix(_lmp, narg, arg), ftype(0), wtype(0), beta(0.5), rho_ref(0.0), k_mod(0.0), dtf(0.0),
-    check_every(100), leaks_last(0), max_deviation(0.0), rms_density(0.0), stats_step(-1), irho(-1),
-    idrho(-1), ivisc(-1), registry(nullptr), geometry(nullptr), checks(nullptr), osmosis(nullptr),
-    time_step(nullptr), elapsed(0.0), restored_dt(0.0)
+    Fix(_lmp, narg, arg), rho_ref(0.0), k_mod(0.0), dtf(0.0), leaks_last(0), max_deviation(0.0),
+    rms_density(0.0), stats_step(-1), irho(-1), idrho(-1), ivisc(-1), registry(nullptr),
+    geometry(nullptr), checks(nullptr), osmosis(nullptr), time_step(nullptr), elapsed(0.0),
+    restored_dt(0.0)
 {
-  using namespace PlantCellUtils;
-  double turgor = 0.0, z0 = 0.0, density_tol = 0.05, dt_safety = 0.0;
-  int iarg = 3;
-  auto value = [&](const char *key) -> const char * {
-    if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword '{}' needs a value", STYLE, key);
-    return arg[iarg + 1];
-  };
-  while (iarg < narg) {
-    const char *key = arg[iarg];
-    if (strcmp(key, "wall") == 0 || strcmp(key, "fluid") == 0) {
-      const char *v = value(key);
-      const double t = numeric(FLERR, error, STYLE, key, v);
-      if (t != floor(t) || t < 1 || t > atom->ntypes)
-        error->all(FLERR, "{}: {} type must be an atom type 1-{}, got '{}'", STYLE, key,
-                   atom->ntypes, v);
-      (strcmp(key, "wall") == 0 ? wtype : ftype) = (int) t;
-    } else if (strcmp(key, "turgor") == 0) {
-      turgor = numeric(FLERR, error, STYLE, "turgor", value(key));
-      require_non_negative(FLERR, error, STYLE, "turgor P_T", turgor);
-    } else if (strcmp(key, "height") == 0) {
-      z0 = numeric(FLERR, error, STYLE, "height", value(key));
-      require_positive(FLERR, error, STYLE, "height Z0", z0);
-    } else if (strcmp(key, "beta") == 0) {
-      beta = numeric(FLERR, error, STYLE, "beta", value(key));
-      if (beta < 0.0 || beta > 1.0)
-        error->all(FLERR, "{}: beta must be in [0, 1], got {}", STYLE, beta);
-    } else if (strcmp(key, "check") == 0) {
-      const double c = numeric(FLERR, error, STYLE, "check", value(key));
-      if (c != floor(c) || c < 0 || c > 2e9)
-        error->all(FLERR, "{}: check must be an integer in [0, 2e9] (steps), got {}", STYLE, c);
-      check_every = (int) c;
-    } else if (strcmp(key, "density_tolerance") == 0) {
-      density_tol = numeric(FLERR, error, STYLE, "density_tolerance", value(key));
-      if (!(density_tol > 0.0 && density_tol < 1.0))
-        error->all(FLERR, "{}: density_tolerance must be in (0, 1), got {}", STYLE, density_tol);
-    } else if (strcmp(key, "dt") == 0) {
-      const char *v = value(key);
-      if (strcmp(v, "auto") == 0) {
-        if (iarg + 2 >= narg)
-          error->all(FLERR, "{}: 'dt auto' needs a safety factor F (dt = F x the smallest "
-                     "bound), e.g. 'dt auto 0.7'", STYLE);
-        dt_safety = numeric(FLERR, error, STYLE, "dt auto", arg[iarg + 2]);
-        if (!(dt_safety > 0.0 && dt_safety <= 1.0))
-          error->all(FLERR, "{}: dt auto safety factor must be in (0, 1], got {}", STYLE,
-                     arg[iarg + 2]);
-        iarg++;
-      } else if (strcmp(v, "fixed") == 0)
-        dt_safety = 0.0;
-      else
-        error->all(FLERR, "{}: dt must be 'fixed' or 'auto F', got '{}'", STYLE, v);
-    } else
-      error->all(FLERR, "{}: unknown keyword '{}' (see doc/fix_plantcell_fluid.rst)", STYLE, key);
-    iarg += 2;
-  }
-  if (ftype == 0) error->all(FLERR, "{}: keyword 'fluid' (fluid atom type) is required", STYLE);
-  if (wtype == ftype)
-    error->all(FLERR, "{}: wall and fluid must be different atom types, got {} for both", STYLE,
-               wtype);
-  if (z0 <= 0.0) error->all(FLERR, "{}: keyword 'height' (Z0) is required", STYLE);
+  parse(error, STYLE, atom->ntypes, narg, arg, 3);
   if (!atom->molecule_flag)
     error->all(FLERR, "{}: needs molecule IDs (cell = molecule): use atom_style angle or full",
                STYLE);
@@ -403,15 +345,16 @@ void FixPlantCellFluid::end_of_step()
 {
   checks->check_motion(*registry);
   if (time_step && update->ntimestep % PlantCellTimeStep::INTERVAL == 0)
-    time_step->adjust(bounds(), update->ntimestep == update->firststep ? "first step"
-                                                                       : "every 100 steps");
+    time_step->adjust(bounds(),
+                      update->ntimestep == update->firststep ? "first step" : "every 100 steps");
   if (check_every > 0 && update->ntimestep % check_every == 0) {
     leaks_last = checks->count_leaks(registry->ncell());
     if (leaks_last > 0)
       PlantCellUtils::stop(FLERR, lmp,
                            fmt::format("{}: leak: {} fluid particle(s) outside their cell wall "
-                                       "at step {}",
-                                       STYLE, leaks_last, update->ntimestep));
+                                       "at step {} ({}): {}",
+                                       STYLE, leaks_last, update->ntimestep, checks->leak_where(),
+                                       checks->likely_cause(*registry)));
   }
 }
 

@@ -15,6 +15,7 @@ FixStyle(plantcell/fluid,FixPlantCellFluid);
 #define LMP_FIX_PLANTCELL_FLUID_H
 
 #include "fix.h"
+#include "plantcell_fluid_settings.h"
 #include "plantcell_stability.h"
 
 #include <vector>
@@ -27,7 +28,7 @@ class PlantCellHealth;
 // The cell fluid's integrator: owns the per-cell registry and the fluid's density and mass,
 // reduces the cells' geometry once per step, runs the health checks, and calls fix
 // plantcell/osmosis (if defined) for the mass exchange of eqn (19).
-class FixPlantCellFluid : public Fix {
+class FixPlantCellFluid : public Fix, protected PlantCellFluidSettings {
  public:
   FixPlantCellFluid(class LAMMPS *, int, char **);
   ~FixPlantCellFluid() override;
@@ -90,9 +91,8 @@ class FixPlantCellFluid : public Fix {
   };
 
  protected:
-  int ftype, wtype;
-  double beta, rho_ref, k_mod, dtf;
-  int check_every, leaks_last;
+  double rho_ref, k_mod, dtf;
+  int leaks_last;
   double max_deviation, rms_density;
   bigint stats_step;
   int irho, idrho, ivisc;    // indices of the per-atom columns in atom->dvector

@@ -40,6 +40,23 @@ class PlantCellBondStore : protected Pointers {
       if (keys[i][s] == key) return s;
     return -1;
   }
+  // the entry of the pair (i, j) on whichever of the two atoms is local and holds it (with
+  // newton_bond off the bond list takes the pair in local-index order, which atom sorting
+  // changes; a newton-on run keeps one copy only): its slot, and the atom in `owner`; -1 if
+  // neither holds one
+  int locate(int i, int j, int nlocal, const tagint *tag, int &owner) const
+  {
+    owner = i;
+    int slot = (i < nlocal) ? find(i, tag[j]) : -1;
+    if (slot < 0 && j < nlocal) {
+      const int s = find(j, tag[i]);
+      if (s >= 0) {
+        owner = j;
+        slot = s;
+      }
+    }
+    return slot;
+  }
   // find the slot of `key` on atom i, or claim a free one; error->one if all are taken
   int claim(int i, tagint key);
   // claim a free slot for `key` even if another slot has the same key (several entries per

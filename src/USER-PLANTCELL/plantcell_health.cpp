@@ -183,17 +183,49 @@ int PlantCellHealth::count_leaks(int ncell)
 
   const int ftype = geom->fluid_type();
   int outside = 0;
+  tagint first = MAXTAGINT;
+  double info[4] = {0.0, 0.0, 0.0, 0.0};    // cell, x, y, other cell
   for (int i = 0; i < atom->nlocal; i++) {
     if (atom->type[i] != ftype) continue;
     const auto &list = by_cell[atom->molecule[i]];
     if (list.empty()) continue;
     double p[3];
     domain->unmap(atom->x[i], atom->image[i], p);
-    if (!inside_polygon(p, all, list)) outside++;
+    if (inside_polygon(p, all, list)) continue;
+    outside++;
+    if (atom->tag[i] < first) {
+      first = atom->tag[i];
+      info[0] = atom->molecule[i];
+      info[1] = p[0];
+      info[2] = p[1];
+    }
   }
+  describe_first(0, first, info);
   int total = 0;
   MPI_Allreduce(&outside, &total, 1, MPI_INT, MPI_SUM, world);
   return total;
+}
+
+/* ----------------------------------------------------------------------
+   the first offender of a count (lowest atom ID over all ranks): its rank sends cell,
+   position and (wall particles) the cell it is inside
+------------------------------------------------------------------------- */
+
+void PlantCellHealth::describe_first(int k, tagint tag, const double *info)
+{
+  tagint lowest = MAXTAGINT;
+  MPI_Allreduce(&tag, &lowest, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  where[k].clear();
+  if (lowest == MAXTAGINT) return;
+  double mine[4] = {0.0, 0.0, 0.0, 0.0}, sum[4];
+  if (tag == lowest)
+    for (int j = 0; j < 4; j++) mine[j] = info[j];
+  MPI_Allreduce(mine, sum, 4, MPI_DOUBLE, MPI_SUM, world);
+  where[k] = (k == 0) ? fmt::format("first: fluid atom {} of cell {} at ({:.4g}, {:.4g})", lowest,
+                                    (int) sum[0], sum[1], sum[2])
+                      : fmt::format("first: wall atom {} of cell {} at ({:.4g}, {:.4g}), inside "
+                                    "cell {}",
+                                    lowest, (int) sum[0], sum[1], sum[2], (int) sum[3]);
 }
 
 /* ----------------------------------------------------------------------
@@ -227,6 +259,8 @@ int PlantCellHealth::count_intrusions(int ncell)
   }
   const int wtype = geom->wall_type();
   int inside = 0;
+  tagint first = MAXTAGINT;
+  double info[4] = {0.0, 0.0, 0.0, 0.0};    // cell, x, y, other cell
   for (int i = 0; i < atom->nlocal; i++) {
     if (atom->type[i] != wtype) continue;
     double p[3];
@@ -235,9 +269,18 @@ int PlantCellHealth::count_intrusions(int ncell)
       if (c == atom->molecule[i] || !has[c]) continue;
       const double *b = &box[4 * c];
       if (p[0] < b[0] || p[0] > b[1] || p[1] < b[2] || p[1] > b[3]) continue;
-      if (inside_polygon(p, all, by_cell[c])) inside++;
+      if (!inside_polygon(p, all, by_cell[c])) continue;
+      inside++;
+      if (atom->tag[i] < first) {
+        first = atom->tag[i];
+        info[0] = atom->molecule[i];
+        info[1] = p[0];
+        info[2] = p[1];
+        info[3] = c;
+      }
     }
   }
+  describe_first(1, first, info);
   int total = 0;
   MPI_Allreduce(&inside, &total, 1, MPI_INT, MPI_SUM, world);
   return total;

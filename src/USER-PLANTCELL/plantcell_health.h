@@ -36,10 +36,16 @@ class PlantCellHealth : protected Pointers {
   // a particle that would move more than the neighbour skin in the next step: pairs would be
   // missed and particles lost (LAMMPS' "bond atoms missing"); stops with the likely cause
   void check_motion(const PlantCellRegistry &cells);
-  // fluid particles outside their own cell's wall polygon (even-odd rule)
+  // fluid particles outside their own cell's wall polygon (even-odd rule); collective
   int count_leaks(int ncell);
-  // wall particles inside another cell's wall polygon
+  // wall particles inside another cell's wall polygon; collective
   int count_intrusions(int ncell);
+  // where the last count found its first offender (lowest atom ID): "fluid atom 12 of cell 3
+  // at (x, y)"; empty if none
+  const std::string &leak_where() const { return where[0]; }
+  const std::string &intrusion_where() const { return where[1]; }
+  // the cause of a failing run judged from the numbers (collective)
+  std::string likely_cause(const PlantCellRegistry &cells);
   double tolerance() const { return density_tol; }
   // at init: the fluid type has atoms if others do, every cell with fluid has a wall
   void check_topology(bigint nf_all, int ncell);
@@ -52,7 +58,9 @@ class PlantCellHealth : protected Pointers {
   double density_tol;
   std::function<PlantCellStability::Bounds()> bounds;
   std::function<double(double)> turgor_max;
-  std::string likely_cause(const PlantCellRegistry &cells);
+  std::string where[2];
+  // collective: the offender with the lowest ID over all ranks, described (k: 0 leak, 1 wall)
+  void describe_first(int k, tagint tag, const double *info);
   static bool inside_polygon(const double *p, const std::vector<double> &all,
                              const std::vector<int> &edges);
 };

@@ -227,6 +227,18 @@ def steady_cell(tmp_path, states, steps, extra, log=None):
     return lmp
 
 
+def run_two_states(tmp_path, cap, extra, run_steps, log=None):
+    """States 1.0 and 0.8 of :func:`steady_cell` with a cap of ``cap`` steps, one ``run
+    run_steps``: the step the run ended at and the rows of the per-state table."""
+    lmp = steady_cell(tmp_path, "1.0 0.8", cap, extra, log=log)
+    try:
+        lmp.command(f"run {run_steps} post no")
+        step = lmp.extract_global("ntimestep")
+    finally:
+        lmp.close()
+    return step, table(tmp_path)[0]
+
+
 def table(tmp_path):
     with open(tmp_path / "run.csv") as f:
         rows = list(csv.DictReader(f))
@@ -310,13 +322,8 @@ def test_state_at_the_cap_reports_cap(tmp_path):
     the cap, the table says so (steps 3000, steady 0, the last window's changes > TOL) and so
     does the log line; the run still halts when the schedule completes."""
     log = tmp_path / "log.lammps"
-    lmp = steady_cell(tmp_path, "1.0 0.8", 3000, "settle 0.05 first steady 1e-9 500", log=log)
-    try:
-        lmp.command("run 10000 post no")
-        assert lmp.extract_global("ntimestep") == 6000
-    finally:
-        lmp.close()
-    rows, _ = table(tmp_path)
+    step, rows = run_two_states(tmp_path, 3000, "settle 0.05 first steady 1e-9 500", 10000, log=log)
+    assert step == 6000
     assert [(r["steps"], r["steady"]) for r in rows] == [("3000", "0"), ("3000", "0")]
     assert all(float(r["window_dA"]) > 1e-9 or float(r["window_dP"]) > 1e-9 for r in rows)
     text = log.read_text()
@@ -386,13 +393,8 @@ def test_steps_column_is_the_steps_taken_and_the_run_halts(tmp_path):
 def test_fixed_states_report_their_steps(tmp_path):
     """Without 'steady' a state runs exactly N steps as before: the table reports steps N,
     steady 0 and no window (-1), and the run is not stopped at the end of the schedule."""
-    lmp = steady_cell(tmp_path, "1.0 0.8", 300, "")
-    try:
-        lmp.command("run 1000 post no")
-        assert lmp.extract_global("ntimestep") == 1000
-    finally:
-        lmp.close()
-    rows, _ = table(tmp_path)
+    step, rows = run_two_states(tmp_path, 300, "", 1000)
+    assert step == 1000
     assert [(r["steps"], r["steady"], r["window_dA"], r["window_dP"]) for r in rows] == \
         [("300", "0", "-1", "-1")] * 2
     assert all(np.isfinite(float(r["area_change_last10pct"])) for r in rows)

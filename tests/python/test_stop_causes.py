@@ -121,3 +121,15 @@ def test_density_blown_up(tmp_path, nprocs):
     extra = "variable last equal count(all)\nset atom ${last} d_pc_rhostar 0.2\n"
     log, _ = run_failing(tmp_path, nprocs, extra=extra)
     assert_stopped(log, "Fix plantcell/fluid:", "density off by", "at atom")
+
+
+@pytest.mark.parametrize("nprocs", NPROCS)
+def test_fluid_outside_its_wall(tmp_path, nprocs):
+    # the last atom (a fluid particle of the last cell) labelled as cell 1's: it sits outside
+    # cell 1's wall, and the first leak count (step 0) finds it; its density is unchanged
+    # (rho* is integrated), so the density check does not fire first
+    t = cs.tissue.build(rings=1, n_wall=48)
+    last = len(t.molecules)
+    log, _ = run_failing(tmp_path, nprocs, extra=f"set atom {last} mol 1\n")
+    assert_stopped(log, "Fix plantcell/fluid:", "leak: 1 fluid particle(s) outside",
+                   f"first: fluid atom {last} of cell 1 at (", "most likely fluid crossing a wall")

@@ -6,7 +6,7 @@ import math
 import pathlib
 
 from .. import testing as pt
-from .. import tissue
+from .. import coefficients, tissue
 from . import wall as scenes
 
 ROOT = pt.source_root()
@@ -19,7 +19,7 @@ def make_cell(tmp_path, n_wall=48, rings=0, formulation="length"):
     t = tissue.build(rings=rings, n_wall=n_wall)
     data = pathlib.Path(tmp_path) / f"cell{n_wall}.data"
     tissue.write_data(t, data)
-    tissue.write_coefficients(t, str(data) + ".coeffs", formulation)
+    coefficients.write_coefficients(t, str(data) + ".coeffs", formulation)
     return data, t
 
 

@@ -9,6 +9,8 @@ Units: every builder takes a :class:`Units` so the same scene runs in ``units si
 import math
 from dataclasses import dataclass
 
+from ..predict import alpha  # noqa: F401  eqn (3), once in Python (plantcell.predict)
+
 
 @dataclass(frozen=True)
 class Units:
@@ -55,11 +57,6 @@ GAMMA, K_WC = 5e-6, 4e4
 D0 = 150e-6
 M_WALL = 1.77e-10
 K_B = 1e-12          # N m, bending stiffness
-
-
-def alpha(lam, beta=0.5):
-    """Thickness ratio of a wall element at stretch lambda, eqn (3)."""
-    return math.sqrt(0.5 * (beta + math.sqrt(beta * beta - 4.0 * (beta - 1.0) / lam ** 6)))
 
 
 def wall_force(lam, beta=0.5, g=G, z0=Z0, t0=T0):

@@ -1,0 +1,265 @@
+"""The numpy models of the PLANTCELL force styles that make_references.py computes the harness'
+reference numbers with: the formulas of doc/*.rst written out (forces from the analytic
+gradient, checked against central differences of the energy; the wall energy by 48-point
+Gauss-Legendre quadrature of the force), and the 4 steps of fix nve the harness runs,
+integrated with LAMMPS' velocity Verlet. None of it calls the PLANTCELL C++ code.
+"""
+
+import math
+
+import numpy as np
+
+DT = 0.005            # timestep of in.cells
+NSTEPS = 4            # run_lammps() of the harness: run 4
+SPECIAL = {1: 0.5, 2: 0.75, 3: 1.0}     # special_bonds lj of in.cells (bond, angle, dihedral)
+MASS = {1: 1.0, 2: 0.5}
+
+
+def minimg(d, box):
+    L = np.array([hi - lo for lo, hi in box])
+    return d - L * np.round(d / L)
+
+
+def special_factors(s):
+    """special_bonds lj factor of each atom pair: shortest bond path 1, 2, 3 (LAMMPS' 1-2, 1-3,
+    1-4 lists), 1.0 otherwise"""
+    n = len(s["x"])
+    adj = [set() for _ in range(n)]
+    for _, i, j in s["bonds"]:
+        adj[i - 1].add(j - 1)
+        adj[j - 1].add(i - 1)
+    fac = np.ones((n, n))
+    for i in range(n):
+        dist = {i: 0}
+        frontier = [i]
+        for level in (1, 2, 3):
+            nxt = []
+            for a in frontier:
+                for b in adj[a]:
+                    if b not in dist:
+                        dist[b] = level
+                        nxt.append(b)
+            frontier = nxt
+        for j, lev in dist.items():
+            if lev > 0:
+                fac[i, j] = SPECIAL[lev]
+    return fac
+
+
+# ---------------------------------------------------------------------------------------------
+# force models: f(x, v, state) -> energy, forces (n, 3), virial [xx yy zz xy xz yz]
+
+def virial_add(W, d, f):
+    W += [d[0] * f[0], d[1] * f[1], d[2] * f[2], d[0] * f[1], d[0] * f[2], d[1] * f[2]]
+
+
+class Pectin:
+    """eqn (22): F = -k (r - T_p) e, U = k/2 (r - T_p)^2"""
+
+    def __init__(self, s, coeff):
+        self.s, self.c = s, coeff
+
+    def __call__(self, x, v):
+        s = self.s
+        E, F, W = 0.0, np.zeros_like(x), np.zeros(6)
+        for t, i, j in s["bonds"]:
+            k, tp = self.c[t]
+            d = minimg(x[i - 1] - x[j - 1], s["box"])
+            r = np.linalg.norm(d)
+            fi = -k * (r - tp) * d / r
+            E += 0.5 * k * (r - tp) ** 2
+            F[i - 1] += fi
+            F[j - 1] -= fi
+            virial_add(W, d, fi)
+        return E, F, W
+
+
+GL_X, GL_W = np.polynomial.legendre.leggauss(48)
+
+
+class Wall:
+    """eqns (2)-(4), (8) of doc/bond_plantcell_wall.rst. state: per bond [L0, Lt0]; Lt0 = 0 is
+    captured (= current length) at the first evaluation with X/X0 < 1."""
+
+    def __init__(self, s, coeff, state, damping="bond"):
+        self.s, self.c, self.damping = s, coeff, damping
+        self.state = {b: list(v) for b, v in state.items()}
+
+    @staticmethod
+    def fe(lam, G, Z0, T0, beta):
+        alpha2 = 0.5 * (beta + np.sqrt(beta * beta - 4.0 * (beta - 1.0) / lam ** 6))
+        return G * Z0 * T0 * (lam - 1.0 / (alpha2 * lam ** 5))
+
+    def ue(self, r, L0, G, Z0, T0, beta):
+        # U^e = int_{L0}^{r} F^e(L/L0) dL, Gauss-Legendre on [L0, r]
+        mid, half = 0.5 * (r + L0), 0.5 * (r - L0)
+        L = mid + half * GL_X
+        return half * np.sum(GL_W * self.fe(L / L0, G, Z0, T0, beta))
+
+    def __call__(self, x, v, energy=True):
+        s = self.s
+        E, F, W = 0.0, np.zeros_like(x), np.zeros(6)
+        for t, i, j in s["bonds"]:
+            c = self.c[t]
+            st = self.state[(i, j)]
+            d = minimg(x[i - 1] - x[j - 1], s["box"])
+            r = np.linalg.norm(d)
+            e = d / r
+            X = c["moisture"]
+            if st[1] == 0.0 and X < 1.0:
+                st[1] = r
+            L0, Lt0 = st
+            tension = self.fe(r / L0, c["G"], c["Z0"], c["T0"], c["beta"])
+            if energy:
+                E += self.ue(r, L0, c["G"], c["Z0"], c["T0"], c["beta"])
+            if Lt0 > 0.0:
+                target = Lt0 * (1.0 - c["a"] / c["b"] * (1.0 - X))
+                tension += c["k_wc"] * (r - target)
+                E += 0.5 * c["k_wc"] * (r - target) ** 2
+            vrel = v[i - 1] - v[j - 1]
+            fi = -tension * e
+            if self.damping == "bond":
+                fi = fi - c["gamma"] * np.dot(vrel, e) * e
+            else:
+                fi = fi - c["gamma"] * vrel
+            F[i - 1] += fi
+            F[j - 1] -= fi
+            virial_add(W, d, fi)
+        return E, F, W
+
+
+def wrap(a):
+    while a > math.pi:
+        a -= 2.0 * math.pi
+    while a <= -math.pi:
+        a += 2.0 * math.pi
+    return a
+
+
+class Bend:
+    """eqn (7) of doc/angle_plantcell_bend.rst: U = -2 k_b ln cos(dphi/2), phi the signed external
+    angle in the x-y plane. coeff[type] = (k_b, reference in degrees or 'capture')."""
+
+    def __init__(self, s, coeff):
+        self.s, self.c = s, coeff
+        self.phi0 = {}
+
+    @staticmethod
+    def phi(x1, x2, x3):
+        a, b = x2[:2] - x1[:2], x3[:2] - x2[:2]
+        return math.atan2(a[0] * b[1] - a[1] * b[0], a[0] * b[0] + a[1] * b[1])
+
+    def __call__(self, x, v, energy=True):
+        s = self.s
+        E, F, W = 0.0, np.zeros_like(x), np.zeros(6)
+        for n, (t, i1, i2, i3) in enumerate(s["angles"]):
+            kb, ref = self.c[t]
+            p1, p2, p3 = x[i1 - 1], x[i2 - 1], x[i3 - 1]
+            ph = self.phi(p1, p2, p3)
+            if ref == "capture":
+                if n not in self.phi0:
+                    self.phi0[n] = ph            # the angle's own shape at its first step
+                ph0 = self.phi0[n]
+            else:
+                ph0 = 0.0 if ref == "straight" else math.radians(ref)
+            dphi = wrap(ph - ph0)
+            E += -2.0 * kb * math.log(math.cos(0.5 * dphi))
+            du = kb * math.tan(0.5 * dphi)                    # dU/dphi
+            a, b = p2[:2] - p1[:2], p3[:2] - p2[:2]
+            # dphi/dx1 = (-a_y, a_x)/|a|^2, dphi/dx3 = (-b_y, b_x)/|b|^2, dphi/dx2 = -(sum)
+            g1 = np.array([-a[1], a[0], 0.0]) / np.dot(a, a)
+            g3 = np.array([-b[1], b[0], 0.0]) / np.dot(b, b)
+            f1, f3 = -du * g1, -du * g3
+            F[i1 - 1] += f1
+            F[i3 - 1] += f3
+            F[i2 - 1] -= f1 + f3
+            virial_add(W, p1 - p2, f1)
+            virial_add(W, p3 - p2, f3)
+        return E, F, W
+
+
+class LJ:
+    """eqns (5)-(6), (23) of doc/pair_plantcell_lj.rst; terms[(ti, tj)] = list of
+    (branch, f0, r0, rc, cells)"""
+
+    def __init__(self, s, terms):
+        self.s, self.terms = s, terms
+        self.fac = special_factors(s)
+        self.cut = {k: max(t[3] if t[0] == "attractive" else t[2] for t in ts) if ts else 0.0
+                    for k, ts in terms.items()}
+
+    @staticmethod
+    def term(t, r):
+        branch, f0, r0, rc, _ = t
+        s = r0 / r
+        if branch == "repulsive":
+            if r >= r0:
+                return 0.0, 0.0
+            return f0 * ((s ** 8 - 1) / 8 - (s ** 4 - 1) / 4), f0 * (s ** 8 - s ** 4) / r ** 2
+        sc = r0 / rc
+        if r >= rc:
+            return 0.0, 0.0
+        if r <= r0:
+            return f0 * ((1 - sc ** 8) / 8 - (1 - sc ** 4) / 4), 0.0
+        return (f0 * ((s ** 8 - sc ** 8) / 8 - (s ** 4 - sc ** 4) / 4),
+                f0 * (s ** 8 - s ** 4) / r ** 2)
+
+    def __call__(self, x, v, energy=True):
+        s = self.s
+        n = len(x)
+        E, F, W = 0.0, np.zeros_like(x), np.zeros(6)
+        for i in range(n):
+            for j in range(i + 1, n):
+                key = tuple(sorted((s["type"][i], s["type"][j])))
+                ts = self.terms[key]
+                d = minimg(x[i] - x[j], s["box"])
+                r = np.linalg.norm(d)
+                if not ts or r >= self.cut[key]:
+                    continue
+                rel = "same" if s["mol"][i] == s["mol"][j] else "other"
+                e = fp = 0.0
+                for t in ts:
+                    if t[4] in ("any", rel):
+                        de, df = self.term(t, r)
+                        e += de
+                        fp += df
+                fac = self.fac[i, j]
+                E += fac * e
+                fi = fac * fp * d
+                F[i] += fi
+                F[j] -= fi
+                virial_add(W, d, fi)
+        return E, F, W
+
+
+def check_gradient(model, x, h=1e-6):
+    """central differences of the energy vs the analytic forces, at zero velocity (no damping);
+    captured per-bond/per-angle state is taken at x first and then kept"""
+    import copy
+    v = np.zeros_like(x)
+    m0 = copy.deepcopy(model)
+    _, F, _ = m0(x, v)
+    err = 0.0
+    for i in range(len(x)):
+        for a in range(3):
+            xp, xm = x.copy(), x.copy()
+            xp[i, a] += h
+            xm[i, a] -= h
+            num = -(copy.deepcopy(m0)(xp, v)[0] - copy.deepcopy(m0)(xm, v)[0]) / (2 * h)
+            err = max(err, abs(num - F[i, a]) / max(1.0, abs(F[i, a])))
+    return err
+
+
+def run(model, s):
+    """init (step 0) and after NSTEPS steps of LAMMPS' fix nve (velocity Verlet, ftm2v = 1)"""
+    x, v = s["x"].copy(), s["v"].copy()
+    m = np.array([MASS[t] for t in s["type"]])[:, None]
+    E0, F, W0 = model(x, v)
+    init = (E0, F.copy(), W0)
+    dtf = 0.5 * DT
+    for _ in range(NSTEPS):
+        v = v + dtf * F / m
+        x = x + DT * v
+        E, F, W = model(x, v)          # forces see the half-step velocities
+        v = v + dtf * F / m
+    return init, (E, F, W)

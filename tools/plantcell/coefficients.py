@@ -1,0 +1,109 @@
+"""The LAMMPS include that goes with a tissue's data file (``<out>.coeffs``): the
+geometry-dependent values and every coefficient line, in one of two formulations of the wall and
+contact laws. Written by ``python3 -m plantcell.tissue``; the physical values come from the
+parameter file (``potentials/apple.plantcell``).
+"""
+
+import pathlib
+
+from .tissue import BuildError
+
+L0_REFERENCE = 5.1545442693340670e-06   # m, wall spacing of the default cell (D0 150 um, 96 particles)
+FORMULATIONS = ("length", "paper")
+
+
+def pectin_bonds_per_side(tissue):
+    """Pectin bonds along one shared hexagon side: one per wall particle of the side, both
+    corners included (``side / L0 + 1``)."""
+    return int(round(tissue.side / tissue.spacing)) + 1
+
+
+def write_coefficients(tissue, path, formulation="length"):
+    """Write the LAMMPS include that matches the data file.
+
+    It holds the geometry-dependent values and every coefficient line; the physical values
+    come from the parameter file's ``pc_*`` variables, which the deck includes first.
+
+    formulation ``"length"`` (default): every wall and contact law is a property of the
+    material or of the wall per unit length, so that refining the wall changes the error,
+    not the model. The per-element coefficients are the parameter file's per-length values
+    divided by this tissue's wall spacing L0 (damping gamma, eqn 4; bending k_b, eqn 7;
+    contraction k_wc, eqn 8); the pectin layer's stiffness per unit length of shared wall is
+    spread over the bonds of each side (eqn 22). The wall-fluid contact is the repulsion
+    alone (eqn 5): it holds the fluid in; the attraction F^a (eqn 6), which pulls the dried
+    wall into a zig-zag of wavelength 2 L0, is left out. The cell-cell contact is the
+    paper's (eqn 23): range T_p/2, at least 0.65 L0 so that no wall particle fits between two
+    of the other wall. (With fewer than 42 wall particles per cell, L0 > T_p/1.3 puts the
+    pectin partners inside that range: such tissues stop at once, "the cells start in
+    contact"; single cells run at any resolution.)
+
+    formulation ``"paper"``: Table 1's per-element values at every resolution, with the
+    wall-fluid attraction (the model of
+    PLANTCELL 0.1, which reproduces the paper's numbers at its 96 wall particles per cell).
+
+    In both, the LJ strengths of the parameter file are calibrated at the default wall
+    spacing L0_ref; the turgor load per wall element and the LJ range both grow with the
+    spacing L0, so the wall-fluid and wall-wall strengths scale with (L0/L0_ref)^2 and the
+    cell-cell strength (range fixed) with L0/L0_ref.
+    """
+    if formulation not in FORMULATIONS:
+        raise BuildError("formulation", f"formulation must be one of {', '.join(FORMULATIONS)}, "
+                                        f"got {formulation!r}")
+    s = tissue.spacing
+    nps = pectin_bonds_per_side(tissue)
+    if formulation == "length":
+        laws = f"""# formulation 'length': wall laws per unit wall length, per element = per length / L0
+variable pc_gamma_e    equal v_pc_gamma_L/v_pc_spacing    # N s/m, eqn (4) dashpot per element
+variable pc_k_b_e      equal v_pc_k_b_L/v_pc_spacing      # N m,   eqn (7) moment per joint
+variable pc_k_wc_e     equal v_pc_k_wc_L/v_pc_spacing     # N/m,   eqn (8) per element
+# eqn (22): k_pectin per unit length of shared wall x side length, over the side's {nps} bonds
+variable pc_k_pectin_e equal v_pc_k_pectin_L*{tissue.side!r}/{nps}
+# cell-cell r0 = T_p/2 (eqn 23), but never below 0.65 L0: a wall particle must not fit through
+# the gap between two particles of the other wall (coarse walls, L0 > T_p/1.3)
+variable pc_r0_c       equal {max(0.5 * tissue.pectin_gap, 0.65 * s)!r}
+"""
+        wall_fluid = "repulsive ${pc_f0_rf_L} ${pc_spacing} cells same"
+    else:
+        laws = f"""# formulation 'paper': Table 1's per-element values at every resolution
+variable pc_gamma_e    equal v_pc_gamma
+variable pc_k_b_e      equal v_pc_k_b
+variable pc_k_wc_e     equal v_pc_k_wc
+variable pc_k_pectin_e equal v_pc_k_pectin
+# cell-cell r0 = T_p/2 (eqn 23), but never below 0.65 L0: a wall particle must not fit through
+# the gap between two particles of the other wall (coarse walls, L0 > T_p/1.3)
+variable pc_r0_c       equal {max(0.5 * tissue.pectin_gap, 0.65 * s)!r}
+variable pc_f0_a_L     equal v_pc_f0_a*v_pc_scale^2
+variable pc_rc_a       equal v_pc_spacing*v_pc_rc_a_ratio
+"""
+        wall_fluid = ("repulsive ${pc_f0_rf_L} ${pc_spacing} cells same "
+                      "attractive ${pc_f0_a_L} ${pc_spacing} ${pc_rc_a} cells same")
+    text = f"""# PLANTCELL coefficients for {tissue.ncell} cell(s), written by plantcell.tissue
+# needs: the parameter file's pc_* variables (include it first); styles:
+#   pair_style hybrid/overlay plantcell/sph plantcell/lj
+#   bond_style hybrid plantcell/wall plantcell/pectin
+#   angle_style plantcell/bend
+variable pc_formulation string {formulation}
+variable pc_spacing equal {s!r}    # m, wall spacing L0 = fluid grid spacing
+variable pc_h0      equal v_pc_h0_ratio*v_pc_spacing          # m, initial smoothing length, eqn (13)
+variable pc_ncell   equal {tissue.ncell}
+variable pc_scale   equal v_pc_spacing/{L0_REFERENCE!r}
+variable pc_f0_rf_L equal v_pc_f0_rf*v_pc_scale^2
+variable pc_f0_rw_L equal v_pc_f0_rw*v_pc_scale^2
+variable pc_f0_c_L  equal v_pc_f0_c*v_pc_scale
+{laws}# wall-wall within a cell (folds): 0.8 L0, so that wall neighbours (L0 apart, bonded) are not
+# pushed unless compressed by 20 %; no special-bond exclusion is needed then, and the pectin
+# partners feel the cell-cell repulsion below r0_c as the paper describes (section 2.4)
+variable pc_r0_w    equal 0.8*v_pc_spacing
+
+pair_coeff 2 2 plantcell/sph ${{pc_rho0}} ${{pc_K}} ${{pc_mu}} ${{pc_h0}}
+pair_coeff 1 1 plantcell/lj repulsive ${{pc_f0_rw_L}} ${{pc_r0_w}} cells same repulsive ${{pc_f0_c_L}} ${{pc_r0_c}} cells other
+pair_coeff 1 2 plantcell/lj {wall_fluid}
+bond_coeff 1 plantcell/wall ${{pc_G}} ${{pc_Z0}} ${{pc_T0}} ${{pc_gamma_e}} ${{pc_k_wc_e}}
+bond_coeff 2 plantcell/pectin ${{pc_k_pectin_e}} ${{pc_T_p}}
+angle_coeff 1 ${{pc_k_b_e}}
+special_bonds lj 1.0 1.0 1.0
+group pc_internal molecule {" ".join(str(c) for c in tissue.internal_cells())}
+"""
+    path = pathlib.Path(path)
+    path.write_text(text)
+    return path
