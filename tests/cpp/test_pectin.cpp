@@ -52,7 +52,6 @@ void two_atoms(LAMMPS *lmp, double r)
 
 }    // namespace
 
-
 TEST(PlantCellPectin, HandComputedForceAndEnergy)
 {
   auto lmp = make_lammps();
