@@ -53,7 +53,8 @@ static const char STYLE[] = "Fix plantcell/drying";
 
 FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), fluid(nullptr), internal_group(-1), state(-1), state_start(0),
-    prev_start(0), last_step(-1), area_at_90(0.0), halted(0), last_end(-1), halt_step(-1)
+    prev_start(0), last_step(-1), area_at_90(0.0), halted(0), last_end(-1), halt_step(-1),
+    output_opened(0)
 {
   parse(error, STYLE, narg, arg, 3);
   if (!internal_name.empty()) {
@@ -225,20 +226,26 @@ void FixPlantCellDrying::setup(int /*vflag*/)
     for (int c = 1; c <= ncell; c++) radial[c] = (rmax > 0.0) ? radial[c] / rmax : 0.0;
     open_output(false);
     start_state(0);
-  } else if (!table.is_open())
-    open_output(true);    // continued from a restart
+  } else if (!output_opened)
+    open_output(true);    // continued from a restart (the same on every rank)
   end_of_step();
 }
 
 /* ----------------------------------------------------------------------
-   the per-state table (rank 0); resumed from a restart: the states completed at it kept
+   the per-state table (written by rank 0); resumed from a restart: the states completed at it
+   kept. A path that cannot be written stops the run on all ranks
 ------------------------------------------------------------------------- */
 
 void FixPlantCellDrying::open_output(bool resume)
 {
-  if (comm->me != 0) return;
-  const int done = (state < 0) ? 0 : MIN(state, (int) states.size());
-  table.open(error, STYLE, csv_path, done, resume);
+  std::string why;
+  if (comm->me == 0) {
+    const int done = (state < 0) ? 0 : MIN(state, (int) states.size());
+    why = table.open(csv_path, done, resume);
+    if (!why.empty()) why = fmt::format("{}: output: {}", STYLE, why);
+  }
+  PlantCellUtils::error_if_any(FLERR, lmp, why);    // on all ranks, in the log
+  output_opened = 1;
 }
 
 /* ----------------------------------------------------------------------

@@ -55,7 +55,8 @@ class FixPlantCellDrying : public Fix, protected PlantCellSchedule {
   bigint halt_step;                // step at which this fix last stopped a run
   PlantCellSteadyWindow window;    // 'steady': the criterion's windows
   std::vector<double> radial;      // per cell: radial position in the tissue, 0 centre .. 1 edge
-  PlantCellStateTable table;
+  PlantCellStateTable table;       // written by rank 0
+  int output_opened;               // open_output() ran (on every rank: it is collective)
 
   void apply(bigint step);
   void start_state(int);

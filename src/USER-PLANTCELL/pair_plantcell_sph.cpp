@@ -25,6 +25,7 @@
 #include "plantcell_sph_kernel.h"
 #include "plantcell_stability.h"
 #include "plantcell_utils.h"
+#include "update.h"
 
 #include <cmath>
 #include <cstring>
@@ -37,8 +38,8 @@ static const char STYLE[] = "Pair plantcell/sph";
 
 PairPlantCellSPH::PairPlantCellSPH(LAMMPS *_lmp) :
     Pair(_lmp), rho0(nullptr), k_mod(nullptr), mu(nullptr), h0(nullptr), hmax(nullptr),
-    visc_corrected(nullptr), cut(nullptr), fluid(nullptr), pfac(nullptr), rho(nullptr),
-    vol(nullptr), trace_m(nullptr), nmax(0)
+    h_cut_ratio(1.0), cut_follow(1), visc_corrected(nullptr), cut(nullptr), fluid(nullptr),
+    pfac(nullptr), rho(nullptr), vol(nullptr), trace_m(nullptr), nmax(0)
 {
   writedata = 1;
   single_enable = 1;
@@ -99,13 +100,26 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
   const double *zc = cells.geometry().z.data();
   const double *d_ratio = cells.geometry().d_ratio.data();    // D/D0, eqn (13)
   const double *pt = cells.schedule().turgor.data();
-  // the cutoff holds kernels up to h = hmax h0: a cell that swelled further would lose pairs
-  for (int c = 1; c <= cells.ncell(); c++)
-    if (d_ratio[c] > hmax[ftype][ftype] && cells.geometry().nfluid[c] > 0)
+  // the cutoff holds kernels up to h = h_cut_ratio h0: a cell that swelled further would lose
+  // pairs. Past hmax: a set-up too tight, stop. Past the D/D0 a drying state's run started
+  // with (+ CUT_MARGIN): a drying cell does not grow, the run is blowing up; reported like a
+  // blow-up, so that fix plantcell/fluid's next check names the likely cause with it
+  for (int c = 1; c <= cells.ncell(); c++) {
+    if (!(d_ratio[c] > h_cut_ratio) || cells.geometry().nfluid[c] == 0) continue;
+    if (h_cut_ratio >= hmax[ftype][ftype])
       PlantCellUtils::stop(FLERR, lmp,
                            fmt::format("{}: cell {} swelled to D/D0 = {:.4g} > hmax = {:.4g}: its "
                                        "kernel reaches past the cutoff; raise hmax in pair_coeff",
                                        STYLE, c, d_ratio[c], hmax[ftype][ftype]));
+    cells.report_failure(fmt::format("{}: cell {} swelled to D/D0 = {:.4g} at step {}, past the "
+                                     "cutoff's {:.4g} (its largest D/D0 at the start of this "
+                                     "run in a drying state + {:.0f} %): a drying cell does not "
+                                     "grow, the run is blowing up",
+                                     STYLE, c, d_ratio[c], update->ntimestep, h_cut_ratio,
+                                     100.0 * CUT_MARGIN),
+                         true);
+    break;
+  }
   // per atom once: rho = rho*/Z (eqn 15) and P/rho^2 with P from eqn (14)
   const double rho_ref = rho0[ftype][ftype], kk = k_mod[ftype][ftype];
   const int corrected = visc_corrected[ftype][ftype];
@@ -230,7 +244,18 @@ void PairPlantCellSPH::allocate()
 
 void PairPlantCellSPH::settings(int narg, char **arg)
 {
-  if (narg != 0) error->all(FLERR, "{}: takes no arguments, got '{}'", STYLE, arg[0]);
+  // pair_style plantcell/sph [cutoff follow|fixed]
+  for (int iarg = 0; iarg < narg; iarg += 2) {
+    if (strcmp(arg[iarg], "cutoff") != 0)
+      error->all(FLERR, "{}: unknown keyword '{}' (expected: cutoff)", STYLE, arg[iarg]);
+    if (iarg + 1 >= narg) error->all(FLERR, "{}: keyword cutoff needs follow or fixed", STYLE);
+    if (strcmp(arg[iarg + 1], "follow") == 0)
+      cut_follow = 1;
+    else if (strcmp(arg[iarg + 1], "fixed") == 0)
+      cut_follow = 0;
+    else
+      error->all(FLERR, "{}: cutoff must be follow or fixed, got '{}'", STYLE, arg[iarg + 1]);
+  }
   ensure_masses();
 }
 
@@ -332,14 +357,6 @@ void PairPlantCellSPH::init_style()
     error->all(FLERR, "{}: no coefficients for the fluid type {} of fix plantcell/fluid", STYLE,
                ft);
   Pair::init_style();
-  if (comm->me == 0)
-    utils::logmesg(lmp,
-                   "{}: fluid type {}: rho0 = {:.6g}, K = {:.6g}, mu = {:.6g}, h0 = {:.6g}, "
-                   "cutoff 2 h0 hmax = {:.6g}, c0 = sqrt(7K/rho0) = {:.6g}, CFL dt <= 0.25 h0/c0 "
-                   "= {:.4g}\n",
-                   STYLE, ft, rho0[ft][ft], k_mod[ft][ft], mu[ft][ft], h0[ft][ft], cut[ft][ft],
-                   sqrt(7.0 * k_mod[ft][ft] / rho0[ft][ft]),
-                   0.25 * h0[ft][ft] / sqrt(7.0 * k_mod[ft][ft] / rho0[ft][ft]));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -354,6 +371,37 @@ double PairPlantCellSPH::init_one(int i, int j)
   h0[j][i] = h0[i][j];
   hmax[j][i] = hmax[i][j];
   visc_corrected[j][i] = visc_corrected[i][j];
+  if (i == j && fluid && i == fluid->fluid_type() && h0[i][i] > 0.0) {
+    // eqn (13): h = (D/D0) h0 per cell. A drying cell only shrinks (rewetting is not
+    // modelled): once every cell with fluid is in a drying state (X/X0 < 1, set by fix
+    // plantcell/drying) the cutoff 2 h follows the largest D/D0 at the start of this run
+    // (+ CUT_MARGIN), at most hmax. Before (a fresh cell inflates to turgor, D/D0 up to
+    // ~1.07) and before the first step (no geometry yet): hmax
+    const auto &g = fluid->cells().geometry();
+    const auto &moisture = fluid->cells().schedule().moisture;
+    double dmax = 0.0;
+    bool drying = true;
+    for (int c = 1; c <= fluid->cells().ncell(); c++)
+      if (g.nfluid[c] > 0) {
+        dmax = MAX(dmax, g.d_ratio[c]);
+        if (!(moisture[c] < 1.0)) drying = false;
+      }
+    h_cut_ratio = (cut_follow && drying && dmax > 0.0) ? MIN(hmax[i][i], dmax * (1.0 + CUT_MARGIN))
+                                                       : hmax[i][i];
+    cut[i][i] = 2.0 * h0[i][i] * h_cut_ratio;
+    if (comm->me == 0)
+      utils::logmesg(
+          lmp,
+          "{}: fluid type {}: rho0 = {:.6g}, K = {:.6g}, mu = {:.6g}, h0 = {:.6g}, "
+          "cutoff 2 h0 x {:.4g} = {:.6g} ({}), c0 = sqrt(7K/rho0) = {:.6g}, CFL dt <= "
+          "0.25 h0/c0 = {:.4g}\n",
+          STYLE, i, rho0[i][i], k_mod[i][i], mu[i][i], h0[i][i], h_cut_ratio, cut[i][i],
+          dmax > 0.0 && h_cut_ratio < hmax[i][i]
+              ? fmt::format("the largest D/D0 now, {:.4g}, + {:.0f} %", dmax, 100.0 * CUT_MARGIN)
+              : std::string("hmax"),
+          sqrt(7.0 * k_mod[i][i] / rho0[i][i]),
+          0.25 * h0[i][i] / sqrt(7.0 * k_mod[i][i] / rho0[i][i]));
+  }
   cut[j][i] = cut[i][j];
   return cut[i][j];
 }
@@ -362,6 +410,7 @@ double PairPlantCellSPH::init_one(int i, int j)
 
 void PairPlantCellSPH::write_restart(FILE *fp)
 {
+  fwrite(&cut_follow, sizeof(int), 1, fp);    // the style's setting
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
@@ -381,6 +430,8 @@ void PairPlantCellSPH::write_restart(FILE *fp)
 void PairPlantCellSPH::read_restart(FILE *fp)
 {
   allocate();
+  if (comm->me == 0) utils::sfread(FLERR, &cut_follow, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&cut_follow, 1, MPI_INT, 0, world);
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       if (comm->me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);

@@ -42,7 +42,13 @@ class PairPlantCellSPH : public Pair {
 
  protected:
   double **rho0, **k_mod, **mu, **h0, **hmax;    // per type pair (fluid-fluid)
-  int **visc_corrected;                          // Laplacian renormalization on/off
+  // the largest D/D0 the cutoff of this run holds: 2 h0 x this (init_one)
+  double h_cut_ratio;
+  int cut_follow;    // 'cutoff follow' (default): in drying states 2 h0 (D/D0 + margin); 0: hmax
+  // room for a cell to grow within a run above the largest D/D0 at its start (inflation to
+  // turgor stretches a wall by about 4 %)
+  static constexpr double CUT_MARGIN = 0.05;
+  int **visc_corrected;    // Laplacian renormalization on/off
   double **cut;
   class FixPlantCellFluid *fluid;    // the integrator: per-atom rho*, the per-cell registry
   double *pfac;                      // per atom: P / rho^2

@@ -193,17 +193,26 @@ int PlantCellHealth::count_leaks(int ncell)
     domain->unmap(atom->x[i], atom->image[i], p);
     if (inside_polygon(p, all, list)) continue;
     outside++;
-    if (atom->tag[i] < first) {
-      first = atom->tag[i];
-      info[0] = atom->molecule[i];
-      info[1] = p[0];
-      info[2] = p[1];
-    }
+    keep_lowest(i, p, 0, first, info);
   }
   describe_first(0, first, info);
   int total = 0;
   MPI_Allreduce(&outside, &total, 1, MPI_INT, MPI_SUM, world);
   return total;
+}
+
+/* ----------------------------------------------------------------------
+   an offender of a count: kept if its ID is the lowest so far (info: cell, x, y, other cell)
+------------------------------------------------------------------------- */
+
+void PlantCellHealth::keep_lowest(int i, const double *p, int other, tagint &first, double *info)
+{
+  if (atom->tag[i] >= first) return;
+  first = atom->tag[i];
+  info[0] = atom->molecule[i];
+  info[1] = p[0];
+  info[2] = p[1];
+  info[3] = other;
 }
 
 /* ----------------------------------------------------------------------
@@ -271,13 +280,7 @@ int PlantCellHealth::count_intrusions(int ncell)
       if (p[0] < b[0] || p[0] > b[1] || p[1] < b[2] || p[1] > b[3]) continue;
       if (!inside_polygon(p, all, by_cell[c])) continue;
       inside++;
-      if (atom->tag[i] < first) {
-        first = atom->tag[i];
-        info[0] = atom->molecule[i];
-        info[1] = p[0];
-        info[2] = p[1];
-        info[3] = c;
-      }
+      keep_lowest(i, p, c, first, info);
     }
   }
   describe_first(1, first, info);

@@ -61,6 +61,7 @@ class PlantCellHealth : protected Pointers {
   std::string where[2];
   // collective: the offender with the lowest ID over all ranks, described (k: 0 leak, 1 wall)
   void describe_first(int k, tagint tag, const double *info);
+  void keep_lowest(int i, const double *p, int other, tagint &first, double *info);
   static bool inside_polygon(const double *p, const std::vector<double> &all,
                              const std::vector<int> &edges);
 };

@@ -7,7 +7,6 @@
 
 #include "plantcell_state_table.h"
 
-#include "error.h"
 #include "utils.h"
 
 #include <cstdlib>
@@ -29,10 +28,9 @@ PlantCellStateTable::~PlantCellStateTable()
 
 /* ---------------------------------------------------------------------- */
 
-void PlantCellStateTable::open(Error *error, const char *style, const std::string &path, int done,
-                               bool resume)
+std::string PlantCellStateTable::open(const std::string &path, int done, bool resume)
 {
-  if (path.empty()) return;
+  if (path.empty()) return "";
   const std::string paths[2] = {path, path + ".cells"};
   for (int f = 0; f < 2; f++) {
     std::string kept = HEADER[f];
@@ -47,11 +45,11 @@ void PlantCellStateTable::open(Error *error, const char *style, const std::strin
     if (file[f]) fclose(file[f]);
     file[f] = fopen(paths[f].c_str(), "w");
     if (!file[f])
-      error->one(FLERR, "{}: cannot open output file '{}': {}", style, paths[f],
-                 utils::getsyserror());
+      return fmt::format("cannot open output file '{}': {}", paths[f], utils::getsyserror());
     fputs(kept.c_str(), file[f]);
     fflush(file[f]);
   }
+  return "";
 }
 
 /* ---------------------------------------------------------------------- */

@@ -19,17 +19,15 @@
 
 namespace LAMMPS_NS {
 
-class Error;
-
 class PlantCellStateTable {
  public:
   enum { STATES, CELLS };
   static const char *const HEADER[2];
 
   ~PlantCellStateTable();
-  // open both files at 'path' (nothing if empty); 'resume': keep the rows of states 1..done
-  void open(Error *error, const char *style, const std::string &path, int done, bool resume);
-  bool is_open() const { return file[STATES] != nullptr; }
+  // open both files at 'path' (nothing if empty); 'resume': keep the rows of states 1..done.
+  // Returns why a file could not be opened, or "" (the caller raises it on all ranks)
+  std::string open(const std::string &path, int done, bool resume);
   void write(int which, const std::string &row);    // one or more whole lines, flushed
 
  private:

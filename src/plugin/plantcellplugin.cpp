@@ -18,6 +18,7 @@
 #include "fix_plantcell_fluid.h"
 #include "fix_plantcell_osmosis.h"
 #include "pair_plantcell_lj.h"
+#include "pair_plantcell_segment.h"
 #include "pair_plantcell_sph.h"
 
 using namespace LAMMPS_NS;
@@ -55,6 +56,8 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
        (lammpsplugin_factory1 *) &create_style<AnglePlantCellBend, Angle>, nullptr},
       {"pair", "plantcell/lj", "PLANTCELL LJ-type wall contacts, eqns (5)-(6), (23)",
        (lammpsplugin_factory1 *) &create_style<PairPlantCellLJ, Pair>, nullptr},
+      {"pair", "plantcell/segment", "PLANTCELL cell-cell contact against wall segments, eqn (23)",
+       (lammpsplugin_factory1 *) &create_style<PairPlantCellSegment, Pair>, nullptr},
       {"pair", "plantcell/sph", "PLANTCELL cell fluid SPH, eqns (10)-(16)",
        (lammpsplugin_factory1 *) &create_style<PairPlantCellSPH, Pair>, nullptr},
       {"fix", "plantcell/fluid",

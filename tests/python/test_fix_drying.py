@@ -450,3 +450,12 @@ def test_halt_state_stops_each_run_where_its_state_ends(tmp_path):
     for r, f in zip(tables["state"], tables["yes"]):
         for key in ("steps", "A", "P", "time", "P_mean"):
             assert float(r[key]) == pytest.approx(float(f[key]), rel=1e-10), key
+
+
+def test_unwritable_output_refused(tmp_path):
+    """An output path in a directory that does not exist: the run stops at its setup, naming
+    the style and the path (the later 'output' keyword wins over the deck's)."""
+    deck = steady_deck(tmp_path, "1.0 0.8", 300, "output /nonexistent-dir/run.csv")
+    text = pt.assert_fails("run 0", "cannot open output file '/nonexistent-dir/run.csv'",
+                           setup=deck)
+    assert "Fix plantcell/drying:" in text

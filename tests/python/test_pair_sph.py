@@ -75,7 +75,9 @@ BAD = [
     ("pair_coeff 1 1 1000 20e6 0.1 6e-6 kernel cubic", "unknown keyword 'kernel'"),
     ("pair_coeff 1 1 1000 20e6 0.1 6e-6 viscosity artificial", "viscosity must be corrected or morris"),
     ("pair_coeff 1 1 1000 20e6 0.1 h", "h0 must be a finite number, got 'h'"),
-    ("pair_style plantcell/sph quartic", "takes no arguments, got 'quartic'"),
+    ("pair_style plantcell/sph quartic", "unknown keyword 'quartic' (expected: cutoff)"),
+    ("pair_style plantcell/sph cutoff", "keyword cutoff needs follow or fixed"),
+    ("pair_style plantcell/sph cutoff shrink", "cutoff must be follow or fixed, got 'shrink'"),
 ]
 
 
@@ -95,3 +97,80 @@ pair_coeff 1 1 1000 20e6 0.1 6e-6
                     "needs fix plantcell/fluid (the fluid's integrator and registry)", setup=setup)
     pt.assert_fails("fix d all plantcell/fluid fluid 1 turgor 2e5 height 1e-4\nrun 0",
                     "needs 'comm_modify vel yes'", setup=setup)
+
+
+# --- the cutoff follows the largest current h (eqn 13: h = D/D0 h0) --------------------------
+
+def _cutoff_lines(log):
+    import re
+    return [(float(a), float(b)) for a, b in
+            re.findall(r"cutoff 2 h0 x ([0-9.e+-]+) = ([0-9.e+-]+)", log.read_text())]
+
+
+def test_cutoff_follows_the_dried_cell_and_misses_no_pair(tmp_path):
+    """A cell dried in three runs (states 1.0, 0.4, 0.4, one run each): the first two runs
+    start fresh (X/X0 = 1: the cell may still inflate) with the cutoff 2 h0 hmax, the third in
+    a drying state with 2 h0 x (its D/D0 + 5 %), below it ('cutoff fixed': hmax again). The
+    forces with that cutoff equal those with a neighbour list four times as deep (skin 20 um):
+    no pair inside a kernel is missed."""
+    from plantcell.scenes import cell as cs
+    data, _ = cs.make_cell(tmp_path, n_wall=48, rings=0)
+    log = tmp_path / "log.lammps"
+    lmp = pt.new_lammps(["-log", str(log)])
+    try:
+        pt.run_commands(lmp, cs.read_tissue_commands(data) + """
+comm_modify vel yes
+neighbor 1e-6 bin
+neigh_modify delay 0 every 1 check yes
+fix fluid all plantcell/fluid wall 1 fluid 2 turgor 200e3 height 1e-4
+fix osmosis all plantcell/osmosis permeability 2.5e-6
+fix drying all plantcell/drying states 1.0 0.4 0.4 steps 4000 settle 0.25 halt state
+fix nve all nve
+fix 2d all enforce2d
+timestep 4e-9
+run 20000 post no
+run 20000 post no
+""")
+        d_ratio = lmp.numpy.extract_fix("fluid", 0, 2, 0, 4)    # row 0 (cell 1), D/D0
+        f_follow, _ = pt.forces_energy(lmp)
+        lmp.command("neighbor 20e-6 bin")
+        f_deep, _ = pt.forces_energy(lmp)
+        # 'cutoff fixed': 2 h0 hmax in the same state
+        pt.run_commands(lmp, "pair_style hybrid/overlay plantcell/sph cutoff fixed plantcell/lj\n"
+                        f"include {data}.coeffs\nrun 0 post no\n")
+    finally:
+        lmp.close()
+    lines = _cutoff_lines(log)
+    h0 = lines[0][1] / (2.0 * lines[0][0])
+    assert [r for r, _ in lines[:2]] == pytest.approx([1.2, 1.2])   # hmax while fresh
+    assert d_ratio < 0.97                                           # the cell dried
+    assert lines[2][0] == pytest.approx(1.05 * d_ratio, rel=1e-3)  # follows it
+    assert lines[2][1] == pytest.approx(2.0 * h0 * 1.05 * d_ratio, rel=1e-3)
+    assert lines[-1][0] == pytest.approx(1.2)                       # 'cutoff fixed'
+
+    # the same pairs, summed in another order: round-off (3e-12 of the largest force measured)
+    np.testing.assert_allclose(f_follow, f_deep, rtol=0, atol=1e-10 * np.abs(f_deep).max())
+
+
+def test_cell_growing_past_the_cutoff_stops(tmp_path):
+    """A dried cell (X/X0 0.4) given a new schedule that starts fresh (rewetting by hand): the
+    run starts in a drying state, so its cutoff holds D/D0 + 5 %, which the re-inflating cell
+    outgrows; the run stops naming the cell before a kernel loses a pair."""
+    from plantcell.scenes import cell as cs
+    data, _ = cs.make_cell(tmp_path, n_wall=48, rings=0)
+    setup = cs.read_tissue_commands(data) + """
+comm_modify vel yes
+neighbor 1e-6 bin
+neigh_modify delay 0 every 1 check yes
+fix fluid all plantcell/fluid wall 1 fluid 2 turgor 200e3 height 1e-4
+fix osmosis all plantcell/osmosis permeability 2.5e-6
+fix drying all plantcell/drying states 1.0 0.4 steps 4000 settle 0.25
+fix nve all nve
+fix 2d all enforce2d
+timestep 4e-9
+run 8000 post no
+unfix drying
+fix drying all plantcell/drying states 1.0 steps 40000
+"""
+    text = pt.assert_fails("run 40000 post no", "swelled to D/D0 =", setup=setup)
+    assert "Pair plantcell/sph: cell 1" in text and "past the cutoff's" in text

@@ -89,8 +89,14 @@ def test_wall_blows_up_in_the_driest_state(tmp_path, nprocs):
             "variable settle index 0.25\n"
             + (cs.ROOT / "examples" / "common" / "drying.in").read_text())
     log, _ = run_failing(tmp_path, nprocs, deck=deck)
-    assert_stopped(log, "Fix plantcell/fluid:", "more than the neighbour skin", "blowing up",
-                   "the time step 8e-09 exceeds the 7.244e-09 bound of the wall")
+    # found by the motion check (a particle moving more than the skin) or, earlier, by pair
+    # plantcell/sph (a drying cell outgrowing the cutoff it started the state's run with: in
+    # the state before, at X/X0 = 0.6, where dt is 0.96 x the wall's bound 8.37 ns): either way
+    # the run is blowing up and the cause named is the time step against the wall's bound
+    assert_stopped(log, "blowing up", "the time step 8e-09 ", "bound of the wall")
+    first_error = next(line for line in log.splitlines() if line.startswith("ERROR"))
+    assert ("Fix plantcell/fluid:" in first_error and "more than the neighbour skin" in first_error
+            or "Pair plantcell/sph:" in first_error and "past the cutoff's" in first_error)
 
 
 def pectin_pair(n_wall=48):

@@ -10,6 +10,7 @@ from .tissue import BuildError
 
 L0_REFERENCE = 5.1545442693340670e-06   # m, wall spacing of the default cell (D0 150 um, 96 particles)
 FORMULATIONS = ("length", "paper")
+CONTACTS = ("particle", "segment")
 
 
 def pectin_bonds_per_side(tissue):
@@ -18,7 +19,7 @@ def pectin_bonds_per_side(tissue):
     return int(round(tissue.side / tissue.spacing)) + 1
 
 
-def write_coefficients(tissue, path, formulation="length"):
+def write_coefficients(tissue, path, formulation="length", contact="particle"):
     """Write the LAMMPS include that matches the data file.
 
     It holds the geometry-dependent values and every coefficient line; the physical values
@@ -41,11 +42,21 @@ def write_coefficients(tissue, path, formulation="length"):
     wall-fluid attraction (the model of
     PLANTCELL 0.1, which reproduces the paper's numbers at its 96 wall particles per cell).
 
+    contact ``"particle"`` (default): the cell-cell repulsion acts between wall particles of
+    different cells (pair plantcell/lj, range r0_c above). ``"segment"``: it acts between a wall
+    particle and the nearest point of each wall segment of another cell (pair
+    plantcell/segment) with the paper's range T_p/2 at every resolution, so that no particle
+    passes between two of the other wall however coarse the wall; the deck must list
+    ``plantcell/segment`` in its ``pair_style hybrid/overlay`` (examples/common/drying.in does,
+    with ``-var contact segment``).
+
     In both, the LJ strengths of the parameter file are calibrated at the default wall
     spacing L0_ref; the turgor load per wall element and the LJ range both grow with the
     spacing L0, so the wall-fluid and wall-wall strengths scale with (L0/L0_ref)^2 and the
     cell-cell strength (range fixed) with L0/L0_ref.
     """
+    if contact not in CONTACTS:
+        raise BuildError("contact", f"contact must be one of {', '.join(CONTACTS)}, got {contact!r}")
     if formulation not in FORMULATIONS:
         raise BuildError("formulation", f"formulation must be one of {', '.join(FORMULATIONS)}, "
                                         f"got {formulation!r}")
@@ -77,12 +88,21 @@ variable pc_rc_a       equal v_pc_spacing*v_pc_rc_a_ratio
 """
         wall_fluid = ("repulsive ${pc_f0_rf_L} ${pc_spacing} cells same "
                       "attractive ${pc_f0_a_L} ${pc_spacing} ${pc_rc_a} cells same")
+    if contact == "segment":
+        # range T_p/2 at every spacing; segments searched up to 1.5 L0 (the wall bond's bound)
+        cell_cell = ("pair_coeff 1 1 plantcell/lj repulsive ${pc_f0_rw_L} ${pc_r0_w} cells same\n"
+                     f"pair_coeff 1 1 plantcell/segment ${{pc_f0_c_L}} {0.5 * tissue.pectin_gap!r} "
+                     f"{1.5 * s!r}")
+    else:
+        cell_cell = ("pair_coeff 1 1 plantcell/lj repulsive ${pc_f0_rw_L} ${pc_r0_w} cells same "
+                     "repulsive ${pc_f0_c_L} ${pc_r0_c} cells other")
     text = f"""# PLANTCELL coefficients for {tissue.ncell} cell(s), written by plantcell.tissue
 # needs: the parameter file's pc_* variables (include it first); styles:
-#   pair_style hybrid/overlay plantcell/sph plantcell/lj
+#   pair_style hybrid/overlay plantcell/sph plantcell/lj{" plantcell/segment" if contact == "segment" else ""}
 #   bond_style hybrid plantcell/wall plantcell/pectin
 #   angle_style plantcell/bend
 variable pc_formulation string {formulation}
+variable pc_contact string {contact}
 variable pc_spacing equal {s!r}    # m, wall spacing L0 = fluid grid spacing
 variable pc_h0      equal v_pc_h0_ratio*v_pc_spacing          # m, initial smoothing length, eqn (13)
 variable pc_ncell   equal {tissue.ncell}
@@ -96,7 +116,7 @@ variable pc_f0_c_L  equal v_pc_f0_c*v_pc_scale
 variable pc_r0_w    equal 0.8*v_pc_spacing
 
 pair_coeff 2 2 plantcell/sph ${{pc_rho0}} ${{pc_K}} ${{pc_mu}} ${{pc_h0}}
-pair_coeff 1 1 plantcell/lj repulsive ${{pc_f0_rw_L}} ${{pc_r0_w}} cells same repulsive ${{pc_f0_c_L}} ${{pc_r0_c}} cells other
+{cell_cell}
 pair_coeff 1 2 plantcell/lj {wall_fluid}
 bond_coeff 1 plantcell/wall ${{pc_G}} ${{pc_Z0}} ${{pc_T0}} ${{pc_gamma_e}} ${{pc_k_wc_e}}
 bond_coeff 2 plantcell/pectin ${{pc_k_pectin_e}} ${{pc_T_p}}

@@ -6,7 +6,7 @@ tissue first, and writes the data file and its include (:mod:`plantcell.coeffici
 import sys
 
 from . import cli
-from .coefficients import FORMULATIONS, write_coefficients
+from .coefficients import CONTACTS, FORMULATIONS, write_coefficients
 from .tissue import (ESTIMATE_ABOVE, MAX_N_WALL, MAX_PARTICLES, MAX_RINGS, BuildError, build,
                      estimate, write_data)
 
@@ -25,7 +25,7 @@ def _available_memory():
 
 _OPTION = {"rings": "--rings", "diameter": "--diameter", "n_wall": "--n-wall",
            "clearance": "--clearance", "pectin_gap": "--pectin-gap", "voids": "--voids",
-           "formulation": "--formulation"}
+           "formulation": "--formulation", "contact": "--contact"}
 
 
 def main(argv=None):
@@ -52,6 +52,11 @@ def main(argv=None):
                     help="wall and contact laws: 'length' (default), per unit wall length, "
                          "the same model at every resolution; 'paper', Table 1's "
                          "per-element values (the paper's numbers at 96 wall particles)")
+    ap.add_argument("--contact", choices=CONTACTS, default="particle",
+                    help="cell-cell contact: 'particle' (default), between wall particles; "
+                         "'segment', a wall particle against the other cell's wall segments "
+                         "(range T_p/2 at any resolution; needed below 42 wall particles per "
+                         "cell in tissues; the deck adds pair plantcell/segment)")
     ap.add_argument("--out", required=True, type=cli.output_file,
                     help="data file to write; the include goes to <out>.coeffs")
     ap.add_argument("--estimate", action="store_true",
@@ -87,7 +92,7 @@ def main(argv=None):
     try:
         t = build(*params)
         write_data(t, args.out)
-        write_coefficients(t, coeffs, args.formulation)
+        write_coefficients(t, coeffs, args.formulation, args.contact)
     except BuildError as err:
         ap.fail(_OPTION[err.parameter], str(err))
     except MemoryError:

@@ -13,22 +13,24 @@ ROOT = pt.source_root()
 DECK = ROOT / "examples" / "single-cell" / "in.single-cell"
 
 
-def make_cell(tmp_path, n_wall=48, rings=0, formulation="length"):
-    """Build a data file (+ .coeffs, the builder's ``formulation``) for a tissue; returns its
-    path and the tissue."""
+def make_cell(tmp_path, n_wall=48, rings=0, formulation="length", contact="particle"):
+    """Build a data file (+ .coeffs, the builder's ``formulation`` and ``contact``) for a
+    tissue; returns its path and the tissue."""
     t = tissue.build(rings=rings, n_wall=n_wall)
     data = pathlib.Path(tmp_path) / f"cell{n_wall}.data"
     tissue.write_data(t, data)
-    coefficients.write_coefficients(t, str(data) + ".coeffs", formulation)
+    coefficients.write_coefficients(t, str(data) + ".coeffs", formulation, contact)
     return data, t
 
 
-def read_tissue_commands(data):
-    """Commands that read a builder's data file with the PLANTCELL styles, in SI units."""
+def read_tissue_commands(data, contact="particle"):
+    """Commands that read a builder's data file with the PLANTCELL styles, in SI units
+    (``contact``: the builder's, which decides whether pair plantcell/segment is listed)."""
+    segment = " plantcell/segment" if contact == "segment" else ""
     return scenes.header_commands(scenes.SI) + f"""
 variable pot getenv LAMMPS_POTENTIALS
 include ${{pot}}/apple.plantcell
-pair_style hybrid/overlay plantcell/sph plantcell/lj
+pair_style hybrid/overlay plantcell/sph plantcell/lj{segment}
 bond_style hybrid plantcell/wall plantcell/pectin
 angle_style plantcell/bend
 read_data {data} extra/special/per/atom 16
@@ -36,14 +38,16 @@ include {data}.coeffs
 """
 
 
-def drying_deck(water="turgor", steps=6000, dt=4e-9):
-    """The 7-cell tissue (48 wall particles per cell) dried 1.0 -> 0.6 by
-    examples/common/drying.in, no pictures; writes t7.csv, t7.csv.cells and t7.dump."""
+def drying_deck(water="turgor", steps=6000, dt=4e-9, nwall=48, contact="particle"):
+    """The 7-cell tissue (``nwall`` wall particles per cell, cell-cell ``contact``) dried
+    1.0 -> 0.6 by examples/common/drying.in, no pictures; writes t7.csv, t7.csv.cells and
+    t7.dump."""
     deck = (ROOT / "examples" / "common" / "drying.in").read_text()
-    return ("variable name index t7\nvariable rings index 1\nvariable nwall index 48\n"
+    return (f"variable name index t7\nvariable rings index 1\nvariable nwall index {nwall}\n"
             f"variable dt index {dt!r}\nvariable steps index {steps}\n"
             "variable states index \"1.0 0.6\"\nvariable nstates index 2\n"
-            f"variable images index no\nvariable water index {water}\n" + deck)
+            f"variable images index no\nvariable water index {water}\n"
+            f"variable contact index {contact}\n" + deck)
 
 
 def run_cell(lmp, data, steps, dt, extra_vars=None):
