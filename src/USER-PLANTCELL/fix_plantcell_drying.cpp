@@ -139,6 +139,8 @@ void FixPlantCellDrying::init()
     MPI_Allreduce(MPI_IN_PLACE, internal.data(), n1, MPI_INT, MPI_MAX, world);
   }
   radial.resize(n1, 0.0);
+  cells.schedule_rw().later_states_settle =
+      (states.size() > 1 && settle_steps(1) > 0) ? 1 : 0;    // read by pair plantcell/sph
 }
 
 /* ----------------------------------------------------------------------

@@ -112,9 +112,8 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
                                        "kernel reaches past the cutoff; raise hmax in pair_coeff",
                                        STYLE, c, d_ratio[c], hmax[ftype][ftype]));
     cells.report_failure(fmt::format("{}: cell {} swelled to D/D0 = {:.4g} at step {}, past the "
-                                     "cutoff's {:.4g} (its largest D/D0 at the start of this "
-                                     "run in a drying state + {:.0f} %): a drying cell does not "
-                                     "grow, the run is blowing up",
+                                     "cutoff's {:.4g} (the largest D/D0 a drying cell reaches "
+                                     "in this run + {:.0f} %): the run is blowing up",
                                      STYLE, c, d_ratio[c], update->ntimestep, h_cut_ratio,
                                      100.0 * CUT_MARGIN),
                          true);
@@ -372,19 +371,27 @@ double PairPlantCellSPH::init_one(int i, int j)
   hmax[j][i] = hmax[i][j];
   visc_corrected[j][i] = visc_corrected[i][j];
   if (i == j && fluid && i == fluid->fluid_type() && h0[i][i] > 0.0) {
-    // eqn (13): h = (D/D0) h0 per cell. A drying cell only shrinks (rewetting is not
-    // modelled): once every cell with fluid is in a drying state (X/X0 < 1, set by fix
-    // plantcell/drying) the cutoff 2 h follows the largest D/D0 at the start of this run
-    // (+ CUT_MARGIN), at most hmax. Before (a fresh cell inflates to turgor, D/D0 up to
-    // ~1.07) and before the first step (no geometry yet): hmax
-    const auto &g = fluid->cells().geometry();
-    const auto &moisture = fluid->cells().schedule().moisture;
+    // eqn (13): h = (D/D0) h0 per cell. Once every cell with fluid is in a drying state
+    // (X/X0 < 1, set by fix plantcell/drying) the cutoff 2 h follows the largest D/D0 a cell
+    // can reach in this run (+ CUT_MARGIN), at most hmax: its D/D0 now, as contraction and a
+    // lower turgor only shrink it; or, if the states after the first settle (contraction off
+    // at their start: the cell grows back towards its fresh size), its D/D0 at the end of the
+    // fresh state where larger. Before (a fresh cell inflates to turgor, D/D0 up to ~1.07)
+    // and before the first step (no geometry yet): hmax
+    const PlantCellRegistry &cells = fluid->cells();
+    const auto &g = cells.geometry();
+    const auto &sched = cells.schedule();
     double dmax = 0.0;
     bool drying = true;
-    for (int c = 1; c <= fluid->cells().ncell(); c++)
+    for (int c = 1; c <= cells.ncell(); c++)
       if (g.nfluid[c] > 0) {
-        dmax = MAX(dmax, g.d_ratio[c]);
-        if (!(moisture[c] < 1.0)) drying = false;
+        double reach = g.d_ratio[c];
+        if (sched.later_states_settle && !sched.fresh.empty() && g.diameter0[c] > 0.0)
+          reach =
+              MAX(reach, sched.fresh[PlantCellRegistry::NQ * c + PlantCellRegistry::Q_DIAMETER] /
+                             g.diameter0[c]);
+        dmax = MAX(dmax, reach);
+        if (!(sched.moisture[c] < 1.0)) drying = false;
       }
     h_cut_ratio = (cut_follow && drying && dmax > 0.0) ? MIN(hmax[i][i], dmax * (1.0 + CUT_MARGIN))
                                                        : hmax[i][i];
@@ -397,7 +404,9 @@ double PairPlantCellSPH::init_one(int i, int j)
           "0.25 h0/c0 = {:.4g}\n",
           STYLE, i, rho0[i][i], k_mod[i][i], mu[i][i], h0[i][i], h_cut_ratio, cut[i][i],
           dmax > 0.0 && h_cut_ratio < hmax[i][i]
-              ? fmt::format("the largest D/D0 now, {:.4g}, + {:.0f} %", dmax, 100.0 * CUT_MARGIN)
+              ? fmt::format(
+                    "drying: the largest D/D0 a cell reaches in this run, {:.4g}, + {:.0f} %", dmax,
+                    100.0 * CUT_MARGIN)
               : std::string("hmax"),
           sqrt(7.0 * k_mod[i][i] / rho0[i][i]),
           0.25 * h0[i][i] / sqrt(7.0 * k_mod[i][i] / rho0[i][i]));

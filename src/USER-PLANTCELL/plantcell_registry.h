@@ -53,6 +53,9 @@ class PlantCellRegistry {
     std::vector<double> fresh;          // NQ per cell at the end of the fresh state, or empty
     int bending_on = 1, contraction_on = 1;    // off in a state's settling phase
     double contraction_scale = 1.0;            // 0 -> 1: contraction ramped in after settling
+    // 1: states after the first settle (contraction off at their start): a drying cell may
+    // grow back towards its fresh size within such a state
+    int later_states_settle = 1;
   };
 
   PlantCellRegistry(double z0, double turgor0) : z0_(z0), turgor0_(turgor0) {}

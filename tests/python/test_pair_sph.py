@@ -107,31 +107,35 @@ def _cutoff_lines(log):
             re.findall(r"cutoff 2 h0 x ([0-9.e+-]+) = ([0-9.e+-]+)", log.read_text())]
 
 
-def test_cutoff_follows_the_dried_cell_and_misses_no_pair(tmp_path):
+@pytest.mark.parametrize("settle", ["first", "all"])
+def test_cutoff_follows_the_dried_cell_and_misses_no_pair(tmp_path, settle):
     """A cell dried in three runs (states 1.0, 0.4, 0.4, one run each): the first two runs
     start fresh (X/X0 = 1: the cell may still inflate) with the cutoff 2 h0 hmax, the third in
-    a drying state with 2 h0 x (its D/D0 + 5 %), below it ('cutoff fixed': hmax again). The
-    forces with that cutoff equal those with a neighbour list four times as deep (skin 20 um):
-    no pair inside a kernel is missed."""
+    a drying state with 2 h0 x (D/D0 + 5 %), below it: the D/D0 now when only the first state
+    settles, the fresh state's final D/D0 when every state settles (contraction off at a
+    state's start lets the cell grow back). 'cutoff fixed' gives hmax again. The forces with
+    the followed cutoff equal those with a neighbour list four times as deep (skin 20 um): no
+    pair inside a kernel is missed."""
     from plantcell.scenes import cell as cs
     data, _ = cs.make_cell(tmp_path, n_wall=48, rings=0)
     log = tmp_path / "log.lammps"
     lmp = pt.new_lammps(["-log", str(log)])
     try:
-        pt.run_commands(lmp, cs.read_tissue_commands(data) + """
+        pt.run_commands(lmp, cs.read_tissue_commands(data) + f"""
 comm_modify vel yes
 neighbor 1e-6 bin
 neigh_modify delay 0 every 1 check yes
 fix fluid all plantcell/fluid wall 1 fluid 2 turgor 200e3 height 1e-4
 fix osmosis all plantcell/osmosis permeability 2.5e-6
-fix drying all plantcell/drying states 1.0 0.4 0.4 steps 4000 settle 0.25 halt state
+fix drying all plantcell/drying states 1.0 0.4 0.4 steps 4000 settle 0.25 {settle} halt state
 fix nve all nve
 fix 2d all enforce2d
 timestep 4e-9
 run 20000 post no
-run 20000 post no
 """)
-        d_ratio = lmp.numpy.extract_fix("fluid", 0, 2, 0, 4)    # row 0 (cell 1), D/D0
+        fresh = lmp.numpy.extract_fix("fluid", 0, 2, 0, 4)      # cell 1's D/D0, end of state 1
+        lmp.command("run 20000 post no")
+        d_ratio = lmp.numpy.extract_fix("fluid", 0, 2, 0, 4)    # at the start of the third run
         f_follow, _ = pt.forces_energy(lmp)
         lmp.command("neighbor 20e-6 bin")
         f_deep, _ = pt.forces_energy(lmp)
@@ -143,11 +147,11 @@ run 20000 post no
     lines = _cutoff_lines(log)
     h0 = lines[0][1] / (2.0 * lines[0][0])
     assert [r for r, _ in lines[:2]] == pytest.approx([1.2, 1.2])   # hmax while fresh
-    assert d_ratio < 0.97                                           # the cell dried
-    assert lines[2][0] == pytest.approx(1.05 * d_ratio, rel=1e-3)  # follows it
-    assert lines[2][1] == pytest.approx(2.0 * h0 * 1.05 * d_ratio, rel=1e-3)
+    assert fresh > 1.03 and d_ratio < 0.97                          # inflated, then dried
+    reach = d_ratio if settle == "first" else fresh
+    assert lines[2][0] == pytest.approx(1.05 * reach, rel=1e-3)     # follows it
+    assert lines[2][1] == pytest.approx(2.0 * h0 * 1.05 * reach, rel=1e-3)
     assert lines[-1][0] == pytest.approx(1.2)                       # 'cutoff fixed'
-
     # the same pairs, summed in another order: round-off (3e-12 of the largest force measured)
     np.testing.assert_allclose(f_follow, f_deep, rtol=0, atol=1e-10 * np.abs(f_deep).max())
 
@@ -164,7 +168,7 @@ neighbor 1e-6 bin
 neigh_modify delay 0 every 1 check yes
 fix fluid all plantcell/fluid wall 1 fluid 2 turgor 200e3 height 1e-4
 fix osmosis all plantcell/osmosis permeability 2.5e-6
-fix drying all plantcell/drying states 1.0 0.4 steps 4000 settle 0.25
+fix drying all plantcell/drying states 1.0 0.4 steps 4000 settle 0.25 first
 fix nve all nve
 fix 2d all enforce2d
 timestep 4e-9
