@@ -73,7 +73,7 @@ def pairs_per_fluid_particle(run, mode, warmup):
     lmp = lammps(cmdargs=["-screen", "none", "-log", "none", "-nocite"])
     try:
         lmp.commands_string(measure_deck(run, mode) + f"run {warmup}\nrun 0\n")
-        idx = lmp.find_pair_neighlist("plantcell/sph", request=0)
+        idx = lmp.find_pair_neighlist("plantcell/sph")
         nlist = lmp.numpy.get_neighlist(idx)
         types = lmp.numpy.extract_atom("type")
         nfluid = pairs = 0
