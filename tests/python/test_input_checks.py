@@ -15,30 +15,34 @@ FLUID = "fix fluid all plantcell/fluid wall 1 fluid 2 height 1e-4\n"
 
 def test_units_other_than_si_and_micro_refused():
     setup = BOX.replace("units si", "units real")
-    pt.assert_fails(FLUID, "units real are not supported", setup=setup)
+    text = pt.assert_fails(FLUID, "units real are not supported", setup=setup)
+    assert "Fix plantcell/fluid:" in text
 
 
-@pytest.mark.parametrize("command,message", [
-    ("fix fl sub plantcell/fluid wall 1 fluid 2 height 1e-4", "use group 'all', got 'sub'"),
-    (FLUID + "fix o sub plantcell/osmosis permeability 0", "use group 'all', got 'sub'"),
-    (FLUID + "fix d sub plantcell/drying states 1.0 steps 5", "use group 'all', got 'sub'"),
-    (FLUID + "compute c sub plantcell/cell", "use group 'all', got 'sub'"),
+@pytest.mark.parametrize("command,style", [
+    ("fix fl sub plantcell/fluid wall 1 fluid 2 height 1e-4", "Fix plantcell/fluid"),
+    (FLUID + "fix o sub plantcell/osmosis permeability 0", "Fix plantcell/osmosis"),
+    (FLUID + "fix d sub plantcell/drying states 1.0 steps 5", "Fix plantcell/drying"),
+    (FLUID + "compute c sub plantcell/cell", "Compute plantcell/cell"),
 ], ids=["fluid", "osmosis", "drying", "compute-cell"])
-def test_subgroups_refused(command, message):
-    pt.assert_fails(command, message, setup=BOX + "group sub id 1\n")
+def test_subgroups_refused(command, style):
+    text = pt.assert_fails(command, "use group 'all', got 'sub'", setup=BOX + "group sub id 1\n")
+    assert text.startswith(f"ERROR: {style}:"), text
 
 
 def test_increasing_moisture_refused():
-    pt.assert_fails(FLUID + "fix d all plantcell/drying states 1.0 0.6 0.8 steps 5",
-                    "states must not increase, got 0.8 after 0.6", setup=BOX)
+    text = pt.assert_fails(FLUID + "fix d all plantcell/drying states 1.0 0.6 0.8 steps 5",
+                           "states must not increase, got 0.8 after 0.6", setup=BOX)
+    assert "Fix plantcell/drying:" in text
 
 
 def test_fluid_type_without_atoms_refused():
     """Fluid atoms of type 2 but the fix names type 3: the real fluid would be left out."""
     setup = (scenes.box_commands(SI, 50e-6, ntypes=3) + "create_atoms 1 single 0 0 0 units box\n"
              "create_atoms 2 single 1e-5 0 0 units box\nset atom * mol 1\nmass * 1e-12\n")
-    pt.assert_fails("fix fluid all plantcell/fluid wall 1 fluid 3 height 1e-4\nrun 0",
-                    "no atom has the fluid type 3, but 1 atoms are neither", setup=setup)
+    text = pt.assert_fails("fix fluid all plantcell/fluid wall 1 fluid 3 height 1e-4\nrun 0",
+                           "no atom has the fluid type 3, but 1 atoms are neither", setup=setup)
+    assert "Fix plantcell/fluid:" in text
 
 
 def test_fluid_in_a_cell_without_wall_refused():
