@@ -78,6 +78,9 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
                "{}: a moisture schedule needs the wall atom type: fix plantcell/fluid "
                "... wall Tw",
                STYLE);
+  // read by pair plantcell/sph's init_one, which LAMMPS calls before the fixes' init()
+  fluid->cells_rw().schedule_rw().later_states_settle =
+      (states.size() > 1 && settle_steps(1) > 0) ? 1 : 0;
 
   restart_global = 1;
   vector_flag = 1;

@@ -144,6 +144,11 @@ void PairPlantCellSegment::init_style()
   first_tag.assign(n1, MAXTAGINT);
   last_tag.assign(n1, 0);
   std::vector<bigint> count(n1, 0);
+  int bad = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (acts[atom->type[i]] && atom->molecule[i] < 1) bad = 1;
+  MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_INT, MPI_MAX, world);
+  if (bad) error->all(FLERR, "{}: every wall particle needs a molecule (cell) ID >= 1", STYLE);
   for (int i = 0; i < atom->nlocal; i++) {
     if (!acts[atom->type[i]]) continue;
     const tagint c = atom->molecule[i];
@@ -186,12 +191,26 @@ int PairPlantCellSegment::next_on_ring(int a)
   const tagint c = atom->molecule[a], tag = atom->tag[a];
   const tagint next = (tag == last_tag[c]) ? first_tag[c] : tag + 1;
   const int m = atom->map(next);
-  if (m < 0)
-    error->one(FLERR,
-               "{}: wall particle {} (after {} on cell {}'s ring) is not on this rank: a wall "
-               "segment is longer than L, or the communication cutoff too short",
-               STYLE, next, tag, c);
+  if (m < 0) {
+    fail(fmt::format("{}: wall particle {} (after {} on cell {}'s ring) is not on this rank at "
+                     "step {}: a wall segment is far longer than L, the run is blowing up",
+                     STYLE, next, tag, c, update->ntimestep));
+    return -1;
+  }
   return domain->closest_image(a, m);
+}
+
+/* ----------------------------------------------------------------------
+   a failure found inside compute(): in a tissue raised on all ranks by fix plantcell/fluid's
+   next check, with the likely cause (a blow-up); walls alone: this rank stops
+------------------------------------------------------------------------- */
+
+void PairPlantCellSegment::fail(const std::string &why)
+{
+  auto fluid =
+      dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  if (!fluid) error->one(FLERR, why);
+  fluid->cells().report_failure(why, true);
 }
 
 /* ----------------------------------------------------------------------
@@ -206,8 +225,16 @@ void PairPlantCellSegment::contact(int p, int a, int ti, int tj, bool first, dou
   const double dpx = x[p][0] - x[a][0], dpy = x[p][1] - x[a][1], dpz = x[p][2] - x[a][2];
   if (dpx * dpx + dpy * dpy + dpz * dpz >= reach * reach) return;
   const int b = next_on_ring(a);
+  if (b < 0) return;
   const double abx = x[b][0] - x[a][0], aby = x[b][1] - x[a][1], abz = x[b][2] - x[a][2];
   const double l2 = abx * abx + aby * aby + abz * abz;
+  if (l2 > lseg[ti][tj] * lseg[ti][tj]) {    // the reach test above assumed |ab| <= L
+    fail(fmt::format("{}: wall segment {}-{} of cell {} is {:.3g} long at step {}, more than L = "
+                     "{:.3g}: the run is blowing up",
+                     STYLE, atom->tag[a], atom->tag[b], atom->molecule[a], sqrt(l2),
+                     update->ntimestep, lseg[ti][tj]));
+    return;
+  }
   double t = (l2 > 0.0) ? (dpx * abx + dpy * aby + dpz * abz) / l2 : 0.0;
   t = MAX(0.0, MIN(1.0, t));
   const double delx = dpx - t * abx, dely = dpy - t * aby, delz = dpz - t * abz;

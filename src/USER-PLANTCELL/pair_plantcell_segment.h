@@ -16,6 +16,7 @@ PairStyle(plantcell/segment,PairPlantCellSegment);
 
 #include "pair.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -44,7 +45,8 @@ class PairPlantCellSegment : public Pair {
   bigint start_checked;
 
   void allocate();
-  int next_on_ring(int a);    // local index of the wall particle after a on its cell's ring
+  int next_on_ring(int a);    // local index of the particle after a on its ring, -1 if none
+  void fail(const std::string &why);
   void contact(int p, int a, int type_pair_i, int type_pair_j, bool first, double &closest,
                int eflag);
 };

@@ -243,7 +243,8 @@ void PairPlantCellSPH::allocate()
 
 void PairPlantCellSPH::settings(int narg, char **arg)
 {
-  // pair_style plantcell/sph [cutoff follow|fixed]
+  // pair_style plantcell/sph [cutoff follow|fixed]; a re-issued pair_style starts from the default
+  cut_follow = 1;
   for (int iarg = 0; iarg < narg; iarg += 2) {
     if (strcmp(arg[iarg], "cutoff") != 0)
       error->all(FLERR, "{}: unknown keyword '{}' (expected: cutoff)", STYLE, arg[iarg]);
@@ -386,10 +387,9 @@ double PairPlantCellSPH::init_one(int i, int j)
     for (int c = 1; c <= cells.ncell(); c++)
       if (g.nfluid[c] > 0) {
         double reach = g.d_ratio[c];
-        if (sched.later_states_settle && !sched.fresh.empty() && g.diameter0[c] > 0.0)
-          reach =
-              MAX(reach, sched.fresh[PlantCellRegistry::NQ * c + PlantCellRegistry::Q_DIAMETER] /
-                             g.diameter0[c]);
+        const size_t k = (size_t) PlantCellRegistry::NQ * c + PlantCellRegistry::Q_DIAMETER;
+        if (sched.later_states_settle && sched.fresh.size() > k && g.diameter0[c] > 0.0)
+          reach = MAX(reach, sched.fresh[k] / g.diameter0[c]);
         dmax = MAX(dmax, reach);
         if (!(sched.moisture[c] < 1.0)) drying = false;
       }
@@ -419,7 +419,7 @@ double PairPlantCellSPH::init_one(int i, int j)
 
 void PairPlantCellSPH::write_restart(FILE *fp)
 {
-  fwrite(&cut_follow, sizeof(int), 1, fp);    // the style's setting
+  write_restart_settings(fp);    // pair hybrid calls only the *_settings() hooks of its styles
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       fwrite(&setflag[i][j], sizeof(int), 1, fp);
@@ -439,8 +439,7 @@ void PairPlantCellSPH::write_restart(FILE *fp)
 void PairPlantCellSPH::read_restart(FILE *fp)
 {
   allocate();
-  if (comm->me == 0) utils::sfread(FLERR, &cut_follow, sizeof(int), 1, fp, nullptr, error);
-  MPI_Bcast(&cut_follow, 1, MPI_INT, 0, world);
+  read_restart_settings(fp);
   for (int i = 1; i <= atom->ntypes; i++)
     for (int j = i; j <= atom->ntypes; j++) {
       if (comm->me == 0) utils::sfread(FLERR, &setflag[i][j], sizeof(int), 1, fp, nullptr, error);
@@ -457,6 +456,19 @@ void PairPlantCellSPH::read_restart(FILE *fp)
       cut[i][j] = v[5];
       visc_corrected[i][j] = (int) v[6];
     }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairPlantCellSPH::write_restart_settings(FILE *fp)
+{
+  fwrite(&cut_follow, sizeof(int), 1, fp);
+}
+
+void PairPlantCellSPH::read_restart_settings(FILE *fp)
+{
+  if (comm->me == 0) utils::sfread(FLERR, &cut_follow, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&cut_follow, 1, MPI_INT, 0, world);
 }
 
 /* ---------------------------------------------------------------------- */

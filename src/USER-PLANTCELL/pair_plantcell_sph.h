@@ -28,6 +28,8 @@ class PairPlantCellSPH : public Pair {
   void init_style() override;
   double init_one(int, int) override;
   void write_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
   void read_restart(FILE *) override;
   void write_data(FILE *) override;
   void write_data_all(FILE *) override;

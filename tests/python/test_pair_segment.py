@@ -26,9 +26,10 @@ CELL2 = [(4e-6, -1.5e-6), (4e-6, -20e-6), (10e-6, -20e-6)]
 
 def scene(positions=None, newton="on", extra="", start_apart=True):
     """The six particles at ``positions``. start_apart: the first force evaluation sees
-    particle 4 40 um away (the style refuses cells in contact at the first step of a run)."""
+    particle 4 at (15, -10) um, away from cell 1 (the style refuses cells in contact at the
+    first step of a run)."""
     pos = positions if positions is not None else CELL1 + CELL2
-    first = [(40e-6, 40e-6) if k == 3 and start_apart else q for k, q in enumerate(pos)]
+    first = [(15e-6, -10e-6) if k == 3 and start_apart else q for k, q in enumerate(pos)]
     atoms = "".join(f"create_atoms 1 single {x!r} {y!r} 0 units box\n" for x, y in first)
     text = (f"newton {newton}\n" + scenes.box_commands(SI, 50e-6, ntypes=1) + atoms
             + "set atom 1*3 mol 1\nset atom 4*6 mol 2\nmass * 1e-12\n"
