@@ -372,27 +372,11 @@ double PairPlantCellSPH::init_one(int i, int j)
   hmax[j][i] = hmax[i][j];
   visc_corrected[j][i] = visc_corrected[i][j];
   if (i == j && fluid && i == fluid->fluid_type() && h0[i][i] > 0.0) {
-    // eqn (13): h = (D/D0) h0 per cell. Once every cell with fluid is in a drying state
-    // (X/X0 < 1, set by fix plantcell/drying) the cutoff 2 h follows the largest D/D0 a cell
-    // can reach in this run (+ CUT_MARGIN), at most hmax: its D/D0 now, as contraction and a
-    // lower turgor only shrink it; or, if the states after the first settle (contraction off
-    // at their start: the cell grows back towards its fresh size), its D/D0 at the end of the
-    // fresh state where larger. Before (a fresh cell inflates to turgor, D/D0 up to ~1.07)
-    // and before the first step (no geometry yet): hmax
-    const PlantCellRegistry &cells = fluid->cells();
-    const auto &g = cells.geometry();
-    const auto &sched = cells.schedule();
+    // eqn (13): h = (D/D0) h0 per cell; in drying states the cutoff 2 h follows the largest
+    // D/D0 a cell can reach in this run (PlantCellRegistry::largest_reach), + CUT_MARGIN, at
+    // most hmax; while fresh (a cell inflates to turgor, D/D0 up to ~1.07): hmax
     double dmax = 0.0;
-    bool drying = true;
-    for (int c = 1; c <= cells.ncell(); c++)
-      if (g.nfluid[c] > 0) {
-        double reach = g.d_ratio[c];
-        const size_t k = (size_t) PlantCellRegistry::NQ * c + PlantCellRegistry::Q_DIAMETER;
-        if (sched.later_states_settle && sched.fresh.size() > k && g.diameter0[c] > 0.0)
-          reach = MAX(reach, sched.fresh[k] / g.diameter0[c]);
-        dmax = MAX(dmax, reach);
-        if (!(sched.moisture[c] < 1.0)) drying = false;
-      }
+    const bool drying = fluid->cells().largest_reach(dmax);
     h_cut_ratio = (cut_follow && drying && dmax > 0.0) ? MIN(hmax[i][i], dmax * (1.0 + CUT_MARGIN))
                                                        : hmax[i][i];
     cut[i][i] = 2.0 * h0[i][i] * h_cut_ratio;

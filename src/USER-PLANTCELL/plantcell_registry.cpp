@@ -9,6 +9,7 @@
 
 #include "plantcell_polygon.h"
 
+#include <algorithm>
 #include <cmath>
 
 using namespace LAMMPS_NS;
@@ -70,4 +71,22 @@ void PlantCellRegistry::internal_means(const std::vector<double> &ref, double *m
     mean[k] = n ? sum[k] / n : 0.0;
     sd[k] = (n > 1) ? std::sqrt(std::fmax(0.0, (sq[k] - n * mean[k] * mean[k]) / (n - 1))) : 0.0;
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool PlantCellRegistry::largest_reach(double &dmax) const
+{
+  dmax = 0.0;
+  bool drying = true;
+  for (int c = 1; c <= n_; c++) {
+    if (geom_.nfluid[c] <= 0) continue;
+    double reach = geom_.d_ratio[c];
+    const size_t k = (size_t) NQ * c + Q_DIAMETER;
+    if (sched_.later_states_settle && sched_.fresh.size() > k && geom_.diameter0[c] > 0.0)
+      reach = std::max(reach, sched_.fresh[k] / geom_.diameter0[c]);
+    dmax = std::max(dmax, reach);
+    if (!(sched_.moisture[c] < 1.0)) drying = false;
+  }
+  return drying;
 }

@@ -85,6 +85,11 @@ class PlantCellRegistry {
   // it on all ranks at its next check, with the message in the log; the first one is kept.
   // 'blowup': the failure is a symptom (a wall element stretched far beyond any physical
   // state), and fix plantcell/fluid adds what most likely caused it.
+  // the largest D/D0 a cell with fluid can reach in the coming run, into dmax (0: no geometry
+  // yet); returns whether every such cell is in a drying state (X/X0 < 1). A drying cell only
+  // shrinks (contraction, lower turgor; no rewetting) unless the states after the first settle
+  // (contraction off at their start): then it may grow back to its fresh state's final D/D0
+  bool largest_reach(double &dmax) const;
   void report_failure(const std::string &message, bool blowup = false) const
   {
     if (failure_.empty()) {
