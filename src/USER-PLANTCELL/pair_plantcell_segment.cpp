@@ -40,7 +40,8 @@ static const char STYLE[] = "Pair plantcell/segment";
 /* ---------------------------------------------------------------------- */
 
 PairPlantCellSegment::PairPlantCellSegment(LAMMPS *_lmp) :
-    Pair(_lmp), f0(nullptr), r0(nullptr), lseg(nullptr), cut(nullptr), start_checked(-1)
+    Pair(_lmp), f0(nullptr), r0(nullptr), lseg(nullptr), cut(nullptr), fluid(nullptr),
+    start_checked(-1)
 {
   writedata = 1;
   single_enable = 0;    // a contact of three particles
@@ -165,6 +166,9 @@ void PairPlantCellSegment::init_style()
                  "{}: the wall particles of cell {} do not have consecutive IDs ({} particles, "
                  "IDs {} to {}): a ring must be numbered in order, as plantcell.tissue does",
                  STYLE, c, count[c], first_tag[c], last_tag[c]);
+  // a tissue (fix plantcell/fluid) raises the failures found in compute() on all ranks
+  fluid =
+      dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
   Pair::init_style();
 }
 
@@ -207,8 +211,6 @@ int PairPlantCellSegment::next_on_ring(int a)
 
 void PairPlantCellSegment::fail(const std::string &why)
 {
-  auto fluid =
-      dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
   if (!fluid) error->one(FLERR, why);
   fluid->cells().report_failure(why, true);
 }
@@ -300,8 +302,6 @@ void PairPlantCellSegment::compute(int eflag, int vflag)
                       "{:.3g} x r0 from another cell's wall segment (overlapping cells, or a "
                       "pectin gap below r0)",
                       STYLE, closest);
-      auto fluid = dynamic_cast<FixPlantCellFluid *>(
-          PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
       if (fluid)
         fluid->cells().report_failure(why);    // raised on all ranks at the fluid's check
       else

@@ -41,6 +41,7 @@ class PairPlantCellSegment : public Pair {
 
  protected:
   double **f0, **r0, **lseg, **cut;           // per type pair: strength, range, longest segment
+  class FixPlantCellFluid *fluid;             // the tissue's registry owner, or null (walls alone)
   std::vector<tagint> first_tag, last_tag;    // per cell: its wall ring's first and last IDs
   bigint start_checked;
 

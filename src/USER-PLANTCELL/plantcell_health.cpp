@@ -195,9 +195,10 @@ int PlantCellHealth::count_leaks(int ncell)
     outside++;
     keep_lowest(i, p, 0, first, info);
   }
-  describe_first(0, first, info);
   int total = 0;
   MPI_Allreduce(&outside, &total, 1, MPI_INT, MPI_SUM, world);
+  where[0].clear();
+  if (total > 0) describe_first(0, first, info);    // collective: total is the same everywhere
   return total;
 }
 
@@ -224,8 +225,6 @@ void PlantCellHealth::describe_first(int k, tagint tag, const double *info)
 {
   tagint lowest = MAXTAGINT;
   MPI_Allreduce(&tag, &lowest, 1, MPI_LMP_TAGINT, MPI_MIN, world);
-  where[k].clear();
-  if (lowest == MAXTAGINT) return;
   double mine[4] = {0.0, 0.0, 0.0, 0.0}, sum[4];
   if (tag == lowest)
     for (int j = 0; j < 4; j++) mine[j] = info[j];
@@ -283,9 +282,10 @@ int PlantCellHealth::count_intrusions(int ncell)
       keep_lowest(i, p, c, first, info);
     }
   }
-  describe_first(1, first, info);
   int total = 0;
   MPI_Allreduce(&inside, &total, 1, MPI_INT, MPI_SUM, world);
+  where[1].clear();
+  if (total > 0) describe_first(1, first, info);    // collective: total is the same everywhere
   return total;
 }
 
