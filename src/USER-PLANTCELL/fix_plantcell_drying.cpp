@@ -18,6 +18,11 @@
    states started (apply(), called before the forces); those steps and the window references
    are in the restart file, so a run continued from a restart, or split into several 'run'
    commands, takes the same steps as one uninterrupted run.
+
+   Quasi-static states: each 'minimize' is one state, with the schedule of its end (settling
+   done, contraction fully in); its end (converged or not) is recorded as the dynamic state's,
+   and the next minimize is the next state. Needs fix plantcell/coarse (every cell coarse)
+   and 'water turgor'.
 ------------------------------------------------------------------------- */
 
 #include "fix_plantcell_drying.h"
@@ -26,6 +31,7 @@
 #include "comm.h"
 #include "error.h"
 #include "fix_plantcell_fluid.h"
+#include "min.h"
 #include "fix_plantcell_osmosis.h"
 #include "group.h"
 #include "modify.h"
@@ -97,7 +103,7 @@ FixPlantCellDrying::~FixPlantCellDrying() = default;
 
 int FixPlantCellDrying::setmask()
 {
-  return PRE_FORCE | END_OF_STEP | POST_RUN;
+  return PRE_FORCE | END_OF_STEP | POST_RUN | MIN_PRE_FORCE;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -191,9 +197,62 @@ void FixPlantCellDrying::apply(bigint n)
   }
 }
 
+/* ----------------------------------------------------------------------
+   a quasi-static state (minimize): the schedule of state i at its end, settled and with the
+   contraction fully in
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::apply_settled()
+{
+  if (state < 0) return;
+  const int i = MIN(state, (int) states.size() - 1);
+  Registry &cells = fluid->cells_rw();
+  Registry::Schedule &s = cells.schedule_rw();
+  s.bending_on = s.contraction_on = 1;
+  s.contraction_scale = 1.0;
+  for (int c = 1; c <= cells.ncell(); c++) {
+    s.moisture[c] = cell_moisture(i, c);
+    s.turgor[c] = s.moisture[c] * cells.turgor0();
+    s.target_mass[c] = 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   the setup of a minimize (a quasi-static state), before its first forces
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::start_minimize()
+{
+  if (water_mass)
+    error->all(FLERR, "{}: minimize (quasi-static states) needs 'water turgor', not 'water "
+                      "mass' (a cell's steady state is then P = -Pi)",
+               STYLE);
+  if (!PlantCellUtils::find_fix_style(modify, "plantcell/coarse"))
+    error->all(FLERR, "{}: minimize (quasi-static states) needs fix plantcell/coarse: the "
+                      "cells' fluid as one mass each",
+               STYLE);
+  if (state >= (int) states.size())
+    error->all(FLERR, "{}: minimize: the schedule is complete (all {} states done)", STYLE,
+               states.size());
+  if (state < 0)
+    first_setup();
+  else if (!output_opened)
+    open_output(true);
+  minimized.clear();
+  apply_settled();
+}
+
+void FixPlantCellDrying::min_pre_force(int /*vflag*/)
+{
+  apply_settled();
+}
+
 void FixPlantCellDrying::setup_pre_force(int /*vflag*/)
 {
-  apply(update->ntimestep);
+  if (update->whichflag == 2)
+    start_minimize();
+  else
+    apply(update->ntimestep);
 }
 
 void FixPlantCellDrying::pre_force(int /*vflag*/)
@@ -205,35 +264,44 @@ void FixPlantCellDrying::pre_force(int /*vflag*/)
 
 void FixPlantCellDrying::setup(int /*vflag*/)
 {
+  if (state < 0)
+    first_setup();
+  else if (!output_opened)
+    open_output(true);    // continued from a restart (the same on every rank)
+  end_of_step();
+}
+
+/* ----------------------------------------------------------------------
+   the first setup: each cell's radial position, the table, state 1
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::first_setup()
+{
   const Registry &cells = fluid->cells();
   const int ncell = cells.ncell();
   radial.resize(ncell + 1, 0.0);
-  if (state < 0) {
-    // radial position of each cell in the tissue (0 centre .. 1 outermost), for hardening
-    const auto &g = cells.geometry();
-    double sx = 0.0, sy = 0.0, n = 0.0, rmax = 0.0;
-    for (int c = 1; c <= ncell; c++)
-      if (g.area[c] > 0.0) {
-        sx += g.cx[c];
-        sy += g.cy[c];
-        n += 1.0;
-      }
-    if (n > 0.0) {
-      sx /= n;
-      sy /= n;
+  // radial position of each cell in the tissue (0 centre .. 1 outermost), for hardening
+  const auto &g = cells.geometry();
+  double sx = 0.0, sy = 0.0, n = 0.0, rmax = 0.0;
+  for (int c = 1; c <= ncell; c++)
+    if (g.area[c] > 0.0) {
+      sx += g.cx[c];
+      sy += g.cy[c];
+      n += 1.0;
     }
-    for (int c = 1; c <= ncell; c++) {
-      radial[c] = (g.area[c] > 0.0)
-                      ? sqrt((g.cx[c] - sx) * (g.cx[c] - sx) + (g.cy[c] - sy) * (g.cy[c] - sy))
-                      : 0.0;
-      rmax = MAX(rmax, radial[c]);
-    }
-    for (int c = 1; c <= ncell; c++) radial[c] = (rmax > 0.0) ? radial[c] / rmax : 0.0;
-    open_output(false);
-    start_state(0);
-  } else if (!output_opened)
-    open_output(true);    // continued from a restart (the same on every rank)
-  end_of_step();
+  if (n > 0.0) {
+    sx /= n;
+    sy /= n;
+  }
+  for (int c = 1; c <= ncell; c++) {
+    radial[c] = (g.area[c] > 0.0)
+                    ? sqrt((g.cx[c] - sx) * (g.cx[c] - sx) + (g.cy[c] - sy) * (g.cy[c] - sy))
+                    : 0.0;
+    rmax = MAX(rmax, radial[c]);
+  }
+  for (int c = 1; c <= ncell; c++) radial[c] = (rmax > 0.0) ? radial[c] / rmax : 0.0;
+  open_output(false);
+  start_state(0);
 }
 
 /* ----------------------------------------------------------------------
@@ -359,6 +427,20 @@ void FixPlantCellDrying::post_run()
 {
   if (halted) timer->reset_timeout();
   halted = 0;
+  // a minimize was one quasi-static state: record it, the next minimize is the next state
+  if (update->whichflag != 2 || state < 0 || state >= (int) states.size()) return;
+  const int stop = update->minimize->stop_condition;
+  const bool converged = stop == Min::ETOL || stop == Min::FTOL || stop == Min::ZEROFORCE;
+  minimized = fmt::format(", minimized ({}: {})", converged ? "converged" : "NOT converged",
+                          update->minimize->stopstr ? update->minimize->stopstr : "");
+  end_state(converged);
+  minimized.clear();
+  if (state + 1 < (int) states.size())
+    start_state(state + 1);
+  else {
+    state = (int) states.size();
+    if (comm->me == 0) utils::logmesg(lmp, "{}: moisture schedule complete\n", STYLE);
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -387,8 +469,8 @@ void FixPlantCellDrying::end_state(bool steady)
   const double change = (area_at_90 > 0.0) ? (absolute[R::Q_AREA] - area_at_90) / area_at_90
                                            : std::numeric_limits<double>::quiet_NaN();
   const bigint taken = update->ntimestep - state_start;
-  std::string how;
-  if (steady_tol > 0.0) {
+  std::string how = minimized;
+  if (steady_tol > 0.0 && minimized.empty()) {
     const std::string last =
         (window.da < 0.0) ? std::string("no window compared")
                           : fmt::format("largest change over the last {} steps: |dA|/A = {:.2e}, "
@@ -403,7 +485,7 @@ void FixPlantCellDrying::end_state(bool steady)
   const auto &internal = cells.schedule().internal;
   double psum = 0.0, np = 0.0;
   for (int c = 1; c <= ncell; c++)
-    if (internal[c] && g.nfluid[c] > 0) {
+    if (internal[c] && (g.nfluid[c] > 0 || cells.is_coarse(c))) {
       psum += fluid->mean_pressure(c);
       np += 1.0;
     }

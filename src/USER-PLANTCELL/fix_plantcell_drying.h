@@ -36,6 +36,7 @@ class FixPlantCellDrying : public Fix, protected PlantCellSchedule {
   void setup(int) override;
   void setup_pre_force(int) override;
   void pre_force(int) override;
+  void min_pre_force(int) override;
   void end_of_step() override;
   void post_run() override;
   double compute_vector(int) override;
@@ -57,8 +58,12 @@ class FixPlantCellDrying : public Fix, protected PlantCellSchedule {
   std::vector<double> radial;      // per cell: radial position in the tissue, 0 centre .. 1 edge
   PlantCellStateTable table;       // written by rank 0
   int output_opened;               // open_output() ran (on every rank: it is collective)
+  std::string minimized;           // how the last minimize (a quasi-static state) ended
 
   void apply(bigint step);
+  void apply_settled();
+  void start_minimize();
+  void first_setup();
   void start_state(int);
   void advance();
   void end_state(bool steady);

@@ -51,7 +51,8 @@ static const char *const ATOM_COLUMNS[] = {"pc_rhostar", "pc_drhostar", "pc_visc
 ------------------------------------------------------------------------- */
 
 FixPlantCellFluid::FixPlantCellFluid(LAMMPS *_lmp, int narg, char **arg) :
-    Fix(_lmp, narg, arg), rho_ref(0.0), k_mod(0.0), dtf(0.0), leaks_last(0), max_deviation(0.0),
+    Fix(_lmp, narg, arg), rho_ref(0.0), k_mod(0.0), dtf(0.0), leaks_last(0), nfluid_all(0),
+    max_deviation(0.0),
     rms_density(0.0), stats_step(-1), irho(-1), idrho(-1), ivisc(-1), registry(nullptr),
     geometry(nullptr), checks(nullptr), osmosis(nullptr), time_step(nullptr), elapsed(0.0),
     restored_dt(0.0)
@@ -186,7 +187,7 @@ int FixPlantCellFluid::ncell_grow()
 
 int FixPlantCellFluid::setmask()
 {
-  return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE | END_OF_STEP;
+  return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE | END_OF_STEP | MIN_PRE_FORCE;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -208,6 +209,7 @@ void FixPlantCellFluid::init()
   for (int i = 0; i < atom->nlocal; i++)
     if (atom->type[i] == ftype) nf++;
   MPI_Allreduce(&nf, &nf_all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  nfluid_all = nf_all;
   if (nf_all > 0 && !atom->rmass_flag)
     error->all(FLERR,
                "{}: fluid needs per-atom masses (rmass); pair_style plantcell/sph creates "
@@ -247,7 +249,7 @@ PlantCellStability::Bounds FixPlantCellFluid::bounds()
 {
   PlantCellStability::Bounds b;
   auto sph = dynamic_cast<PairPlantCellSPH *>(force->pair_match("plantcell/sph", 0, 0));
-  if (sph) sph->stable_dt(b.fluid, b.viscous);
+  if (sph && nfluid_all > 0) sph->stable_dt(b.fluid, b.viscous);    // no bound without fluid
   auto wall = dynamic_cast<BondPlantCellWall *>(force->bond_match("plantcell/wall"));
   if (wall) b.wall = wall->stable_dt();
   return b;
@@ -312,6 +314,15 @@ void FixPlantCellFluid::pre_force(int /*vflag*/)
   const auto dev = geometry->update(*registry, rhostar(), rho_ref);
   max_deviation = dev.value;
   checks->check_step(dev, *registry);
+}
+
+/* ----------------------------------------------------------------------
+   minimize: the cells' geometry at every evaluation (fix plantcell/coarse reads it)
+------------------------------------------------------------------------- */
+
+void FixPlantCellFluid::min_pre_force(int /*vflag*/)
+{
+  geometry->update(*registry, rhostar(), rho_ref);
 }
 
 /* ----------------------------------------------------------------------
@@ -400,7 +411,9 @@ void FixPlantCellFluid::fluid_statistics()
   double nf_all = 0.0;
   for (int c = 1; c <= ncell; c++) nf_all += g.nfluid[c];
   rms_density = nf_all > 0 ? sqrt(sums[n1] / nf_all) : 0.0;
-  for (int c = 1; c <= ncell; c++) p_mean[c] = sums[c] / MAX(1, g.nfluid[c]);
+  for (int c = 1; c <= ncell; c++)
+    p_mean[c] = registry->is_coarse(c) ? registry->coarse().pressure[c]
+                                       : sums[c] / MAX(1, g.nfluid[c]);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -40,6 +40,7 @@ class FixPlantCellFluid : public Fix, protected PlantCellFluidSettings {
   void initial_integrate(int) override;
   void pre_force(int) override;
   void final_integrate() override;
+  void min_pre_force(int) override;
   void end_of_step() override;
   void reset_dt() override;
   double compute_scalar() override;
@@ -65,6 +66,10 @@ class FixPlantCellFluid : public Fix, protected PlantCellFluidSettings {
   int wall_type() const { return wtype; }
   double rho0() const { return rho_ref; }
   double k_eos() const { return k_mod; }
+  // fix plantcell/coarse without pair plantcell/sph: rho0 and K of eqn (14)
+  void set_eos(double rho0, double k) { rho_ref = rho0, k_mod = k; }
+  const PlantCellWallGeometry &wall_geometry() const { return *geometry; }
+  bigint fluid_atoms() const { return nfluid_all; }    // at the last init
   double pressure_of(int i) const;    // P of eqn (14) of fluid atom i
   void fluid_statistics();            // per-cell mean pressure, rms density (once per step)
   double mean_pressure(int c) const { return p_mean[c]; }
@@ -93,6 +98,7 @@ class FixPlantCellFluid : public Fix, protected PlantCellFluidSettings {
  protected:
   double rho_ref, k_mod, dtf;
   int leaks_last;
+  bigint nfluid_all;    // fluid atoms at init
   double max_deviation, rms_density;
   bigint stats_step;
   int irho, idrho, ivisc;    // indices of the per-atom columns in atom->dvector

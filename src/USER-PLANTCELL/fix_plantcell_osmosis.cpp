@@ -115,18 +115,27 @@ void FixPlantCellOsmosis::init()
 }
 
 /* ----------------------------------------------------------------------
-   per cell: A_c (the cylinder's whole surface or its side), Pi, then dm of each fluid atom
+   one backward Euler step of eqn (19) for a mass m of fluid at density rho and pressure p:
+   dm = -dt k (p + Pi) / (1 + dt k dP/dm), k = A_c L_p rho / n, dP/dm = P'(rho) rho / m
 ------------------------------------------------------------------------- */
 
-bool FixPlantCellOsmosis::exchange(double dt, double *dm)
+static double osmotic_step(double dt, double kflux, double p_plus_pi, double dpdm)
+{
+  return -dt * kflux * p_plus_pi / (1.0 + dt * kflux * dpdm);
+}
+
+/* ----------------------------------------------------------------------
+   per cell: A_c (the cylinder's whole surface or its side) and Pi
+------------------------------------------------------------------------- */
+
+void FixPlantCellOsmosis::update_cells()
 {
   const PlantCellRegistry &cells = fluid->cells();
   const auto &g = cells.geometry();
   const auto &s = cells.schedule();
   const int ncell = cells.ncell();
   resize(ncell);
-  const double p_t0 = cells.turgor0(), k_mod = fluid->k_eos(), rho0 = fluid->rho0();
-  bool any = false;
+  const double p_t0 = cells.turgor0(), k_mod = fluid->k_eos();
   for (int c = 1; c <= ncell; c++) {
     area_c[c] = (g.perimeter[c] > 0.0)
                     ? g.perimeter[c] * g.z[c] + (area_total ? 2.0 * g.area[c] : 0.0)
@@ -139,10 +148,25 @@ bool FixPlantCellOsmosis::exchange(double dt, double *dm)
     const double target = s.target_mass[c];
     if (target > 0.0 && g.mfluid[c] > 0.0)
       p_osmotic[c] = -MAX(0.0, s.turgor[c] - k_mod * (g.mfluid[c] / target - 1.0));
-    if (l_p[c] > 0.0 && area_c[c] > 0.0 && g.nfluid[c] > 0) any = true;
   }
+}
+
+/* ----------------------------------------------------------------------
+   dm of each fluid atom: eqn (19) per particle, dm_i/dt = -A_c L_p rho_i (P_i + Pi) / n_i
+------------------------------------------------------------------------- */
+
+bool FixPlantCellOsmosis::exchange(double dt, double *dm)
+{
+  update_cells();
+  const PlantCellRegistry &cells = fluid->cells();
+  const auto &g = cells.geometry();
+  const auto &s = cells.schedule();
+  bool any = false;
+  for (int c = 1; c <= cells.ncell(); c++)
+    if (l_p[c] > 0.0 && area_c[c] > 0.0 && g.nfluid[c] > 0) any = true;
   if (!any) return false;
 
+  const double k_mod = fluid->k_eos(), rho0 = fluid->rho0();
   const double *rhostar = fluid->rhostar();
   const double *rmass = atom->rmass;
   const int *type = atom->type;
@@ -156,10 +180,24 @@ bool FixPlantCellOsmosis::exchange(double dt, double *dm)
     const double p = PlantCellSPH::pressure(rho, rho0, k_mod, s.turgor[c]);
     const double kflux = area_c[c] * l_p[c] * rho / g.nfluid[c];
     const double dpdm = PlantCellSPH::pressure_slope(rho, rho0, k_mod) * rho / rmass[i];
-    dm[i] = -dt * kflux * (p + p_osmotic[c]) / (1.0 + dt * kflux * dpdm);
+    dm[i] = osmotic_step(dt, kflux, p + p_osmotic[c], dpdm);
     flux_local[c] += dm[i];
   }
   return true;
+}
+
+/* ----------------------------------------------------------------------
+   a coarse cell (fix plantcell/coarse; its state is the same on every rank: counted on rank 0)
+------------------------------------------------------------------------- */
+
+double FixPlantCellOsmosis::cell_mass_change(double dt, int c, double m, double rho, double p)
+{
+  if (l_p[c] <= 0.0 || area_c[c] <= 0.0 || m <= 0.0) return 0.0;
+  const double kflux = area_c[c] * l_p[c] * rho;
+  const double dpdm = PlantCellSPH::pressure_slope(rho, fluid->rho0(), fluid->k_eos()) * rho / m;
+  const double dm = osmotic_step(dt, kflux, p + p_osmotic[c], dpdm);
+  if (comm->me == 0) flux_local[c] += dm;
+  return dm;
 }
 
 /* ----------------------------------------------------------------------

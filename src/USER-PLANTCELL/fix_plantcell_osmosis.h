@@ -35,7 +35,13 @@ class FixPlantCellOsmosis : public Fix {
   // the mass change dm of every local fluid atom over dt (0 where none); false if no cell
   // exchanges at all
   bool exchange(double dt, double *dm);
+  // this step's A_c and Pi of every cell (exchange() calls it; fix plantcell/coarse first)
+  void update_cells();
+  // the mass change over dt of the coarse cell c (fluid mass m at density rho, pressure p):
+  // eqn (19) for the whole cell, the same step as for a particle (n_i = 1, m_i = m)
+  double cell_mass_change(double dt, int c, double m, double rho, double p);
   double permeability() const { return l_p0; }
+  double osmotic(int c) const { return p_osmotic[c]; }    // Pi_c of the last update_cells()
 
   enum { COL_AC, COL_PI, COL_EXCHANGED, NCOL };
 

@@ -68,7 +68,7 @@ std::string PlantCellHealth::likely_cause(const PlantCellRegistry &cells)
       cell = c;
     }
   for (int c = 1; c <= cells.ncell(); c++) {
-    if (g.diameter0[c] <= 0.0 || g.nfluid[c] == 0) continue;
+    if (g.diameter0[c] <= 0.0 || (g.nfluid[c] == 0 && !cells.is_coarse(c))) continue;
     const double pmax = turgor_max(0.5 * g.diameter0[c]);
     if (cells.schedule().turgor[c] > pmax)
       return fmt::format("cell {}'s turgor P_T = {:.4g} is above {:.4g}, the largest pressure "

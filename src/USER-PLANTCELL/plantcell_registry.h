@@ -9,6 +9,8 @@
    writer; everyone else reads it through the const accessors:
      geometry  (wall polygon, fluid count and mass, Z, D/D0)   fix plantcell/fluid, every step
      schedule  (P_T, X/X0, wall switches, target mass, fresh)   fix plantcell/drying
+     coarse    (fluid mass and pressure of cells without fluid    fix plantcell/coarse
+                particles)
    Fix plantcell/osmosis keeps its own values (L_p, Pi, A_c, mass exchanged).
 ------------------------------------------------------------------------- */
 
@@ -58,6 +60,12 @@ class PlantCellRegistry {
     int later_states_settle = 1;
   };
 
+  // cells whose fluid is one mass per cell (fix plantcell/coarse); mass 0: not coarse
+  struct Coarse {
+    std::vector<double> mass;        // m_c
+    std::vector<double> pressure;    // P of eqn (14) at rho = m_c / (A_c Z_c)
+  };
+
   PlantCellRegistry(double z0, double turgor0) : z0_(z0), turgor0_(turgor0) {}
 
   int ncell() const { return n_; }
@@ -69,6 +77,9 @@ class PlantCellRegistry {
   const Schedule &schedule() const { return sched_; }
   Geometry &geometry_rw() { return geom_; }     // fix plantcell/fluid only
   Schedule &schedule_rw() { return sched_; }    // fix plantcell/drying only
+  const Coarse &coarse() const { return coarse_; }
+  Coarse &coarse_rw() { return coarse_; }       // fix plantcell/coarse only
+  bool is_coarse(int c) const { return coarse_.mass[c] > 0.0; }
 
   // A, D, P, R, EL, C and fluid mass of cell c (see plantcell_polygon.h)
   void cell_quantities(int c, double *q) const;
@@ -110,6 +121,7 @@ class PlantCellRegistry {
   double z0_, turgor0_;
   Geometry geom_;
   Schedule sched_;
+  Coarse coarse_;
   mutable std::string failure_;
   mutable bool blowup_ = false;
 };

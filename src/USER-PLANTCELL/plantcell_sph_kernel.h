@@ -51,6 +51,21 @@ namespace PlantCellSPH {
     return p_turgor + k_mod * (q3 * q3 * q - 1.0);
   }
 
+  // eqn (14) solved for rho: the density at pressure p (p > P_T - K)
+  inline double density_at(double p, double rho0, double k_mod, double p_turgor)
+  {
+    return rho0 * std::pow(1.0 + (p - p_turgor) / k_mod, 1.0 / 7.0);
+  }
+
+  // the energy whose -dE/dV is P of eqn (14) for a mass m of fluid in a volume V (rho = m/V):
+  // E = -(P_T - K) V + K (m/rho0)^7 / (6 V^6)   (fix plantcell/coarse, for minimize)
+  inline double pressure_energy(double m, double volume, double rho0, double k_mod,
+                                double p_turgor)
+  {
+    const double q = m / (rho0 * volume), q2 = q * q, q3 = q2 * q;
+    return -(p_turgor - k_mod) * volume + k_mod * volume * q3 * q3 * q / 6.0;
+  }
+
   // dP/drho of eqn (14)
   inline double pressure_slope(double rho, double rho0, double k_mod)
   {

@@ -188,7 +188,7 @@ PlantCellWallGeometry::Deviation PlantCellWallGeometry::update(PlantCellRegistry
       g.ref_y[k] = g.cy[k];
     }
     g.nfluid[k] = (int) s[SUM_NFLUID * n1];
-    g.mfluid[k] = s[SUM_MFLUID * n1];
+    g.mfluid[k] = s[SUM_MFLUID * n1] + cells.coarse().mass[k];    // one of them is 0
     if (g.perimeter[k] > 0.0 && g.area[k] > 0.0) {
       if (g.perimeter0[k] <= 0.0) {    // the fresh geometry, first step
         g.perimeter0[k] = g.perimeter[k];

@@ -46,6 +46,9 @@ class PlantCellWallGeometry : protected Pointers {
   // every rank gets all wall edges (cell, x1, y1, x2, y2), unwrapped, each bond once
   void gather_edges(std::vector<double> &all);
   int wall_type() const { return wtype; }
+  // the first and last wall atom ID of cell c (set by init)
+  tagint first_wall(int c) const { return tag_min[c]; }
+  tagint last_wall(int c) const { return tag_max[c]; }
   int fluid_type() const { return ftype; }
 
  private:

@@ -14,6 +14,7 @@
 #include "bond_plantcell_wall.h"
 #include "compute_plantcell_cell.h"
 #include "compute_plantcell_rho_atom.h"
+#include "fix_plantcell_coarse.h"
 #include "fix_plantcell_drying.h"
 #include "fix_plantcell_fluid.h"
 #include "fix_plantcell_osmosis.h"
@@ -65,6 +66,9 @@ extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void *l
        nullptr, (lammpsplugin_factory2 *) &create_fix<FixPlantCellFluid, Fix>},
       {"fix", "plantcell/osmosis", "PLANTCELL osmotic mass flux through the wall, eqn (19)",
        nullptr, (lammpsplugin_factory2 *) &create_fix<FixPlantCellOsmosis, Fix>},
+      {"fix", "plantcell/coarse",
+       "PLANTCELL cell fluid without particles: one mass and pressure per cell, eqns (14), (19)",
+       nullptr, (lammpsplugin_factory2 *) &create_fix<FixPlantCellCoarse, Fix>},
       {"fix", "plantcell/drying", "PLANTCELL moisture schedule, section 2.5", nullptr,
        (lammpsplugin_factory2 *) &create_fix<FixPlantCellDrying, Fix>},
       {"compute", "plantcell/cell",

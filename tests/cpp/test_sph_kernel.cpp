@@ -77,3 +77,21 @@ TEST(PlantCellSPHEOS, Eqn14AtChosenDensities)
   EXPECT_LT(pressure(rho0 * (1 - 0.0005), rho0, k, 60e3), 0.0);
   EXPECT_DOUBLE_EQ(pressure_slope(rho0, rho0, k), 7.0 * k / rho0);
 }
+
+// the coarse fluid (fix plantcell/coarse): density_at inverts eqn (14) at hand-picked
+// pressures, and -dE/dV of pressure_energy is P at rho = m/V (central difference)
+TEST(PlantCellSPHEOS, InverseAndEnergyOfEqn14)
+{
+  const double rho0 = 1000.0, k = 20e6, pt = 200e3;
+  EXPECT_DOUBLE_EQ(density_at(pt, rho0, k, pt), rho0);
+  // P = P_T + K (1.01^7 - 1) is rho = 1010
+  EXPECT_NEAR(density_at(pt + k * (std::pow(1.01, 7) - 1.0), rho0, k, pt), 1010.0, 1e-10);
+  const double m = 1.8e-9;
+  for (double v : {1.7e-12, 1.8e-12, 1.9e-12}) {
+    const double dv = 1e-6 * v;
+    const double slope =
+        (pressure_energy(m, v + dv, rho0, k, pt) - pressure_energy(m, v - dv, rho0, k, pt)) /
+        (2.0 * dv);
+    EXPECT_NEAR(-slope, pressure(m / v, rho0, k, pt), 1e-6 * k);
+  }
+}

@@ -87,13 +87,17 @@ def rows(db, query, *args):
 
 
 def processes_in(folder):
-    """PIDs of the processes whose command line names ``folder`` (a case's lmp)."""
+    """The processes whose command line names ``folder`` (a case's lmp), each as
+    "pid state ppid: command line" so that a failure says what was left."""
     found = []
     for cmdline in pathlib.Path("/proc").glob("[0-9]*/cmdline"):
         try:
-            if str(folder) in cmdline.read_text():
-                found.append(cmdline.parent.name)
-        except OSError:
+            text = cmdline.read_text()
+            if str(folder) in text:
+                fields = (cmdline.parent / "stat").read_text().rsplit(")", 1)[1].split()
+                found.append(f"{cmdline.parent.name} {fields[0]} {fields[1]}: "
+                             + text.replace("\0", " ")[:300])
+        except (OSError, IndexError):
             pass
     return found
 
@@ -208,8 +212,11 @@ temp = [1.0, 1.2, 1.4]
                               stderr=subprocess.DEVNULL)
     deadline = time.monotonic() + 60
     while time.monotonic() < deadline:
-        if db.exists() and len({r["outcome"] for r in rows(db, "SELECT outcome FROM cases")}) == 2:
-            break                       # one case completed and the next one running
+        try:
+            if len({r["outcome"] for r in rows(db, "SELECT outcome FROM cases")}) == 2:
+                break                   # one case completed and the next one running
+        except sqlite3.OperationalError:
+            pass                        # the runner has not made its tables yet
         time.sleep(0.05)
     runner.send_signal(signal.SIGKILL)
     runner.wait()

@@ -84,12 +84,33 @@ def test_data_file_read_by_lammps(tmp_path, lmp):
     assert set(np.unique(mol)) == set(range(1, 8))
 
 
+def test_coarse_and_mixed_tissues_place_fluid_only_in_the_sph_cells():
+    """--fluid coarse: no fluid particles; --sph-cells: only in those cells (the same grid as
+    an SPH tissue's); walls, bonds and the estimate's counts unchanged."""
+    full = tissue.build(rings=1, n_wall=48)
+    coarse = tissue.build(rings=1, n_wall=48, sph_cells=[])
+    mixed = tissue.build(rings=1, n_wall=48, sph_cells=[1, 5])
+    assert coarse.count(2) == 0 and coarse.count(1) == full.count(1)
+    # the same walls and pectin (atom IDs shift: each cell's fluid follows its wall)
+    assert [b[0] for b in coarse.bonds] == [b[0] for b in full.bonds]
+    assert len(coarse.angles) == len(full.angles)
+    assert np.array_equal(coarse.positions, full.positions[full.types == 1])
+    assert [mixed.count(2, c) for c in range(1, 8)] == [full.count(2, 1), 0, 0, 0,
+                                                       full.count(2, 5), 0, 0]
+    assert tissue.estimate(rings=1, n_wall=48, sph_cells=[1, 5]).fluid == mixed.count(2)
+
+
 @pytest.mark.parametrize("args,message", [
     (["--rings", "-1"], "rings must be >= 0"),
+    (["--rings", "1", "--fluid", "coarse", "--sph-cells", "8"],
+     "--sph-cells: SPH cell 8 outside 1-7"),
+    (["--rings", "1", "--sph-cells", "1"], "--sph-cells needs --fluid coarse"),
+    (["--fluid", "none"], "--fluid"),
     (["--n-wall", "50"], "n_wall must be a positive multiple of 6"),
     (["--rings", "1", "--voids", "7"], "void index 7 outside 0-6"),
     (["--diameter", "0"], "must be > 0"),
-], ids=["rings", "n_wall", "voids", "diameter"])
+], ids=["rings", "sph_cells", "sph_cells_without_coarse", "fluid", "n_wall", "voids",
+        "diameter"])
 def test_builder_cli_rejects_bad_input(tmp_path, args, message):
     proc = subprocess.run([sys.executable, "-m", "plantcell.tissue", *args, "--out",
                            str(tmp_path / "x.data")], capture_output=True, text=True,

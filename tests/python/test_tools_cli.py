@@ -125,6 +125,10 @@ BAD = [
     ("tissue-clearance-zero", "range", "tissue", "--clearance 0", "--clearance", "0"),
     ("tissue-clearance-too-large", "range", "tissue", "--clearance 1.75", "--clearance", "1.75"),
     ("tissue-void-outside", "range", "tissue", "--rings 1 --voids 7", "--voids", "7"),
+    ("tissue-sph-cell-outside", "range", "tissue", "--rings 1 --fluid coarse --sph-cells 8",
+     "--sph-cells", "8"),
+    ("tissue-sph-cells-without-coarse", "range", "tissue", "--rings 1 --sph-cells 1",
+     "--sph-cells", "1"),
     ("tissue-void-negative", "range", "tissue", "--rings 1 --voids -1", "--voids", "-1"),
     ("tissue-every-cell-void", "range", "tissue", "--rings 1 --voids 0 1 2 3 4 5 6", "--voids",
      "0 1 2 3 4 5 6"),
@@ -158,6 +162,8 @@ BAD = [
      "--rings", "/nonexistent-dir/r.png"),
     ("plot-rings-without-cells", "file", "plot", "{d}/nocells.csv --out {d}/p.png --rings {d}/r.png",
      "--rings", "{d}/r.png"),
+    ("plot-map-without-cells", "file", "plot", "{d}/nocells.csv --out {d}/p.png --map {d}/m.png",
+     "--map", "{d}/m.png"),
     ("plot-n_wall", "range", "plot", "{d}/run.csv --out {d}/p.png --n-wall 7", "--n-wall", "7"),
     ("plot-same-run-twice", "file", "plot", "{d}/run.csv {d}/run.csv --out {d}/p.png", "csv",
      "{d}/run.csv"),
@@ -295,6 +301,16 @@ def test_plot_good_input(d):
     assert proc.returncode == 0, proc.stderr
     assert (d / "fig.png").stat().st_size > 0 and (d / "fig.csv").exists()
     assert "wall law" in proc.stdout
+
+
+def test_plot_map_of_the_cells(d):
+    """--map: one marker per cell and a histogram per state; the A/A0 it prints are the
+    .cells file's (0.9 of the fresh area at state 2, every cell)."""
+    proc = run_tool("plot", [str(d / "run.csv"), "--out", str(d / "fig2.png"), "--map",
+                             str(d / "map.png")], d)
+    assert proc.returncode == 0, proc.stderr
+    assert (d / "map.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "state 2: A/A0 over 7 cells: mean 0.9000, min 0.9000, max 0.9000" in proc.stdout
 
 
 @pytest.mark.parametrize("tool", ["tissue", "plot", "wrinkle", "voids"])

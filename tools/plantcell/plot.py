@@ -4,6 +4,7 @@ Input: the per-state CSV that ``fix plantcell/drying ... output FILE`` writes (o
 runs); output: a PNG and a combined CSV.
 
     python3 -m plantcell.plot tissue19.csv [tissue37.csv ...] --out fig13.png
+    python3 -m plantcell.plot tissue1027.csv --out fig13.png --map map.png   # 1,000 cells
 
 A CSV that is empty, truncated, garbled or without the fix's columns is reported in one line
 (file and line) with exit status 2, as is an output that cannot be written.
@@ -29,6 +30,17 @@ EXPERIMENT_END = {"A": 0.40, "D": 0.60, "P": 0.70, "R": 1.05, "EL": 1.05, "C": 1
 # the columns of the per-state CSV the panels use, and of the .cells file
 RUN_COLUMNS = ("state", "X_nominal") + tuple(c for q, _ in QUANTITIES for c in (q, q + "_sd"))
 CELLS_COLUMNS = ("state", "X_nominal", "cell", "internal", "radial", "A", "P", "X")
+MAP_COLUMNS = ("state", "X_nominal", "cell", "cx", "cy", "A")
+
+
+def _save(fig, out_png, title=None):
+    """Title, layout, write the PNG, free the figure."""
+    import matplotlib.pyplot as plt
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(out_png, dpi=110)
+    plt.close(fig)
 
 
 def read_run(path):
@@ -112,11 +124,7 @@ def plot(runs, out_png, title=None, x="moisture"):
         ax.set_xlabel("X/X$_0$ (nominal moisture)" if x == "X_nominal" else
                       "moisture reached (grey: nominal X/X$_0$)")
     axes[0, 0].legend(fontsize=8)
-    if title:
-        fig.suptitle(title)
-    fig.tight_layout()
-    fig.savefig(out_png, dpi=110)
-    plt.close(fig)
+    _save(fig, out_png, title)
     return out_png
 
 
@@ -161,12 +169,47 @@ def plot_rings(cells_csv, out_png, title=None):
         ax.grid(alpha=0.3)
         ax.set_xlabel("nominal X/X$_0$")
     axes[0].legend(fontsize=8)
-    if title:
-        fig.suptitle(title)
-    fig.tight_layout()
-    fig.savefig(out_png, dpi=110)
-    plt.close(fig)
+    _save(fig, out_png, title)
     return curves
+
+
+def plot_map(cells_csv, out_png, title=None):
+    """A picture that stays readable at any number of cells: every cell at its centroid,
+    coloured by its A/A0 (its own fresh area) at the last state, and the histogram of A/A0
+    over the cells at each state. Returns {state: array of A/A0}."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    rows = read_cells(cells_csv, MAP_COLUMNS)
+    fresh = {r["cell"]: float(r["A"]) for r in rows if r["state"] == "1"}
+    missing = sorted({r["cell"] for r in rows} - set(fresh), key=float)
+    if missing:
+        raise ValueError(f"{cells_csv}: cell {missing[0]} has no row for state 1 (the fresh state)")
+    states = sorted({int(r["state"]) for r in rows})
+    ratio = {s: np.array([float(r["A"]) / fresh[r["cell"]] for r in rows if int(r["state"]) == s])
+             for s in states}
+    last = [r for r in rows if int(r["state"]) == states[-1]]
+    fig, (ax, hx) = plt.subplots(1, 2, figsize=(12, 5.2), gridspec_kw={"width_ratios": [1.2, 1]})
+    xy = np.array([(float(r["cx"]), float(r["cy"])) for r in last]) * 1e3
+    span = np.ptp(xy, axis=0).max() if len(xy) > 1 else 1.0
+    size = max(2.0, 2.2e4 / max(len(xy), 1) * (1.0 if span > 0 else 1.0))
+    sc = ax.scatter(xy[:, 0], xy[:, 1], c=ratio[states[-1]], s=size, marker="h", cmap="viridis",
+                    linewidths=0)
+    fig.colorbar(sc, ax=ax, label=f"A/A$_0$ at X/X$_0$ = {float(last[0]['X_nominal']):g}")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("y (mm)")
+    ax.set_title(f"{len(last)} cells")
+    lo = min(v.min() for v in ratio.values())
+    bins = np.linspace(min(lo, 0.999), 1.001 if lo < 1 else lo + 0.01, 41)
+    for s in states[1:]:
+        x = float(next(r["X_nominal"] for r in rows if int(r["state"]) == s))
+        hx.hist(ratio[s], bins=bins, histtype="step", label=f"X/X$_0$ = {x:g}")
+    hx.set_xlabel("A/A$_0$ of a cell")
+    hx.set_ylabel("cells")
+    hx.legend(fontsize=8)
+    _save(fig, out_png, title)
+    return ratio
 
 
 def write_combined(runs, out_csv):
@@ -195,6 +238,9 @@ def main(argv=None):
     ap.add_argument("--title", default=None)
     ap.add_argument("--rings", metavar="PNG", default=None, type=cli.image_file,
                     help="also draw per-ring curves of the first run's .cells file into PNG")
+    ap.add_argument("--map", metavar="PNG", default=None, type=cli.image_file,
+                    help="also draw the first run's cells (coloured by A/A0 at the last state) "
+                         "and the histogram of A/A0 per state into PNG: readable at 1,000 cells")
     ap.add_argument("--n-wall", type=cli.integer(6, MAX_N_WALL, multiple_of=6, name="n_wall"),
                     default=96, help="wall particles per cell of the runs (for the predicted perimeter)")
     ap.add_argument("--x", choices=("moisture", "nominal"), default="moisture",
@@ -211,6 +257,9 @@ def main(argv=None):
     if args.rings and not pathlib.Path(args.csv[0] + ".cells").is_file():
         ap.fail("--rings", f"needs the first run's .cells file, {args.csv[0]}.cells, which does "
                 "not exist", args.rings)
+    if args.map and not pathlib.Path(args.csv[0] + ".cells").is_file():
+        ap.fail("--map", f"needs the first run's .cells file, {args.csv[0]}.cells, which does "
+                "not exist", args.map)
     runs = {}
     for path in args.csv:
         name = pathlib.Path(path).stem
@@ -225,6 +274,13 @@ def main(argv=None):
         curves = plot_rings(args.csv[0] + ".cells", args.rings, args.title) if args.rings else {}
     except (OSError, ValueError) as err:
         ap.fail("--rings", str(err))
+    try:
+        ratios = plot_map(args.csv[0] + ".cells", args.map, args.title) if args.map else {}
+    except (OSError, ValueError) as err:
+        ap.fail("--map", str(err))
+    for state, r in ratios.items():
+        print(f"state {state}: A/A0 over {len(r)} cells: mean {r.mean():.4f}, min {r.min():.4f}, "
+              f"max {r.max():.4f}")
     try:
         plot(runs, args.out, args.title, "moisture" if args.x == "moisture" else "X_nominal")
     except OSError as err:

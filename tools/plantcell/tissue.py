@@ -345,7 +345,24 @@ class Size:
                 f"{self.lammps_bytes / mib:,.0f} MiB in LAMMPS (~1 KiB per particle)")
 
 
-def estimate(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, voids=()):
+def _sph_cells(sph_cells, ncell):
+    """The set of molecule IDs with fluid particles (all for None); BuildError for IDs outside
+    1-ncell."""
+    if sph_cells is None:
+        return set(range(1, ncell + 1))
+    try:
+        ids = {operator.index(c) for c in sph_cells}
+    except TypeError:
+        raise BuildError("sph_cells", f"SPH cells must be whole numbers, got {sph_cells!r}") from None
+    bad = sorted(c for c in ids if not 1 <= c <= ncell)
+    if bad:
+        raise BuildError("sph_cells", f"SPH cell {bad[0]} outside 1-{ncell} (molecule IDs, 1 = "
+                                      "the centre cell)")
+    return ids
+
+
+def estimate(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, voids=(),
+             sph_cells=None):
     """The :class:`Size` of ``build(rings, diameter, n_wall, clearance, pectin_gap, voids)``
     without building it: the counts are exact (the fluid of one cell is placed, the rest is
     counted). Raises :class:`BuildError` for parameters :func:`build` refuses."""
@@ -363,11 +380,12 @@ def estimate(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-
             if _hex_distance(*other) <= rings:
                 lost.add(frozenset(((q, r), other)))
     pectin = (pairs - len(lost)) * (n_wall // 6 + 1)
-    return Size(cells, cells * n_wall, cells * fluid, cells * n_wall + pectin, cells * n_wall)
+    n_sph = len(_sph_cells(sph_cells, cells))
+    return Size(cells, cells * n_wall, n_sph * fluid, cells * n_wall + pectin, cells * n_wall)
 
 
 def build(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, voids=(),
-          height=100e-6, rho0=1000.0, wall_mass_fraction=0.1, seed=None):
+          height=100e-6, rho0=1000.0, wall_mass_fraction=0.1, seed=None, sph_cells=None):
     """Build a tissue (SI units).
 
     Parameters
@@ -391,6 +409,9 @@ def build(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, 
         wall_mass_fraction x rho0 x (pi D0^2 / 4) x Z0 (Table 1: 10 % of the cell's fluid mass).
     seed : None
         Reserved (the layout is deterministic).
+    sph_cells : None or sequence of int
+        The cells (molecule IDs, 1 = centre) that get fluid particles; None: all. The others
+        hold no fluid particles: fix plantcell/coarse gives them one fluid mass each.
     """
     rings, n_wall, voids, side, spacing = check(rings, diameter, n_wall, clearance, pectin_gap,
                                                 voids, height, rho0, wall_mass_fraction)
@@ -405,6 +426,7 @@ def build(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, 
         centres.append((x, y))
         ring_of[idx + 1] = k
     centres = np.array(centres)
+    with_fluid = _sph_cells(sph_cells, len(layout))
 
     pos, typ, mol, bonds, angles = [], [], [], [], []
     wall_ids = {}
@@ -421,7 +443,7 @@ def build(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, 
         for k in range(n_wall):
             bonds.append((1, ids[k], ids[(k + 1) % n_wall]))
             angles.append((1, ids[k - 1], ids[k], ids[(k + 1) % n_wall]))
-        f = fluid0 + np.asarray(centre)
+        f = fluid0 + np.asarray(centre) if c in with_fluid else fluid0[:0]
         pos.extend(f)
         typ.extend([2] * len(f))
         mol.extend([c] * len(f))

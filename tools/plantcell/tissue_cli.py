@@ -25,7 +25,7 @@ def _available_memory():
 
 _OPTION = {"rings": "--rings", "diameter": "--diameter", "n_wall": "--n-wall",
            "clearance": "--clearance", "pectin_gap": "--pectin-gap", "voids": "--voids",
-           "formulation": "--formulation", "contact": "--contact"}
+           "formulation": "--formulation", "contact": "--contact", "sph_cells": "--sph-cells"}
 
 
 def main(argv=None):
@@ -57,6 +57,13 @@ def main(argv=None):
                          "'segment', a wall particle against the other cell's wall segments "
                          "(range T_p/2 at any resolution; needed below 42 wall particles per "
                          "cell in tissues; the deck adds pair plantcell/segment)")
+    ap.add_argument("--fluid", choices=("sph", "coarse"), default="sph",
+                    help="the cells' fluid: 'sph' (default), particles in every cell; "
+                         "'coarse', none (fix plantcell/coarse: one fluid mass per cell) but "
+                         "in the --sph-cells")
+    ap.add_argument("--sph-cells", type=cli.integer(name="SPH cell"), nargs="*", default=[],
+                    help="with --fluid coarse: the cells (molecule IDs, 1 = centre) that keep "
+                         "SPH fluid particles (a mixed tissue)")
     ap.add_argument("--out", required=True, type=cli.output_file,
                     help="data file to write; the include goes to <out>.coeffs")
     ap.add_argument("--estimate", action="store_true",
@@ -69,8 +76,12 @@ def main(argv=None):
     if why:
         ap.fail("--out", f"the include {coeffs}: {why}", args.out)
     params = (args.rings, args.diameter, args.n_wall, args.clearance, args.pectin_gap, args.voids)
+    if args.sph_cells and args.fluid != "coarse":
+        ap.fail("--sph-cells", "--sph-cells needs --fluid coarse (with --fluid sph every cell "
+                "has fluid particles)", args.sph_cells[0])
+    sph_cells = None if args.fluid == "sph" else args.sph_cells
     try:
-        size = estimate(*params)
+        size = estimate(*params, sph_cells=sph_cells)
     except BuildError as err:     # each message quotes the value at fault
         ap.fail(_OPTION[err.parameter], str(err))
     if args.estimate or size.particles > ESTIMATE_ABOVE:
@@ -90,7 +101,7 @@ def main(argv=None):
                     f"{size.builder_bytes / 1024 ** 2:,.0f} MiB, more than the "
                     f"{free / 1024 ** 2:,.0f} MiB available (--force builds it anyway)", args.rings)
     try:
-        t = build(*params)
+        t = build(*params, sph_cells=sph_cells)
         write_data(t, args.out)
         write_coefficients(t, coeffs, args.formulation, args.contact)
     except BuildError as err:

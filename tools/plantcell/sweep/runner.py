@@ -70,9 +70,20 @@ def read_results(path):
     return [{k: number(v) for k, v in row.items() if k is not None} for row in csv.DictReader(lines)]
 
 
-def _die_with_parent():
-    """Run in the child before exec: SIGTERM it when the runner dies, even by SIGKILL."""
-    ctypes.CDLL(None).prctl(1, signal.SIGTERM)          # 1 = PR_SET_PDEATHSIG
+_PRCTL = ctypes.CDLL(None).prctl                     # loaded before any fork
+
+
+def _die_with(runner):
+    """A ``preexec_fn``: SIGTERM the child when the runner (PID ``runner``) dies, even by SIGKILL.
+
+    A runner killed between the fork and the ``prctl`` has already handed the child to init,
+    which never dies: the child sees that its parent is no longer ``runner`` and exits.
+    """
+    def arm():
+        _PRCTL(1, signal.SIGTERM)                       # 1 = PR_SET_PDEATHSIG
+        if os.getppid() != runner:
+            os._exit(1)
+    return arm
 
 
 def _session(sid):
@@ -128,7 +139,7 @@ class Job:
             self.proc = subprocess.Popen(cmd, cwd=directory, env=env, stdin=subprocess.DEVNULL,
                                          stdout=out, stderr=subprocess.STDOUT,
                                          start_new_session=True, pass_fds=(lock.fileno(),),
-                                         preexec_fn=_die_with_parent)
+                                         preexec_fn=_die_with(os.getpid()))
 
     def kill(self):
         """Stop the case: SIGTERM (mpirun passes it to its ranks), then SIGKILL what is left."""

@@ -1,0 +1,123 @@
+#!/usr/bin/env python3
+"""Coarse and mixed cells against full SPH, from one sweep of the fluid levels (levels.toml).
+
+    python3 examples/sweeps/coarse/compare.py examples/sweeps/coarse/levels.sqlite
+
+For every completed case that is not full SPH, and every state, against the full-SPH case of
+the same tissue (rings; at 48 wall particles per cell, the resolution within 1 %): the largest relative difference of the
+internal-cell means of A/A0, P/P0, R/R0, EL/EL0 and C/C0, and of the per-cell values (the
+case's ``.csv.cells``: every cell's A, P, R and EL, C relative to its own fresh state), the
+steps and the core-seconds, with the ratio of SPH's core-seconds to the level's. Writes
+``<sweep>-compare.csv`` beside the results file and prints a markdown table (one row per case).
+"""
+
+import argparse
+import csv
+import json
+import pathlib
+import sqlite3
+import sys
+
+MEANS = ("A", "P", "R", "EL", "C")
+# the per-cell differences in two groups: size and outline, and the moment-ellipse shape (EL,
+# C: not converged per cell at 48 even in SPH, which moves them by 3 % from 48 to 96)
+CELL_GROUPS = {"APR": ("A", "P", "R"), "ELC": ("EL", "C")}
+
+
+def level(variables):
+    fluid = variables.get("fluid", "sph")
+    cells = variables.get("sph_cells", "none")
+    if fluid == "sph":
+        return "sph"
+    name = "coarse" if cells in ("none", "") else f"mixed (SPH cells {cells})"
+    extra = [f"N = {variables['nwall']}"] if variables.get("nwall") != "48" else []
+    extra += [f"{variables['contact']} contact"] if variables.get("contact") == "segment" else []
+    extra += ["quasi-static"] if variables.get("method") == "quasistatic" else []
+    return name + (f", {', '.join(extra)}" if extra else "")
+
+
+def per_cell(directory, name):
+    """{(state, cell): {quantity: value / the cell's fresh value}} of a case's .csv.cells."""
+    path = pathlib.Path(directory) / f"{name}.csv.cells"
+    rows = list(csv.DictReader(open(path)))
+    fresh = {r["cell"]: r for r in rows if r["state"] == "1"}
+    return {(int(r["state"]), int(r["cell"])): {q: float(r[q]) / float(fresh[r["cell"]][q])
+                                                for q in MEANS}
+            for r in rows}
+
+
+def cases(db):
+    con = sqlite3.connect(db)
+    con.row_factory = sqlite3.Row
+    out = []
+    for c in con.execute("SELECT * FROM cases WHERE outcome = 'completed'"):
+        v = json.loads(c["variables"])
+        states = [dict(s) for s in con.execute(
+            "SELECT * FROM states WHERE case_id = ? ORDER BY state_row", (c["case_id"],))]
+        key = v.get("rings", "0")
+        out.append({"key": key, "vars": v, "level": level(v), "core_s": c["core_s"],
+                    "states": states, "cells": per_cell(c["directory"], v.get("name", "tissue"))})
+    return out
+
+
+def compare(level_case, sph):
+    rows = []
+    for s, ref in zip(level_case["states"], sph["states"]):
+        row = {"state": s["state"], "X_nominal": s["X_nominal"], "steps": s["steps"],
+               "steady": s["steady"], "steps_sph": ref["steps"]}
+        for q in MEANS:
+            row[q] = s[q]
+            row[f"{q}_sph"] = ref[q]
+            row[f"d{q}_pct"] = 100.0 * abs(s[q] / ref[q] - 1.0)
+        for group, qs in CELL_GROUPS.items():
+            worst = 0.0
+            for (state, cell), vals in level_case["cells"].items():
+                if state == s["state"]:
+                    other = sph["cells"][(state, cell)]
+                    worst = max(worst, max(abs(vals[q] / other[q] - 1.0) for q in qs))
+            row[f"cell_{group}_max_pct"] = 100.0 * worst
+        rows.append(row)
+    return rows
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("db", type=pathlib.Path, help="the sweep's results file (SQLite)")
+    args = ap.parse_args(argv)
+    if not args.db.is_file():
+        ap.error(f"db: no such file: {args.db}")
+    all_cases = cases(args.db)
+    sph = {c["key"]: c for c in all_cases if c["level"] == "sph" and c["vars"].get("nwall") == "48"}
+    table, summary = [], []
+    for c in sorted(all_cases, key=lambda c: (int(c["key"]), c["level"])):
+        if c["level"] == "sph" or c["key"] not in sph:
+            continue
+        ref = sph[c["key"]]
+        rows = compare(c, ref)
+        ncell = {1: 7, 2: 19, 3: 37}.get(int(c["vars"].get("rings", 0)), "?")
+        for r in rows:
+            table.append({"cells": ncell, "level": c["level"], **r,
+                          "core_s": round(c["core_s"], 1), "core_s_sph": round(ref["core_s"], 1)})
+        summary.append((ncell, c["level"], max(max(r[f"d{q}_pct"] for q in MEANS) for r in rows),
+                        max(r["cell_APR_max_pct"] for r in rows),
+                        max(r["cell_ELC_max_pct"] for r in rows),
+                        all(r["steady"] for r in rows), c["core_s"], ref["core_s"]))
+    if not table:
+        ap.error(f"db: {args.db} holds no level with a full-SPH case to compare with")
+    out = args.db.with_name(args.db.stem + "-compare.csv")
+    with open(out, "w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=list(table[0]))
+        w.writeheader()
+        w.writerows(table)
+    print("| tissue | level | internal-cell means (A, P, R, EL, C), all states | per cell: A, P, R "
+          "| per cell: EL, C | every state steady | core-s (SPH) | SPH / level |")
+    print("|---|---|---|---|---|---|---|---|")
+    for ncell, lev, dmean, dcell, dshape, steady, cost, cost_sph in summary:
+        print(f"| tissue{ncell} | {lev} | {dmean:.2f} % | {dcell:.2f} % | {dshape:.2f} % | "
+              f"{'yes' if steady else 'no'} | {cost:.1f} ({cost_sph:.1f}) | "
+              f"{cost_sph / cost:.1f}x |")
+    print(f"wrote {out}", file=sys.stderr)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,381 @@
+/* ----------------------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Contributing authors: the PLANTCELL developers
+
+   fix plantcell/coarse: the cell fluid of eqns (14), (15) and (19) without particles. At a
+   steady state a cell's fluid is a uniform pressure on its wall and a mass balance through
+   it; this fix keeps exactly that, per cell:
+     rho_c = m_c / (A_c Z_c)                  A_c the wall polygon's area, Z_c eqn (18)
+     P_c   = P_T + K [(rho_c/rho0)^7 - 1]     eqn (14), the same EOS as pair plantcell/sph
+     F_i   = P_c Z_c dA_c/dx_i                each element's P Z L along its outward normal,
+                                              half to each end: (P Z / 2) perp(x_i+1 - x_i-1)
+     dm_c  = eqn (19) for the whole cell      fix plantcell/osmosis, the same step as SPH's
+   The energy -integral P dV of the fluid is the fix's scalar (fix_modify energy yes puts it in
+   pe for minimize). 'damp' stands in for the fluid's viscosity in the transient: a drag per
+   unit wall length on each wall particle's velocity relative to its cell's mean wall velocity
+   (no force at rest: steady states do not change). Under minimize, with osmosis, a cell is
+   at its osmotic equilibrium P_c = -Pi_c (the steady state of eqn 19) and its mass follows,
+   m_c = rho(P_c) A_c Z_c; its energy is then -P_c V_c.
+   Karunasena et al., Soft Matter 2014, section 2; doc/errata.rst, E17;
+   doc/fix_plantcell_coarse.rst.
+------------------------------------------------------------------------- */
+
+#include "fix_plantcell_coarse.h"
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_plantcell_fluid.h"
+#include "fix_plantcell_osmosis.h"
+#include "force.h"
+#include "modify.h"
+#include "pair.h"
+#include "plantcell_registry.h"
+#include "plantcell_sph_kernel.h"
+#include "plantcell_utils.h"
+#include "plantcell_wall_geometry.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+static const char STYLE[] = "Fix plantcell/coarse";
+
+/* ----------------------------------------------------------------------
+   fix ID all plantcell/coarse [eos rho0 K] [damp gamma_L]
+------------------------------------------------------------------------- */
+
+FixPlantCellCoarse::FixPlantCellCoarse(LAMMPS *_lmp, int narg, char **arg) :
+    Fix(_lmp, narg, arg), rho0_eos(0.0), k_eos(0.0), damp(0.0), energy(0.0), fluid(nullptr),
+    osmosis(nullptr)
+{
+  using namespace PlantCellUtils;
+  int iarg = 3;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "eos") == 0) {
+      if (iarg + 2 >= narg)
+        error->all(FLERR, "{}: keyword 'eos' needs two values: rho0 K (eqn 14)", STYLE);
+      rho0_eos = numeric(FLERR, error, STYLE, "eos rho0", arg[iarg + 1]);
+      require_positive(FLERR, error, STYLE, "eos rho0", rho0_eos);
+      k_eos = numeric(FLERR, error, STYLE, "eos K", arg[iarg + 2]);
+      require_positive(FLERR, error, STYLE, "eos K", k_eos);
+      iarg += 3;
+    } else if (strcmp(arg[iarg], "damp") == 0) {
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "{}: keyword 'damp' needs a value: gamma_L (force time / length^2)",
+                   STYLE);
+      damp = numeric(FLERR, error, STYLE, "damp", arg[iarg + 1]);
+      require_non_negative(FLERR, error, STYLE, "damp gamma_L", damp);
+      iarg += 2;
+    } else
+      error->all(FLERR, "{}: unknown keyword '{}' (see doc/fix_plantcell_coarse.rst)", STYLE,
+                 arg[iarg]);
+  }
+  if (igroup != 0)
+    error->all(FLERR, "{}: use group 'all', got '{}' (it acts on every cell without fluid "
+                      "particles)",
+               STYLE, arg[1]);
+  fluid =
+      dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  if (!fluid) error->all(FLERR, "{}: needs fix plantcell/fluid, defined first", STYLE);
+  if (fluid->wall_type() < 1)
+    error->all(FLERR, "{}: fix plantcell/fluid needs a 'wall' type (the coarse fluid pushes on "
+                      "the wall)",
+               STYLE);
+
+  restart_global = 1;
+  scalar_flag = 1;
+  extscalar = 1;
+  energy_global_flag = 1;
+  array_flag = 1;
+  size_array_cols = NCOL;
+  size_array_rows = fluid->cells().ncell();
+  extarray = 0;
+  global_freq = 1;
+  dynamic_group_allow = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixPlantCellCoarse::setmask()
+{
+  return POST_FORCE | FINAL_INTEGRATE | MIN_POST_FORCE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellCoarse::init()
+{
+  fluid =
+      dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  if (!fluid) error->all(FLERR, "{}: fix plantcell/fluid is gone", STYLE);
+  if (PlantCellUtils::find_fix_style(modify, style) != this)
+    error->all(FLERR, "{}: only one instance is allowed", STYLE);
+  for (int i = 0; i < modify->nfix; i++) {
+    if (modify->fix[i] == fluid) break;
+    if (modify->fix[i] == this)
+      error->all(FLERR, "{}: define it after fix plantcell/fluid (which updates the cells' "
+                        "geometry before this fix reads it)",
+                 STYLE);
+  }
+  osmosis = dynamic_cast<FixPlantCellOsmosis *>(
+      PlantCellUtils::find_fix_style(modify, "plantcell/osmosis"));
+  if (atom->map_style == Atom::MAP_NONE)
+    error->all(FLERR, "{}: needs an atom map (atom_modify map array or yes) to find each wall "
+                      "particle's ring neighbours",
+               STYLE);
+  // rho0 and K: pair plantcell/sph's fluid coefficients (fix plantcell/fluid read them), or
+  // 'eos' (both: they must agree)
+  if (force->pair_match("plantcell/sph", 1, 0)) {
+    if (rho0_eos > 0.0 && (fabs(rho0_eos - fluid->rho0()) > 1e-12 * rho0_eos ||
+                           fabs(k_eos - fluid->k_eos()) > 1e-12 * k_eos))
+      error->all(FLERR,
+                 "{}: eos rho0 {} K {} differ from pair plantcell/sph's fluid rho0 {} K {}: "
+                 "give one fluid (or leave 'eos' out)",
+                 STYLE, rho0_eos, k_eos, fluid->rho0(), fluid->k_eos());
+  } else if (rho0_eos > 0.0)
+    fluid->set_eos(rho0_eos, k_eos);
+  else
+    error->all(FLERR, "{}: without pair_style plantcell/sph it needs 'eos rho0 K' (eqn 14)",
+               STYLE);
+  size_array_rows = fluid->cells().ncell();
+  density.assign(size_array_rows + 1, 0.0);
+}
+
+/* ----------------------------------------------------------------------
+   every cell with a wall and no fluid particles becomes coarse, holding the fluid that fills
+   its wall polygon at rho0 (P = P_T): m_c = rho0 A_c Z_c
+------------------------------------------------------------------------- */
+
+void FixPlantCellCoarse::claim_cells()
+{
+  PlantCellRegistry &cells = fluid->cells_rw();
+  const auto &g = cells.geometry();
+  auto &mass = cells.coarse_rw().mass;
+  for (int c = 1; c <= cells.ncell(); c++)
+    if (mass[c] == 0.0 && g.nfluid[c] == 0 && g.area[c] > 0.0 && g.perimeter[c] > 0.0)
+      mass[c] = fluid->rho0() * g.area[c] * g.z[c];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellCoarse::setup(int vflag)
+{
+  claim_cells();
+  post_force(vflag);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellCoarse::min_setup(int vflag)
+{
+  if (!thermo_energy)
+    error->all(FLERR, "{}: minimize needs the fluid's energy in pe: 'fix_modify {} energy yes'",
+               STYLE, id);
+  const std::string min_style = update->minimize_style;
+  if (min_style != "fire" && min_style != "quickmin")
+    error->all(FLERR,
+               "{}: minimize needs min_style fire or quickmin, got '{}' (the height Z of eqn "
+               "18 follows the wall's stretch, so the fluid's energy is not exactly a potential "
+               "of its forces, which a line search needs)",
+               STYLE, min_style);
+  if (fluid->fluid_atoms() > 0)
+    error->all(FLERR,
+               "{}: minimize needs every cell coarse: {} fluid particles (SPH cells) are "
+               "present (their states need the dynamics: run)",
+               STYLE, fluid->fluid_atoms());
+  claim_cells();
+  post_force(vflag);
+}
+
+/* ----------------------------------------------------------------------
+   per coarse cell: rho, P of eqn (14) into the registry, and the fluid's energy
+------------------------------------------------------------------------- */
+
+void FixPlantCellCoarse::cell_pressures()
+{
+  PlantCellRegistry &cells = fluid->cells_rw();
+  const auto &g = cells.geometry();
+  auto &co = cells.coarse_rw();
+  const double rho0 = fluid->rho0(), k_mod = fluid->k_eos();
+  density.resize(cells.ncell() + 1, 0.0);
+  energy = 0.0;
+  // minimize with osmosis: each cell at the steady state of eqn (19), P_c = -Pi_c
+  const bool open = update->whichflag == 2 && osmosis && osmosis->permeability() > 0.0;
+  if (open) osmosis->update_cells();
+  for (int c = 1; c <= cells.ncell(); c++) {
+    if (!cells.is_coarse(c)) continue;
+    const double volume = g.area[c] * g.z[c];
+    if (!(volume > 0.0) || !std::isfinite(volume))
+      PlantCellUtils::stop(FLERR, lmp,
+                           fmt::format("{}: cell {}'s wall encloses an area of {:.4g} at step "
+                                       "{}: it folded or turned inside out (the pressure of a "
+                                       "coarse cell needs a positive area); the time step or "
+                                       "a load is too large",
+                                       STYLE, c, g.area[c], update->ntimestep));
+    const double p_t = cells.schedule().turgor[c];
+    if (open) {
+      co.pressure[c] = -osmosis->osmotic(c);
+      density[c] = PlantCellSPH::density_at(co.pressure[c], rho0, k_mod, p_t);
+      co.mass[c] = density[c] * volume;
+      energy -= co.pressure[c] * volume;
+      continue;
+    }
+    density[c] = co.mass[c] / volume;
+    co.pressure[c] = PlantCellSPH::pressure(density[c], rho0, k_mod, p_t);
+    energy += PlantCellSPH::pressure_energy(co.mass[c], volume, rho0, k_mod, p_t);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   'damp': per coarse cell the mean velocity of its wall particles (vsum: 3 per cell)
+------------------------------------------------------------------------- */
+
+void FixPlantCellCoarse::cell_velocities()
+{
+  const PlantCellRegistry &cells = fluid->cells();
+  const int n1 = cells.ncell() + 1, wtype = fluid->wall_type();
+  vsum.assign(3 * n1, 0.0);
+  for (int i = 0; i < atom->nlocal; i++) {
+    const tagint c = atom->molecule[i];
+    if (atom->type[i] != wtype || c < 1 || c >= n1 || !cells.is_coarse(c)) continue;
+    vsum[3 * c] += atom->v[i][0];
+    vsum[3 * c + 1] += atom->v[i][1];
+    vsum[3 * c + 2] += 1.0;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, vsum.data(), 3 * n1, MPI_DOUBLE, MPI_SUM, world);
+  for (int c = 1; c < n1; c++)
+    if (vsum[3 * c + 2] > 0.0) {
+      vsum[3 * c] /= vsum[3 * c + 2];
+      vsum[3 * c + 1] /= vsum[3 * c + 2];
+    }
+}
+
+/* ----------------------------------------------------------------------
+   F_i = (P Z / 2) (y_next - y_prev, x_prev - x_next) on every owned wall atom of a coarse cell
+   (counter-clockwise ring: next = ID + 1, prev = ID - 1, closing last <-> first)
+------------------------------------------------------------------------- */
+
+void FixPlantCellCoarse::post_force(int /*vflag*/)
+{
+  cell_pressures();
+  const bool damping = damp > 0.0 && update->whichflag == 1;    // not in minimize
+  if (damping) cell_velocities();
+  const PlantCellRegistry &cells = fluid->cells();
+  const auto &g = cells.geometry();
+  const auto &co = cells.coarse();
+  const PlantCellWallGeometry &ring = fluid->wall_geometry();
+  double **x = atom->x, **f = atom->f;
+  const tagint *tag = atom->tag, *molecule = atom->molecule;
+  const int *type = atom->type;
+  const int wtype = fluid->wall_type();
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (type[i] != wtype) continue;
+    const tagint c = molecule[i];
+    if (c < 1 || c > cells.ncell() || !cells.is_coarse(c)) continue;
+    const tagint first = ring.first_wall(c), last = ring.last_wall(c);
+    const tagint prev = (tag[i] == first) ? last : tag[i] - 1;
+    const tagint next = (tag[i] == last) ? first : tag[i] + 1;
+    int jp = atom->map(prev), jn = atom->map(next);
+    if (jp < 0 || jn < 0) {
+      cells.report_failure(fmt::format("{}: wall atom {}'s ring neighbour {} of cell {} is not "
+                                       "on this rank or its ghosts",
+                                       STYLE, tag[i], jp < 0 ? prev : next, c),
+                           true);
+      continue;
+    }
+    jp = domain->closest_image(i, jp);
+    jn = domain->closest_image(i, jn);
+    const double half = 0.5 * co.pressure[c] * g.z[c];
+    f[i][0] += half * (x[jn][1] - x[jp][1]);
+    f[i][1] += half * (x[jp][0] - x[jn][0]);
+    if (damping) {    // the particle's share of wall length: half its two elements
+      const double lp = sqrt((x[i][0] - x[jp][0]) * (x[i][0] - x[jp][0]) +
+                             (x[i][1] - x[jp][1]) * (x[i][1] - x[jp][1]));
+      const double ln = sqrt((x[jn][0] - x[i][0]) * (x[jn][0] - x[i][0]) +
+                             (x[jn][1] - x[i][1]) * (x[jn][1] - x[i][1]));
+      const double g = damp * 0.5 * (lp + ln);
+      f[i][0] -= g * (atom->v[i][0] - vsum[3 * c]);
+      f[i][1] -= g * (atom->v[i][1] - vsum[3 * c + 1]);
+    }
+  }
+}
+
+void FixPlantCellCoarse::min_post_force(int vflag)
+{
+  post_force(vflag);
+}
+
+/* ----------------------------------------------------------------------
+   eqn (19) for each coarse cell (the same on every rank), after this step's forces
+------------------------------------------------------------------------- */
+
+void FixPlantCellCoarse::final_integrate()
+{
+  if (!osmosis) return;
+  osmosis->update_cells();
+  PlantCellRegistry &cells = fluid->cells_rw();
+  auto &co = cells.coarse_rw();
+  for (int c = 1; c <= cells.ncell(); c++) {
+    if (!cells.is_coarse(c)) continue;
+    const double dm =
+        osmosis->cell_mass_change(update->dt, c, co.mass[c], density[c], co.pressure[c]);
+    if (!(co.mass[c] + dm > 0.0))
+      PlantCellUtils::stop(FLERR, lmp,
+                           fmt::format("{}: cell {} would lose all its fluid (mass {:.4g}, "
+                                       "change {:.4g}) at step {}: the time step is too large "
+                                       "for the osmotic exchange",
+                                       STYLE, c, co.mass[c], dm, update->ntimestep));
+    co.mass[c] += dm;
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixPlantCellCoarse::compute_scalar()
+{
+  return energy;
+}
+
+/* ----------------------------------------------------------------------
+   per cell: m_c, P_c, rho_c (0 for cells that are not coarse)
+------------------------------------------------------------------------- */
+
+double FixPlantCellCoarse::compute_array(int i, int j)
+{
+  const int c = i + 1;
+  const PlantCellRegistry &cells = fluid->cells();
+  if (c > cells.ncell() || !cells.is_coarse(c)) return 0.0;
+  if (j == COL_MASS) return cells.coarse().mass[c];
+  if (j == COL_PRESSURE) return cells.coarse().pressure[c];
+  return c < (int) density.size() ? density[c] : 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   global restart: the cells' fluid masses
+------------------------------------------------------------------------- */
+
+void FixPlantCellCoarse::write_restart(FILE *fp)
+{
+  if (comm->me != 0) return;
+  const auto &mass = fluid->cells().coarse().mass;
+  std::vector<double> buf = {(double) fluid->cells().ncell()};
+  buf.insert(buf.end(), mass.begin() + 1, mass.end());
+  PlantCellUtils::write_restart_record(fp, buf);
+}
+
+void FixPlantCellCoarse::restart(char *buf)
+{
+  auto *list = reinterpret_cast<double *>(buf);
+  const int n = (int) list[0];
+  PlantCellRegistry &cells = fluid->cells_rw();
+  if (n != cells.ncell())
+    error->all(FLERR, "{}: restart file has {} cells, this system {}", STYLE, n, cells.ncell());
+  for (int c = 1; c <= n; c++) cells.coarse_rw().mass[c] = list[c];
+}

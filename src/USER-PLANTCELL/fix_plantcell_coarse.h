@@ -1,0 +1,59 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   PLANTCELL package for LAMMPS - SPH-DEM plant tissue drying.
+   This software is distributed under the GNU General Public License.
+
+   Contributing authors: the PLANTCELL developers
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(plantcell/coarse,FixPlantCellCoarse);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_PLANTCELL_COARSE_H
+#define LMP_FIX_PLANTCELL_COARSE_H
+
+#include "fix.h"
+
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// The cell fluid without particles: every cell with a wall and no fluid particles holds one
+// fluid mass m_c at the uniform pressure of eqn (14), rho = m_c / (A_c Z_c); the pressure
+// pushes each wall element out by P Z L (the gradient of the polygon's area), eqn (19)
+// exchanges the mass through the wall. Reads and writes the registry of fix plantcell/fluid.
+class FixPlantCellCoarse : public Fix {
+ public:
+  FixPlantCellCoarse(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void min_setup(int) override;
+  void post_force(int) override;
+  void min_post_force(int) override;
+  void final_integrate() override;
+  double compute_scalar() override;
+  double compute_array(int, int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+  enum { COL_MASS, COL_PRESSURE, COL_DENSITY, NCOL };
+
+ protected:
+  double rho0_eos, k_eos;    // the 'eos' keyword's rho0 and K (0: from pair plantcell/sph)
+  double damp;               // 'damp': drag per unit wall length on the wall's deformation
+  double energy;             // the fluid's energy, sum over the coarse cells
+  class FixPlantCellFluid *fluid;
+  class FixPlantCellOsmosis *osmosis;
+  std::vector<double> density, vsum;
+  void claim_cells();
+  void cell_pressures();
+  void cell_velocities();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,175 @@
+"""fix plantcell/coarse: the cell fluid without particles (one mass and pressure per cell).
+
+A ring of Table 1 wall particles holding a coarse fluid reaches, at a steady state shown by a
+criterion (A and m change by less than 1e-10 over 5,000 steps), the closed form of
+``plantcell.scenes.coarse`` (the hand calculation of a regular n-gon: wall tension against
+P Z R cos(pi/n) with eqns 2, 3, 14 and 18): with its fluid mass fixed, and with osmosis (eqn
+19), which brings the pressure back to the turgor and takes up the water to do so. LAMMPS'
+minimize (FIRE) reaches the same state in tens of iterations. Restart keeps the masses;
+1 and 2 ranks agree; bad input is refused.
+"""
+
+import csv
+
+import pytest
+
+from plantcell import params, predict, tissue
+from plantcell import testing as pt
+from plantcell.scenes import cell as cs
+from plantcell.scenes import coarse as cc
+
+
+@pytest.mark.parametrize("n", [24, 48])
+def test_fixed_mass_ring_reaches_the_closed_form(lmp, n):
+    """No osmosis: the fluid keeps rho0 A0 Z0; the ring stretches until the pressure (much
+    below P_T: the fluid is nearly incompressible) balances the wall."""
+    pt.run_commands(lmp, cc.ring(n) + cc.dynamics())
+    cc.run_to_steady(lmp)
+    area, p, m = cc.closed_form(n)
+    assert lmp.extract_variable("m") == pytest.approx(m, rel=1e-14)
+    assert lmp.extract_variable("A") == pytest.approx(area, rel=1e-9)
+    assert lmp.extract_variable("P") == pytest.approx(p, rel=1e-6)
+    assert p < 0.05 * cc.P_T                    # the physics: the cell lost its turgor
+
+
+@pytest.mark.parametrize("n", [24, 48])
+def test_osmosis_restores_the_turgor(lmp, n):
+    """Osmosis with Pi = -P_T: P returns to P_T, the cell takes up water to its wall's
+    turgid size, the exchanged mass is what the fix's mass gained."""
+    pt.run_commands(lmp, cc.ring(n, osmosis=True) + cc.dynamics())
+    cc.run_to_steady(lmp)
+    m0 = cc.RHO0 * cc.area0(n) * cc.w.Z0            # the ring's fluid at rho0 (P = P_T)
+    area, p, m = cc.closed_form(n, pressure=cc.P_T)
+    assert lmp.extract_variable("P") == pytest.approx(cc.P_T, rel=1e-9)
+    assert lmp.extract_variable("A") == pytest.approx(area, rel=1e-9)
+    assert lmp.extract_variable("m") == pytest.approx(m, rel=1e-9)
+    assert lmp.extract_fix("osm", 0, 0) == pytest.approx(lmp.extract_variable("m") - m0, rel=1e-9)
+    assert m > 1.05 * m0                        # it really took up water
+
+
+def test_minimize_reaches_the_same_state(lmp):
+    """The quasi-static state by LAMMPS minimize (FIRE, the fluid's energy in pe): the closed
+    form, in fewer than 200 iterations (the dynamic run above takes 10,000+ steps)."""
+    pt.run_commands(lmp, cc.ring(24) + "fix_modify coarse energy yes\nmin_style fire\n"
+                    "minimize 0 1e-12 1000 10000\n")
+    area, p, _ = cc.closed_form(24)
+    assert lmp.extract_variable("A") == pytest.approx(area, rel=1e-9)
+    assert lmp.extract_variable("P") == pytest.approx(p, rel=1e-5)
+    assert lmp.extract_global("ntimestep") < 200
+
+
+def test_restart_keeps_the_masses(lmp, tmp_path):
+    """Half way to the turgid state: the restarted run has the mass it was written with."""
+    pt.run_commands(lmp, cc.ring(24, osmosis=True) + cc.dynamics() + "run 3000 post no\n"
+                    f"write_restart {tmp_path / 'c.restart'}\n")
+    m_written = lmp.extract_variable("m")
+    other = pt.new_lammps()
+    try:
+        pt.run_commands(other, f"read_restart {tmp_path / 'c.restart'}\n" + """
+fix fluid all plantcell/fluid fluid 2 wall 1 turgor 200e3 height 100e-6
+fix coarse all plantcell/coarse eos 1000.0 20e6
+variable m equal f_coarse[1][1]
+run 0 post no
+""")
+        assert other.extract_variable("m") == m_written
+    finally:
+        other.close()
+    assert m_written > 1.01 * cc.closed_form(24)[2]     # partly filled, not the start value
+
+
+@pytest.mark.mpi
+def test_one_and_two_ranks_agree(tmp_path):
+    """The ring split over two ranks (ring neighbours as ghosts): the same steady state."""
+    deck = cc.ring(48, osmosis=True) + cc.dynamics() + "run 20000\n" + \
+        "print \"A = $(v_A:%.15g) m = $(v_m:%.15g)\"\n"
+    got = []
+    for n in (1, 2):
+        wd = tmp_path / f"np{n}"
+        pt.run_deck_mpi(deck, wd, n, dump=None)
+        line = [s for s in (wd / "log.lammps").read_text().splitlines() if s.startswith("A = ")][0]
+        got.append([float(v) for v in line.split()[2::3]])
+    pt.assert_decomposed(tmp_path / "np2")
+    assert got[1] == pytest.approx(got[0], rel=1e-12)
+
+
+@pytest.mark.parametrize("keywords, message", [
+    ("eos 1000.0 20e6 bogus 1", "Fix plantcell/coarse: unknown keyword 'bogus'"),
+    ("eos -1 20e6", "Fix plantcell/coarse: eos rho0"),
+    ("eos 1000.0 0", "Fix plantcell/coarse: eos K"),
+    ("eos 1000.0", "Fix plantcell/coarse: keyword 'eos' needs two values"),
+])
+def test_bad_keywords_are_refused(keywords, message):
+    text = cc.ring(24, eos_keyword=False)
+    pt.assert_fails(text.replace("plantcell/coarse\n", f"plantcell/coarse {keywords}\n"), message)
+
+
+def test_needs_eos_without_pair_sph():
+    pt.assert_fails(cc.ring(24, eos_keyword=False) + "run 0\n",
+                    "Fix plantcell/coarse: without pair_style plantcell/sph it needs 'eos")
+
+
+def test_needs_fix_fluid_first():
+    text = cc.ring(24).replace("fix fluid all plantcell/fluid", "#")
+    pt.assert_fails(text, "Fix plantcell/coarse: needs fix plantcell/fluid, defined first")
+
+
+def test_group_must_be_all():
+    text = cc.ring(24) + "group one id 1\nfix c2 one plantcell/coarse eos 1000.0 20e6\n"
+    pt.assert_fails(text, "Fix plantcell/coarse: use group 'all', got 'one'")
+
+
+@pytest.mark.parametrize("setting, message", [
+    ("min_style cg\nfix_modify coarse energy yes\n", "needs min_style fire or quickmin, got 'cg'"),
+    ("min_style fire\n", "needs the fluid's energy in pe: 'fix_modify coarse energy yes"),
+])
+def test_minimize_settings_are_checked(setting, message):
+    pt.assert_fails(cc.ring(24) + setting + "minimize 0 1e-10 100 1000\n",
+                    "Fix plantcell/coarse: minimize " + message)
+
+
+@pytest.mark.parametrize("method", ["dynamic", "quasistatic"])
+def test_coarse_cell_dries_to_the_closed_form(tmp_path, method):
+    """One coarse cell of 24 wall particles dried 1.0 -> 0.3 by the shared deck
+    (examples/common/drying.in, -var fluid coarse), by running each state to its steady state
+    or by minimizing it (-var method quasistatic): P/P0 at every state within 1e-4 of the
+    closed form of ``plantcell.predict`` (hoop balance of eqns 2, 3, 8 and 18 at the run's fresh
+    stretch, k_wc,L of the parameter file). The SPH cell at 24 is 1.25 % off (the wall-fluid
+    gap); the coarse cell has none."""
+    deck = ("variable name index cell\nvariable rings index 0\nvariable nwall index 24\n"
+            f"variable fluid index coarse\nvariable method index {method}\n"
+            "variable images index no\nvariable min_ftol index 1e-7\n"
+            + (cs.ROOT / "examples" / "common" / "drying.in").read_text())
+    pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
+    rows = list(csv.DictReader(open(tmp_path / "cell.csv")))
+    fresh = [r for r in csv.DictReader(open(tmp_path / "cell.csv.cells")) if r["state"] == "1"]
+    lam_t = float(fresh[0]["P"]) / (6.0 * tissue.hexagon_side(150e-6))
+    k_wc_l = params.read("apple")[0]["pc_k_wc_L"]
+    assert [r["steady"] for r in rows] == ["1"] * 5
+    for r in rows[1:]:
+        x = float(r["X_nominal"])
+        pred = predict.perimeter_ratio(x, lam_t, n_wall=24, k_wc_length=k_wc_l)
+        assert float(r["P"]) == pytest.approx(pred, rel=1e-4), f"X/X0 = {x}"
+        assert float(r["P_mean"]) == pytest.approx(x * cc.P_T, rel=1e-6)   # osmotic equilibrium
+    if method == "quasistatic":
+        assert sum(int(r["steps"]) for r in rows) < 2000     # iterations; the dynamics: 40,000+
+
+
+DRYING = "fix drying all plantcell/drying states 1.0 0.8 steps 100 wall_mass fixed{extra}\n"
+MINIMIZE = "fix_modify coarse energy yes\nmin_style fire\nminimize 0 1e-10 100 1000\n"
+
+
+@pytest.mark.parametrize("case, message", [
+    ("no coarse", "minimize (quasi-static states) needs fix plantcell/coarse"),
+    ("water mass", "minimize (quasi-static states) needs 'water turgor'"),
+    ("complete", "minimize: the schedule is complete (all 2 states done)"),
+])
+def test_quasi_static_states_are_checked(case, message):
+    text = cc.ring(24, osmosis=True) + DRYING.format(
+        extra=" water mass" if case == "water mass" else "")
+    if case == "no coarse":
+        text = text.replace("fix coarse all plantcell/coarse", "#").replace(
+            "thermo_style custom step pe f_coarse v_A v_m v_P", "") + "min_style fire\n" \
+            "minimize 0 1e-10 100 1000\n"
+    else:
+        text += MINIMIZE * (3 if case == "complete" else 1)
+    pt.assert_fails(text, "Fix plantcell/drying: " + message)
