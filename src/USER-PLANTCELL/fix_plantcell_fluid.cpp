@@ -279,6 +279,11 @@ void FixPlantCellFluid::setup(int /*vflag*/)
 
 void FixPlantCellFluid::setup_pre_force(int vflag)
 {
+  if (update->whichflag == 2) {    // minimize: masses and the geometry (no step, no state saved)
+    PlantCellAtomStore::fill_masses(lmp, STYLE, true);
+    min_pre_force(vflag);
+    return;
+  }
   // A run that continues one at the step it stopped (a second 'run', or a restart) evaluates
   // the forces of that step with the state the uninterrupted run used for them (velocity
   // Verlet's v(n - 1/2), rho* after its first half step, the mass before the exchange, the
