@@ -100,6 +100,27 @@ def test_coarse_and_mixed_tissues_place_fluid_only_in_the_sph_cells():
     assert tissue.estimate(rings=1, n_wall=48, sph_cells=[1, 5]).fluid == mixed.count(2)
 
 
+def test_slab_of_cells_with_a_void():
+    """--slab 5x4 with cell 6 a void: 19 cells, each with its six neighbours where the slab has
+    them (pectin bonds exactly T_p long, between different cells), the 5 interior cells
+    internal, and the estimate's counts."""
+    t = tissue.build(n_wall=12, slab=(5, 4), voids=(6,))
+    assert t.ncell == 19
+    assert t.internal_cells() == [c for c, k in sorted(t.rings.items()) if k == 0]
+    assert len(t.internal_cells()) == 5
+    p = t.positions
+    pect = [(a, b) for typ, a, b in t.bonds if typ == 2]
+    for a, b in pect:
+        assert np.linalg.norm(p[a - 1] - p[b - 1]) == pytest.approx(8e-6, rel=1e-9)
+        assert t.molecules[a - 1] != t.molecules[b - 1]
+    # neighbour pairs of a 5 x 4 offset grid by hand: 5 x 3 within the columns, 4 x 7 across
+    # the 4 column boundaries (4 + 3 each), 43 in all, less the 6 of the interior void; each
+    # pair joined by n_wall/6 + 1 = 3 bonds
+    assert len(pect) == (5 * 3 + 4 * 7 - 6) * 3
+    e = tissue.estimate(n_wall=12, slab=(5, 4), voids=(6,))
+    assert (e.cells, e.bonds, e.wall) == (t.ncell, len(t.bonds), t.count(1))
+
+
 @pytest.mark.parametrize("args,message", [
     (["--rings", "-1"], "rings must be >= 0"),
     (["--rings", "1", "--fluid", "coarse", "--sph-cells", "8"],

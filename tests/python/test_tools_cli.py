@@ -125,6 +125,8 @@ BAD = [
     ("tissue-clearance-zero", "range", "tissue", "--clearance 0", "--clearance", "0"),
     ("tissue-clearance-too-large", "range", "tissue", "--clearance 1.75", "--clearance", "1.75"),
     ("tissue-void-outside", "range", "tissue", "--rings 1 --voids 7", "--voids", "7"),
+    ("tissue-slab-with-rings", "range", "tissue", "--slab 3x3 --rings 2", "--slab", "2"),
+    ("tissue-slab-zero", "type", "tissue", "--slab 0x3", "--slab", "0x3"),
     ("tissue-sph-cell-outside", "range", "tissue", "--rings 1 --fluid coarse --sph-cells 8",
      "--sph-cells", "8"),
     ("tissue-sph-cells-without-coarse", "range", "tissue", "--rings 1 --sph-cells 1",

@@ -228,6 +228,20 @@ def cell_layout(rings, voids=()):
     return [c for i, c in enumerate(cells) if i not in gone]
 
 
+def slab_layout(cols, rows, voids=()):
+    """Axial coordinates of a rectangular slab of ``cols`` x ``rows`` cells (flat-top hexagons,
+    columns offset by half a cell), row by row from the lower left; ``voids`` removed (indices
+    into that order). Returns [(q, r, edge)]: edge 1 for the cells on the slab's border, 0
+    inside (the builder's internal cells)."""
+    cells = []
+    for row in range(rows):
+        for col in range(cols):
+            edge = int(col in (0, cols - 1) or row in (0, rows - 1))
+            cells.append((col, row - (col - (col & 1)) // 2, edge))
+    gone = set(voids)
+    return [c for i, c in enumerate(cells) if i not in gone]
+
+
 def cell_count(rings):
     """Cells of ``rings`` full rings around the centre: 1, 7, 19, 37, ..."""
     return 3 * rings * (rings + 1) + 1
@@ -264,7 +278,7 @@ def _positive_finite(name, value):
 
 
 def check(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, voids=(),
-          height=100e-6, rho0=1000.0, wall_mass_fraction=0.1):
+          height=100e-6, rho0=1000.0, wall_mass_fraction=0.1, slab=None):
     """Check the parameters of :func:`build` (same meaning); raise :class:`BuildError` (a
     ``ValueError``) naming the first one out of range. Returns (rings, n_wall, voids, side,
     spacing) with rings, n_wall and voids as Python ints."""
@@ -291,13 +305,23 @@ def check(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, 
         voids = [operator.index(v) for v in voids]
     except TypeError:
         raise BuildError("voids", f"void indices must be whole numbers, got {voids!r}") from None
-    ncell = cell_count(rings)
+    ncell, what = cell_count(rings), f"{rings} ring(s)"
+    if slab is not None:
+        try:
+            cols, rows = (operator.index(n) for n in slab)
+        except (TypeError, ValueError):
+            raise BuildError("slab", f"slab must be two whole numbers (columns, rows), got {slab!r}") from None
+        if cols < 1 or rows < 1:
+            raise BuildError("slab", f"slab needs at least 1 x 1 cells, got {cols} x {rows}")
+        if rings:
+            raise BuildError("slab", f"a slab has no rings: give rings 0, got {rings}")
+        ncell, what = cols * rows, f"the {cols} x {rows} slab"
     for v in voids:
         if not 0 <= v < ncell:
             raise BuildError("voids", f"void index {v} outside 0-{ncell - 1}")
     if len(set(voids)) == ncell:
         raise BuildError("voids", f"every cell is a void (voids {' '.join(map(str, sorted(set(voids))))} "
-                                  f"remove all {ncell} cells of {rings} ring(s)): nothing to build")
+                                  f"remove all {ncell} cells of {what}): nothing to build")
     side = hexagon_side(diameter)
     spacing = 6.0 * side / n_wall
     if not (side > 0 and math.isfinite(side) and spacing > 0 and math.isfinite(side / spacing)):
@@ -362,30 +386,37 @@ def _sph_cells(sph_cells, ncell):
 
 
 def estimate(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, voids=(),
-             sph_cells=None):
+             sph_cells=None, slab=None):
     """The :class:`Size` of ``build(rings, diameter, n_wall, clearance, pectin_gap, voids)``
     without building it: the counts are exact (the fluid of one cell is placed, the rest is
     counted). Raises :class:`BuildError` for parameters :func:`build` refuses."""
     rings, n_wall, voids, side, spacing = check(rings, diameter, n_wall, clearance, pectin_gap,
-                                                voids)
-    gone = {axial(v)[:2] for v in set(voids)}
-    cells = cell_count(rings) - len(gone)
+                                                voids, slab=slab)
     fluid = len(fluid_points(side, spacing, (0.0, 0.0), clearance, wall_points(side, n_wall)))
-    # neighbour pairs of a full hexagonal patch, 3r(3r+1), less those touching a void
-    pairs = 3 * rings * (3 * rings + 1)
-    lost = set()
-    for q, r in gone:
-        for dq, dr in _AXIAL:
-            other = (q + dq, r + dr)
-            if _hex_distance(*other) <= rings:
-                lost.add(frozenset(((q, r), other)))
-    pectin = (pairs - len(lost)) * (n_wall // 6 + 1)
+    if slab is not None:
+        # the slab's neighbour pairs, counted on its layout (three directions: each pair once)
+        present = {(q, r) for q, r, _ in slab_layout(*slab, voids)}
+        cells = len(present)
+        pairs = sum(1 for q, r in present for dq, dr in _AXIAL[:3] if (q + dq, r + dr) in present)
+    else:
+        gone = {axial(v)[:2] for v in set(voids)}
+        cells = cell_count(rings) - len(gone)
+        # neighbour pairs of a full hexagonal patch, 3r(3r+1), less those touching a void
+        lost = set()
+        for q, r in gone:
+            for dq, dr in _AXIAL:
+                other = (q + dq, r + dr)
+                if _hex_distance(*other) <= rings:
+                    lost.add(frozenset(((q, r), other)))
+        pairs = 3 * rings * (3 * rings + 1) - len(lost)
+    pectin = pairs * (n_wall // 6 + 1)
     n_sph = len(_sph_cells(sph_cells, cells))
     return Size(cells, cells * n_wall, n_sph * fluid, cells * n_wall + pectin, cells * n_wall)
 
 
 def build(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, voids=(),
-          height=100e-6, rho0=1000.0, wall_mass_fraction=0.1, seed=None, sph_cells=None):
+          height=100e-6, rho0=1000.0, wall_mass_fraction=0.1, seed=None, sph_cells=None,
+          slab=None):
     """Build a tissue (SI units).
 
     Parameters
@@ -412,11 +443,15 @@ def build(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, 
     sph_cells : None or sequence of int
         The cells (molecule IDs, 1 = centre) that get fluid particles; None: all. The others
         hold no fluid particles: fix plantcell/coarse gives them one fluid mass each.
+    slab : None or (int, int)
+        A rectangular slab of (columns, rows) cells instead of rings (``rings`` 0); ``voids``
+        index its cells row by row from the lower left; its internal cells are those off its
+        border.
     """
     rings, n_wall, voids, side, spacing = check(rings, diameter, n_wall, clearance, pectin_gap,
-                                                voids, height, rho0, wall_mass_fraction)
+                                                voids, height, rho0, wall_mass_fraction, slab)
     pitch = math.sqrt(3.0) * side + pectin_gap      # centre-to-centre distance
-    layout = cell_layout(rings, voids)
+    layout = slab_layout(*slab, voids) if slab is not None else cell_layout(rings, voids)
     cell_at = {(q, r): idx + 1 for idx, (q, r, _) in enumerate(layout)}
     centres, ring_of = [], {}
     for idx, (q, r, k) in enumerate(layout):

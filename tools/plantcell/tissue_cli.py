@@ -3,6 +3,8 @@ arguments (bounds, a writable --out) before any work, prints the size and memory
 tissue first, and writes the data file and its include (:mod:`plantcell.coefficients`).
 """
 
+import argparse
+import re
 import sys
 
 from . import cli
@@ -25,7 +27,25 @@ def _available_memory():
 
 _OPTION = {"rings": "--rings", "diameter": "--diameter", "n_wall": "--n-wall",
            "clearance": "--clearance", "pectin_gap": "--pectin-gap", "voids": "--voids",
-           "formulation": "--formulation", "contact": "--contact", "sph_cells": "--sph-cells"}
+           "formulation": "--formulation", "contact": "--contact", "sph_cells": "--sph-cells",
+           "slab": "--slab"}
+
+
+_VOID_INDEX = cli.integer(name="void index")
+
+
+def _void(text):
+    """argparse type of --voids: a cell index, or 'none' (no void: dropped)."""
+    return None if text.strip() == "none" else _VOID_INDEX(text)
+
+
+def _slab(text):
+    """argparse type of --slab: COLSxROWS, two whole numbers >= 1 (e.g. 40x25)."""
+    m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", text)
+    if not m or int(m.group(1)) < 1 or int(m.group(2)) < 1:
+        raise argparse.ArgumentTypeError(f"slab must be COLSxROWS, two whole numbers >= 1 (e.g. "
+                                         f"40x25), got {text!r}")
+    return int(m.group(1)), int(m.group(2))
 
 
 def main(argv=None):
@@ -46,8 +66,8 @@ def main(argv=None):
                          "> 0, and at most about 1.5 fit)")
     ap.add_argument("--pectin-gap", type=cli.positive("pectin_gap"), default=8e-6,
                     help="T_p in m (> 0)")
-    ap.add_argument("--voids", type=cli.integer(name="void index"), nargs="*", default=[],
-                    help="cells to leave out (0 = centre)")
+    ap.add_argument("--voids", type=_void, nargs="*", default=[],
+                    help="cells to leave out (0 = centre); 'none': no void (the deck's default)")
     ap.add_argument("--formulation", choices=FORMULATIONS, default="length",
                     help="wall and contact laws: 'length' (default), per unit wall length, "
                          "the same model at every resolution; 'paper', Table 1's "
@@ -57,6 +77,10 @@ def main(argv=None):
                          "'segment', a wall particle against the other cell's wall segments "
                          "(range T_p/2 at any resolution; needed below 42 wall particles per "
                          "cell in tissues; the deck adds pair plantcell/segment)")
+    ap.add_argument("--slab", type=_slab, default=None, metavar="COLSxROWS",
+                    help="a rectangular slab of COLS x ROWS cells instead of rings (e.g. 40x25; "
+                         "--voids index its cells row by row from the lower left; internal "
+                         "cells: those off its border)")
     ap.add_argument("--fluid", choices=("sph", "coarse"), default="sph",
                     help="the cells' fluid: 'sph' (default), particles in every cell; "
                          "'coarse', none (fix plantcell/coarse: one fluid mass per cell) but "
@@ -71,6 +95,7 @@ def main(argv=None):
     ap.add_argument("--force", action="store_true",
                     help=f"build even above {MAX_PARTICLES:,} particles or the available memory")
     args = ap.parse_args(argv)
+    args.voids = [v for v in args.voids if v is not None]
     coeffs = args.out + ".coeffs"
     why = cli.check_writable(coeffs)
     if why:
@@ -81,7 +106,7 @@ def main(argv=None):
                 "has fluid particles)", args.sph_cells[0])
     sph_cells = None if args.fluid == "sph" else args.sph_cells
     try:
-        size = estimate(*params, sph_cells=sph_cells)
+        size = estimate(*params, sph_cells=sph_cells, slab=args.slab)
     except BuildError as err:     # each message quotes the value at fault
         ap.fail(_OPTION[err.parameter], str(err))
     if args.estimate or size.particles > ESTIMATE_ABOVE:
@@ -101,7 +126,7 @@ def main(argv=None):
                     f"{size.builder_bytes / 1024 ** 2:,.0f} MiB, more than the "
                     f"{free / 1024 ** 2:,.0f} MiB available (--force builds it anyway)", args.rings)
     try:
-        t = build(*params, sph_cells=sph_cells)
+        t = build(*params, sph_cells=sph_cells, slab=args.slab)
         write_data(t, args.out)
         write_coefficients(t, coeffs, args.formulation, args.contact)
     except BuildError as err:
