@@ -187,8 +187,18 @@ void FixPlantCellDrying::apply(bigint n)
     s.bending_on = s.contraction_on = 1;
     s.contraction_scale = 1.0;
   }
-  const bigint k = MIN(n - start, steps_per_state);
-  const bool drain = water_mass && i >= 1 && !s.fresh.empty();
+  set_cells(i, water_mass && i >= 1 && !s.fresh.empty(), MIN(n - start, steps_per_state));
+}
+
+/* ----------------------------------------------------------------------
+   per cell in state i: X_c, P_T = X_c P_T0 and, when the cells drain ('water mass'), the
+   target mass after k steps of the state (0 otherwise)
+------------------------------------------------------------------------- */
+
+void FixPlantCellDrying::set_cells(int i, bool drain, bigint k)
+{
+  Registry &cells = fluid->cells_rw();
+  Registry::Schedule &s = cells.schedule_rw();
   for (int c = 1; c <= cells.ncell(); c++) {
     const double xc = cell_moisture(i, c);
     s.moisture[c] = xc;
@@ -205,16 +215,10 @@ void FixPlantCellDrying::apply(bigint n)
 void FixPlantCellDrying::apply_settled()
 {
   if (state < 0) return;
-  const int i = MIN(state, (int) states.size() - 1);
-  Registry &cells = fluid->cells_rw();
-  Registry::Schedule &s = cells.schedule_rw();
+  Registry::Schedule &s = fluid->cells_rw().schedule_rw();
   s.bending_on = s.contraction_on = 1;
   s.contraction_scale = 1.0;
-  for (int c = 1; c <= cells.ncell(); c++) {
-    s.moisture[c] = cell_moisture(i, c);
-    s.turgor[c] = s.moisture[c] * cells.turgor0();
-    s.target_mass[c] = 0.0;
-  }
+  set_cells(MIN(state, (int) states.size() - 1), false, 0);    // 'water mass' is refused
 }
 
 /* ----------------------------------------------------------------------

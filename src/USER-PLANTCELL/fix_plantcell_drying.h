@@ -62,6 +62,7 @@ class FixPlantCellDrying : public Fix, protected PlantCellSchedule {
 
   void apply(bigint step);
   void apply_settled();
+  void set_cells(int i, bool drain, bigint k);
   void start_minimize();
   void first_setup();
   void start_state(int);
