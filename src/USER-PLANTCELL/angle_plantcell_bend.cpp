@@ -104,6 +104,10 @@ bool AnglePlantCellBend::reference(int i1, int i2, int i3, int type, double phi,
     const int i = owners[k];
     if (i >= nlocal) continue;
     const int s = store->claim_new(i, tag[i2]);
+    if (s < 0) {    // no free slot: no force from this angle until the failure stops the run
+      failure.report(store->full_message(i));
+      return false;
+    }
     store->value(i, s, PHI0) = phi;
     store->value(i, s, TAG1) = (double) tag[i1];
     store->value(i, s, TAG3) = (double) tag[i3];
@@ -158,9 +162,8 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
       const std::string why = fmt::format(
           "{}: wall folded at atom {} (cell {}) step {} (angle change {:.4g} deg)", STYLE,
           atom->tag[i2], atom->molecule[i2], update->ntimestep, dphi * 180.0 / MY_PI);
-      if (!cells) error->one(FLERR, why);
-      cells->report_failure(why);    // raised on all ranks by fix plantcell/fluid
-      continue;                      // no force from a nearly singular angle meanwhile
+      failure.report(why);
+      continue;    // no force from a nearly singular angle meanwhile
     }
 
     // eqn (7): dU/dphi = k_b tan(dphi/2); |F| on an end particle = k_b tan(dphi/2) / L
@@ -194,6 +197,7 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
                x[i1][1] - x[i2][1], 0.0, x[i3][0] - x[i2][0], x[i3][1] - x[i2][1], 0.0);
     }
   }
+  failure.raise(FLERR, lmp);    // without fix plantcell/fluid: on all ranks
 }
 
 /* ---------------------------------------------------------------------- */
@@ -273,6 +277,7 @@ void AnglePlantCellBend::init_style()
   auto fluid =
       dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
   cells = fluid ? &fluid->cells() : nullptr;
+  failure.use(cells);
   if (comm->me == 0)
     for (int i = 1; i <= atom->nangletypes; i++)
       if (setflag[i]) {

@@ -15,6 +15,7 @@ AngleStyle(plantcell/bend,AnglePlantCellBend);
 #define LMP_ANGLE_PLANTCELL_BEND_H
 
 #include "angle.h"
+#include "plantcell_utils.h"
 
 namespace LAMMPS_NS {
 
@@ -44,6 +45,7 @@ class AnglePlantCellBend : public Angle {
   double *phi_ref;    // the fixed reference external angle (radians), REF_FIXED only
 
   const class PlantCellRegistry *cells;    // bending off while settling (optional)
+  PlantCellUtils::DeferredFailure failure;    // found in compute(): raised on all ranks
   class PlantCellBondStore *store;         // per angle, on the owning atom(s): captured reference
 
   void allocate();

@@ -119,6 +119,12 @@ void BondPlantCellWall::bond_state(int i1, int i2, double r, int type, double x,
   int owner;
   int slot = store->locate(i1, i2, atom->nlocal, tag, owner);
   if (slot < 0) slot = store->claim(i1, tag[i2]);
+  if (slot < 0) {    // no free slot: the bond gets no force until the failure stops the run
+    failure.report(store->full_message(i1));
+    l0 = r;
+    lt0 = 0.0;
+    return;
+  }
   double &rest = store->value(owner, slot, L0);
   double &turgid = store->value(owner, slot, LT0);
   const bool set_rest = (rest == 0.0);
@@ -129,8 +135,12 @@ void BondPlantCellWall::bond_state(int i1, int i2, double r, int type, double x,
   const int partner = (owner == i1) ? i2 : i1;
   if ((set_rest || set_turgid) && !force->newton_bond && partner < atom->nlocal) {
     const int s2 = store->claim(partner, tag[owner]);
-    store->value(partner, s2, L0) = rest;
-    store->value(partner, s2, LT0) = turgid;
+    if (s2 < 0) {
+      failure.report(store->full_message(partner));
+    } else {
+      store->value(partner, s2, L0) = rest;
+      store->value(partner, s2, LT0) = turgid;
+    }
   }
   l0 = rest;
   lt0 = turgid;
@@ -170,8 +180,7 @@ void BondPlantCellWall::compute(int eflag, int vflag)
                                    "inside one cell (cells are joined by plantcell/pectin)",
                                    STYLE, atom->tag[i1], atom->tag[i2], atom->molecule[i1],
                                    atom->molecule[i2]);
-      if (!cells) error->one(FLERR, why);
-      cells->report_failure(why);    // raised on all ranks by fix plantcell/fluid
+      failure.report(why);
       continue;
     }
 
@@ -180,7 +189,7 @@ void BondPlantCellWall::compute(int eflag, int vflag)
     bond_state(i1, i2, r, type, x_moist, l0, lt0);
     const double lambda = r / l0;
     if (lambda > BLOWUP_STRETCH && cells) {
-      cells->report_failure(fmt::format("{}: wall element {}-{} of cell {} stretched {:.3g} x its "
+      failure.report(fmt::format("{}: wall element {}-{} of cell {} stretched {:.3g} x its "
                                         "rest length at step {} (no physical state comes near "
                                         "{} x): the wall is blowing up",
                                         STYLE, atom->tag[i1], atom->tag[i2], atom->molecule[i1],
@@ -244,6 +253,7 @@ void BondPlantCellWall::compute(int eflag, int vflag)
       }
     }
   }
+  failure.raise(FLERR, lmp);    // without fix plantcell/fluid: on all ranks
 }
 
 /* ---------------------------------------------------------------------- */
@@ -371,6 +381,7 @@ void BondPlantCellWall::init_style()
   auto fluid =
       dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
   cells = fluid ? &fluid->cells() : nullptr;
+  failure.use(cells);
   store->ensure_fix();    // e.g. after read_restart, which restores the style but no fix
   store->fetch();
 

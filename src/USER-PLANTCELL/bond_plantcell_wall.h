@@ -15,6 +15,7 @@ BondStyle(plantcell/wall,BondPlantCellWall);
 #define LMP_BOND_PLANTCELL_WALL_H
 
 #include "bond.h"
+#include "plantcell_utils.h"
 
 #include <array>
 
@@ -68,6 +69,7 @@ class BondPlantCellWall : public Bond {
   double *r_max;          // upper bound of the bond length, for the communication cutoff check
 
   const class PlantCellRegistry *cells;    // X/X0 per cell, settling (optional)
+  PlantCellUtils::DeferredFailure failure;    // found in compute(): raised on all ranks
   class PlantCellBondStore *store;         // per bond: L0 (rest width) and Lt0 (turgid width L'0)
 
   void allocate();

@@ -130,8 +130,8 @@ void FixPlantCellCoarse::init()
     error->all(FLERR, "{}: needs an atom map (atom_modify map array or yes) to find each wall "
                       "particle's ring neighbours",
                STYLE);
-  // rho0 and K: pair plantcell/sph's fluid coefficients (fix plantcell/fluid read them), or
-  // 'eos' (both: they must agree)
+  // rho0 and K: pair plantcell/sph's fluid coefficients or, without it, 'eos' (fix
+  // plantcell/fluid read them; both given: they must agree)
   if (force->pair_match("plantcell/sph", 1, 0)) {
     if (rho0_eos > 0.0 && (fabs(rho0_eos - fluid->rho0()) > 1e-12 * rho0_eos ||
                            fabs(k_eos - fluid->k_eos()) > 1e-12 * k_eos))
@@ -139,9 +139,7 @@ void FixPlantCellCoarse::init()
                  "{}: eos rho0 {} K {} differ from pair plantcell/sph's fluid rho0 {} K {}: "
                  "give one fluid (or leave 'eos' out)",
                  STYLE, rho0_eos, k_eos, fluid->rho0(), fluid->k_eos());
-  } else if (rho0_eos > 0.0)
-    fluid->set_eos(rho0_eos, k_eos);
-  else
+  } else if (!(rho0_eos > 0.0))
     error->all(FLERR, "{}: without pair_style plantcell/sph it needs 'eos rho0 K' (eqn 14)",
                STYLE);
   size_array_rows = fluid->cells().ncell();

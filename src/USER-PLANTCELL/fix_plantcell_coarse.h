@@ -40,6 +40,14 @@ class FixPlantCellCoarse : public Fix {
   void restart(char *) override;
 
   enum { COL_MASS, COL_PRESSURE, COL_DENSITY, NCOL };
+  // the 'eos' keyword's rho0 and K; false if not given (fix plantcell/fluid reads them when
+  // there is no pair plantcell/sph)
+  bool eos(double &rho0, double &k) const
+  {
+    rho0 = rho0_eos;
+    k = k_eos;
+    return rho0_eos > 0.0;
+  }
 
  protected:
   double rho0_eos, k_eos;    // the 'eos' keyword's rho0 and K (0: from pair plantcell/sph)

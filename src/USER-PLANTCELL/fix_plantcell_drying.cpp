@@ -281,29 +281,7 @@ void FixPlantCellDrying::setup(int /*vflag*/)
 
 void FixPlantCellDrying::first_setup()
 {
-  const Registry &cells = fluid->cells();
-  const int ncell = cells.ncell();
-  radial.resize(ncell + 1, 0.0);
-  // radial position of each cell in the tissue (0 centre .. 1 outermost), for hardening
-  const auto &g = cells.geometry();
-  double sx = 0.0, sy = 0.0, n = 0.0, rmax = 0.0;
-  for (int c = 1; c <= ncell; c++)
-    if (g.area[c] > 0.0) {
-      sx += g.cx[c];
-      sy += g.cy[c];
-      n += 1.0;
-    }
-  if (n > 0.0) {
-    sx /= n;
-    sy /= n;
-  }
-  for (int c = 1; c <= ncell; c++) {
-    radial[c] = (g.area[c] > 0.0)
-                    ? sqrt((g.cx[c] - sx) * (g.cx[c] - sx) + (g.cy[c] - sy) * (g.cy[c] - sy))
-                    : 0.0;
-    rmax = MAX(rmax, radial[c]);
-  }
-  for (int c = 1; c <= ncell; c++) radial[c] = (rmax > 0.0) ? radial[c] / rmax : 0.0;
+  radial = fluid->cells().radial_positions();
   open_output(false);
   start_state(0);
 }
@@ -505,23 +483,11 @@ void FixPlantCellDrying::end_state(bool steady)
                    mean[R::Q_DIAMETER], mean[R::Q_PERIMETER], mean[R::Q_ROUNDNESS],
                    mean[R::Q_ELONGATION], mean[R::Q_COMPACTNESS], mean[R::Q_FLUID_MASS], pm, change,
                    leaks, intrusions);
-    std::string row = fmt::format("{},{},{},{},{},{}", state + 1, x, fluid->elapsed_time(),
-                                  x * cells.turgor0(), pm, mean[R::Q_FLUID_MASS]);
-    for (int k = 0; k < R::Q_FLUID_MASS; k++) row += fmt::format(",{},{}", mean[k], sd[k]);
-    row += fmt::format(",{},{},{},{},{},{},{},{},{}\n", change, leaks, intrusions,
-                       fluid->density_deviation(), fluid->density_rms(), taken, steady ? 1 : 0,
-                       window.da, window.dp);
-    table.write(PlantCellStateTable::STATES, row);
-    std::string rows;
-    double q[R::NQ];
-    for (int c = 1; c <= ncell; c++) {
-      cells.cell_quantities(c, q);
-      rows += fmt::format("{},{},{},{},{},{},{}", state + 1, x, c, internal[c], radial[c], g.cx[c],
-                          g.cy[c]);
-      for (int k = 0; k < R::NQ; k++) rows += fmt::format(",{}", q[k]);
-      rows += fmt::format(",{},{}\n", cells.schedule().moisture[c], fluid->mean_pressure(c));
-    }
-    table.write(PlantCellStateTable::CELLS, rows);
+    const PlantCellStateTable::State row{
+        state + 1,  x,     fluid->elapsed_time(),       x * cells.turgor0(),   pm,
+        mean,       sd,    change,                      leaks,                 intrusions,
+        fluid->density_deviation(), fluid->density_rms(), taken, steady, window.da, window.dp};
+    table.write_state(row, cells, radial, [this](int c) { return fluid->mean_pressure(c); });
   }
   if (leaks > 0 || intrusions > 0) {
     PlantCellHealth &health = fluid->health();
@@ -557,9 +523,14 @@ void FixPlantCellDrying::write_restart(FILE *fp)
   const Registry &cells = fluid->cells();
   const auto &fresh = cells.schedule().fresh;
   const int ncell = cells.ncell();
-  std::vector<double> buf = {(double) ncell,           (double) state,     (double) state_start,
-                             (double) prev_start,      (double) last_step, area_at_90,
-                             fresh.empty() ? 0.0 : 1.0};
+  std::vector<double> buf(REC_HEADER);
+  buf[REC_NCELL] = ncell;
+  buf[REC_STATE] = state;
+  buf[REC_STATE_START] = (double) state_start;
+  buf[REC_PREV_START] = (double) prev_start;
+  buf[REC_LAST_STEP] = (double) last_step;
+  buf[REC_AREA_90] = area_at_90;
+  buf[REC_HAVE_FRESH] = fresh.empty() ? 0.0 : 1.0;
   for (int c = 1; c <= ncell; c++) {
     buf.push_back(c < (int) radial.size() ? radial[c] : 0.0);
     for (int k = 0; k < Registry::NQ; k++)
@@ -573,19 +544,19 @@ void FixPlantCellDrying::restart(char *buf)
 {
   auto *list = reinterpret_cast<double *>(buf);
   Registry &cells = fluid->cells_rw();
-  const int ncell = (int) list[0];
+  const int ncell = (int) list[REC_NCELL];
   if (ncell != cells.ncell())
     error->all(FLERR, "{}: restart file has {} cells, this system {}", STYLE, ncell, cells.ncell());
-  state = (int) list[1];
-  state_start = (bigint) list[2];
-  prev_start = (bigint) list[3];
-  last_step = (bigint) list[4];
-  area_at_90 = list[5];
-  const bool have_fresh = list[6] > 0.0;
+  state = (int) list[REC_STATE];
+  state_start = (bigint) list[REC_STATE_START];
+  prev_start = (bigint) list[REC_PREV_START];
+  last_step = (bigint) list[REC_LAST_STEP];
+  area_at_90 = list[REC_AREA_90];
+  const bool have_fresh = list[REC_HAVE_FRESH] > 0.0;
   auto &fresh = cells.schedule_rw().fresh;
   if (have_fresh) fresh.assign(Registry::NQ * (ncell + 1), 0.0);
   radial.assign(ncell + 1, 0.0);
-  int m = 7;
+  int m = REC_HEADER;
   for (int c = 1; c <= ncell; c++) {
     radial[c] = list[m++];
     for (int k = 0; k < Registry::NQ; k++) {

@@ -44,6 +44,18 @@ class FixPlantCellDrying : public Fix, protected PlantCellSchedule {
   void restart(char *) override;
 
  protected:
+  // the restart record: these header entries, then per cell its radial position and fresh
+  // values (Registry::NQ), then the steady window's state
+  enum {
+    REC_NCELL,
+    REC_STATE,
+    REC_STATE_START,
+    REC_PREV_START,
+    REC_LAST_STEP,
+    REC_AREA_90,
+    REC_HAVE_FRESH,
+    REC_HEADER
+  };
   class FixPlantCellFluid *fluid;
   int internal_group;
   int state;                       // current state, -1 before the schedule, states.size() when done

@@ -18,6 +18,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_plantcell_coarse.h"
 #include "fix_plantcell_osmosis.h"
 #include "force.h"
 #include "memory.h"
@@ -91,7 +92,7 @@ FixPlantCellFluid::FixPlantCellFluid(LAMMPS *_lmp, int narg, char **arg) :
   scalar_flag = 1;
   extscalar = 0;
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = NVEC;
   extvector = 0;
   array_flag = 1;
   size_array_cols = NCOL;
@@ -165,14 +166,16 @@ double *FixPlantCellFluid::visc_corr() const
 int FixPlantCellFluid::ncell_grow()
 {
   tagint mmax = 0, mmax_all = 0;
-  int bad = 0, bad_all = 0;
+  std::string bad;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
-    if (atom->molecule[i] < 1) bad = 1;
+    if (atom->molecule[i] < 1 && bad.empty())
+      bad = fmt::format("{}: every atom needs a molecule (cell) ID >= 1, atom {} (type {}) has "
+                        "{}",
+                        STYLE, atom->tag[i], atom->type[i], atom->molecule[i]);
     mmax = MAX(mmax, atom->molecule[i]);
   }
-  MPI_Allreduce(&bad, &bad_all, 1, MPI_INT, MPI_MAX, world);
-  if (bad_all) error->all(FLERR, "{}: every atom needs a molecule (cell) ID >= 1", STYLE);
+  PlantCellUtils::error_if_any(FLERR, lmp, bad);
   MPI_Allreduce(&mmax, &mmax_all, 1, MPI_LMP_TAGINT, MPI_MAX, world);
   if (mmax_all < 1) error->all(FLERR, "{}: no atom has a molecule (cell) ID >= 1", STYLE);
   if (mmax_all > 10000000)
@@ -229,6 +232,10 @@ void FixPlantCellFluid::init()
     if (!(rho_ref > 0.0))
       error->all(FLERR, "{}: pair plantcell/sph has no coefficients for fluid type {} {}", STYLE,
                  ftype, ftype);
+  } else if (auto coarse = dynamic_cast<FixPlantCellCoarse *>(
+                 PlantCellUtils::find_fix_style(modify, "plantcell/coarse"))) {
+    double rho0, k;
+    if (coarse->eos(rho0, k)) rho_ref = rho0, k_mod = k;    // cells without fluid particles
   }
   dtf = 0.5 * update->dt;
   geometry->init(ncell);
@@ -435,8 +442,8 @@ double FixPlantCellFluid::compute_scalar()
 
 double FixPlantCellFluid::compute_vector(int n)
 {
-  if (n == 0) return max_deviation;
-  if (n == 1) return leaks_last;
+  if (n == VEC_DEVIATION) return max_deviation;
+  if (n == VEC_LEAKS) return leaks_last;
   fluid_statistics();
   const auto &g = registry->geometry();
   double psum = 0.0, msum = 0.0, nf = 0.0;
@@ -445,8 +452,8 @@ double FixPlantCellFluid::compute_vector(int n)
     nf += g.nfluid[c];
     msum += g.mfluid[c];
   }
-  if (n == 2) return nf > 0 ? psum / nf : 0.0;
-  return msum;
+  if (n == VEC_PRESSURE) return nf > 0 ? psum / nf : 0.0;
+  return msum;    // VEC_MASS
 }
 
 /* ---------------------------------------------------------------------- */

@@ -67,7 +67,6 @@ class FixPlantCellFluid : public Fix, protected PlantCellFluidSettings {
   double rho0() const { return rho_ref; }
   double k_eos() const { return k_mod; }
   // fix plantcell/coarse without pair plantcell/sph: rho0 and K of eqn (14)
-  void set_eos(double rho0, double k) { rho_ref = rho0, k_mod = k; }
   const PlantCellWallGeometry &wall_geometry() const { return *geometry; }
   bigint fluid_atoms() const { return nfluid_all; }    // at the last init
   double pressure_of(int i) const;    // P of eqn (14) of fluid atom i
@@ -94,6 +93,8 @@ class FixPlantCellFluid : public Fix, protected PlantCellFluidSettings {
     COL_PMEAN,
     NCOL
   };
+  // global vector entries (f_ID[1] ... f_ID[4] in an input)
+  enum { VEC_DEVIATION, VEC_LEAKS, VEC_PRESSURE, VEC_MASS, NVEC };
 
  protected:
   double rho_ref, k_mod, dtf;

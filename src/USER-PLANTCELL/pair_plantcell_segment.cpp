@@ -169,6 +169,7 @@ void PairPlantCellSegment::init_style()
   // a tissue (fix plantcell/fluid) raises the failures found in compute() on all ranks
   fluid =
       dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  failure.use(fluid ? &fluid->cells() : nullptr);
   Pair::init_style();
 }
 
@@ -211,8 +212,7 @@ int PairPlantCellSegment::next_on_ring(int a)
 
 void PairPlantCellSegment::fail(const std::string &why)
 {
-  if (!fluid) error->one(FLERR, why);
-  fluid->cells().report_failure(why, true);
+  failure.report(why, true);
 }
 
 /* ----------------------------------------------------------------------
@@ -293,6 +293,7 @@ void PairPlantCellSegment::compute(int eflag, int vflag)
     }
   }
   if (vflag_fdotr) virial_fdotr_compute();
+  failure.raise(FLERR, lmp);    // without fix plantcell/fluid: on all ranks
 
   if (first) {    // every rank computes the first step's forces
     MPI_Allreduce(MPI_IN_PLACE, &closest, 1, MPI_DOUBLE, MPI_MIN, world);

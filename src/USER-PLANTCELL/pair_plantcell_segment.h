@@ -15,6 +15,7 @@ PairStyle(plantcell/segment,PairPlantCellSegment);
 #define LMP_PAIR_PLANTCELL_SEGMENT_H
 
 #include "pair.h"
+#include "plantcell_utils.h"
 
 #include <string>
 #include <vector>
@@ -42,6 +43,7 @@ class PairPlantCellSegment : public Pair {
  protected:
   double **f0, **r0, **lseg, **cut;           // per type pair: strength, range, longest segment
   class FixPlantCellFluid *fluid;             // the tissue's registry owner, or null (walls alone)
+  PlantCellUtils::DeferredFailure failure;    // found in compute(): raised on all ranks
   std::vector<tagint> first_tag, last_tag;    // per cell: its wall ring's first and last IDs
   bigint start_checked;
 

@@ -70,7 +70,14 @@ int PlantCellBondStore::claim_new(int i, tagint key)
       for (auto &v : vals) v[i][s] = 0.0;
       return s;
     }
-  error->one(FLERR, "{}: atom {} takes part in more than {} such bonds/angles", style, atom->tag[i],
-             nslot);
   return -1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+std::string PlantCellBondStore::full_message(int i) const
+{
+  return fmt::format("{}: atom {} (cell {}) takes part in more than {} such bonds/angles: the "
+                     "ring topology of its cell is not a closed chain",
+                     style, atom->tag[i], atom->molecule ? atom->molecule[i] : 0, nslot);
 }

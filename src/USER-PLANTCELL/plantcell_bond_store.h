@@ -57,11 +57,14 @@ class PlantCellBondStore : protected Pointers {
     }
     return slot;
   }
-  // find the slot of `key` on atom i, or claim a free one; error->one if all are taken
+  // find the slot of `key` on atom i, or claim a free one; -1 if all are taken (the caller
+  // reports full_message(i), see PlantCellUtils::DeferredFailure)
   int claim(int i, tagint key);
   // claim a free slot for `key` even if another slot has the same key (several entries per
-  // partner, told apart by their values); error->one if all are taken
+  // partner, told apart by their values); -1 if all are taken
   int claim_new(int i, tagint key);
+  // why claim() returned -1 for atom i
+  std::string full_message(int i) const;
   tagint key(int i, int slot) const { return keys[i][slot]; }
 
   double &value(int i, int slot, int k) { return vals[k][i][slot]; }

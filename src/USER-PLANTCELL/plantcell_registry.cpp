@@ -92,3 +92,29 @@ bool PlantCellRegistry::largest_reach(double &dmax) const
   }
   return drying;
 }
+
+/* ---------------------------------------------------------------------- */
+
+std::vector<double> PlantCellRegistry::radial_positions() const
+{
+  const Geometry &g = geom_;
+  std::vector<double> radial(n_ + 1, 0.0);
+  double sx = 0.0, sy = 0.0, n = 0.0, rmax = 0.0;
+  for (int c = 1; c <= n_; c++)
+    if (g.area[c] > 0.0) {
+      sx += g.cx[c];
+      sy += g.cy[c];
+      n += 1.0;
+    }
+  if (n > 0.0) {
+    sx /= n;
+    sy /= n;
+  }
+  for (int c = 1; c <= n_; c++) {
+    if (g.area[c] > 0.0)
+      radial[c] = std::sqrt((g.cx[c] - sx) * (g.cx[c] - sx) + (g.cy[c] - sy) * (g.cy[c] - sy));
+    rmax = std::max(rmax, radial[c]);
+  }
+  for (int c = 1; c <= n_; c++) radial[c] = (rmax > 0.0) ? radial[c] / rmax : 0.0;
+  return radial;
+}

@@ -86,6 +86,9 @@ class PlantCellRegistry {
   // mean and standard deviation over the internal cells of each quantity divided by its
   // reference value (ref: NQ per cell, or empty for the absolute values)
   void internal_means(const std::vector<double> &ref, double *mean, double *sd) const;
+  // per cell (index 0 unused) its distance from the centre of the tissue (the mean of the
+  // centroids of the cells with a wall) over the largest such distance: 0 centre .. 1 edge
+  std::vector<double> radial_positions() const;
   double fresh_fluid_mass(int c) const
   {
     return sched_.fresh.empty() ? 0.0 : sched_.fresh[NQ * c + Q_FLUID_MASS];

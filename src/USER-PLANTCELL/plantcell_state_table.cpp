@@ -7,6 +7,7 @@
 
 #include "plantcell_state_table.h"
 
+#include "plantcell_registry.h"
 #include "utils.h"
 
 #include <cstdlib>
@@ -59,4 +60,32 @@ void PlantCellStateTable::write(int which, const std::string &row)
   if (!file[which]) return;
   fputs(row.c_str(), file[which]);
   fflush(file[which]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PlantCellStateTable::write_state(const State &s, const PlantCellRegistry &cells,
+                                      const std::vector<double> &radial,
+                                      const std::function<double(int)> &p_cell)
+{
+  using R = PlantCellRegistry;
+  std::string row = fmt::format("{},{},{},{},{},{}", s.state, s.x, s.time, s.turgor, s.p_mean,
+                                s.mean[R::Q_FLUID_MASS]);
+  for (int k = 0; k < R::Q_FLUID_MASS; k++) row += fmt::format(",{},{}", s.mean[k], s.sd[k]);
+  row += fmt::format(",{},{},{},{},{},{},{},{},{}\n", s.area_change, s.leaks, s.intrusions,
+                     s.density_deviation, s.density_rms, s.steps, s.steady ? 1 : 0, s.window_da,
+                     s.window_dp);
+  write(STATES, row);
+  const auto &g = cells.geometry();
+  const auto &internal = cells.schedule().internal;
+  std::string rows;
+  double q[R::NQ];
+  for (int c = 1; c <= cells.ncell(); c++) {
+    cells.cell_quantities(c, q);
+    rows += fmt::format("{},{},{},{},{},{},{}", s.state, s.x, c, internal[c], radial[c], g.cx[c],
+                        g.cy[c]);
+    for (int k = 0; k < R::NQ; k++) rows += fmt::format(",{}", q[k]);
+    rows += fmt::format(",{},{}\n", cells.schedule().moisture[c], p_cell(c));
+  }
+  write(CELLS, rows);
 }

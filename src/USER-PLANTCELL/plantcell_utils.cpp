@@ -5,6 +5,8 @@
 
 #include "plantcell_utils.h"
 
+#include "plantcell_registry.h"
+
 #include "error.h"
 #include "fix.h"
 #include "lammps.h"
@@ -112,4 +114,24 @@ void PlantCellUtils::write_restart_record(FILE *fp, const std::vector<double> &v
   const int size = (int) (values.size() * sizeof(double));
   fwrite(&size, sizeof(int), 1, fp);
   fwrite(values.data(), sizeof(double), values.size(), fp);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PlantCellUtils::DeferredFailure::report(const std::string &why, bool blowup)
+{
+  if (cells)
+    cells->report_failure(why, blowup);
+  else if (first.empty())
+    first = why;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PlantCellUtils::DeferredFailure::raise(const char *file, int line, LAMMPS *lmp)
+{
+  if (cells) return;    // the fluid's check raises it
+  std::string why;
+  why.swap(first);
+  error_if_any(file, line, lmp, why);
 }

@@ -20,6 +20,7 @@
 namespace LAMMPS_NS {
 class Fix;
 class Modify;
+class PlantCellRegistry;
 
 namespace PlantCellUtils {
 
@@ -48,6 +49,22 @@ namespace PlantCellUtils {
   void write_restart_record(FILE *fp, const std::vector<double> &values);
 
   [[noreturn]] void stop(const char *file, int line, class LAMMPS *lmp, const std::string &message);
+
+  // A failure found inside a style's compute() (a bond, angle or contact that cannot be
+  // computed), where one rank finds it. In a tissue (fix plantcell/fluid) it goes to the
+  // registry and the fluid raises it on all ranks at its next check, with the likely cause;
+  // without the fluid the first one is kept here and raise() (called by every rank at the end
+  // of compute(): one collective) stops all ranks with it, so that it reaches the log.
+  class DeferredFailure {
+   public:
+    void use(const PlantCellRegistry *registry) { cells = registry; }
+    void report(const std::string &why, bool blowup = false);
+    void raise(const char *file, int line, class LAMMPS *lmp);
+
+   private:
+    const PlantCellRegistry *cells = nullptr;
+    std::string first;
+  };
 
 }    // namespace PlantCellUtils
 }    // namespace LAMMPS_NS

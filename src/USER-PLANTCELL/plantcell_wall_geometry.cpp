@@ -59,9 +59,10 @@ void PlantCellWallGeometry::init(int ncell)
     tag_max[c] = MAX(tag_max[c], atom->tag[i]);
     nwall[c]++;
   }
-  if (bad)
-    error->one(FLERR, "{}: wall atom {} has molecule ID {} outside 1-{}", style, bad_tag, bad_mol,
-               ncell);
+  PlantCellUtils::error_if_any(FLERR, lmp,
+                               bad ? fmt::format("{}: wall atom {} has molecule ID {} outside 1-{}",
+                                                 style, bad_tag, bad_mol, ncell)
+                                   : std::string());
   MPI_Allreduce(MPI_IN_PLACE, tag_min.data(), n1, MPI_LMP_TAGINT, MPI_MIN, world);
   MPI_Allreduce(MPI_IN_PLACE, tag_max.data(), n1, MPI_LMP_TAGINT, MPI_MAX, world);
   MPI_Allreduce(nwall.data(), nwall_all.data(), n1, MPI_LMP_BIGINT, MPI_SUM, world);

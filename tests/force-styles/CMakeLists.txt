@@ -108,3 +108,14 @@ foreach(kind bond angle pair)
     endif()
   endforeach()
 endforeach()
+
+# The YAML references against their independent sources, recomputed (make_references.py
+# check: the numpy models of reference_models.py, and LAMMPS' stock bond harmonic through this
+# harness' test_bond_style -g for plantcell/pectin): a reference edited by hand, or a model
+# changed without new references, fails here. About 1 s.
+add_test(NAME harness.references
+         COMMAND ${PLANTCELL_PYTHON} "${CMAKE_CURRENT_SOURCE_DIR}/make_references.py" check
+                 --harness "${CMAKE_CURRENT_BINARY_DIR}"
+         WORKING_DIRECTORY "${harness_work}")
+set_tests_properties(harness.references PROPERTIES ENVIRONMENT "${harness_env}"
+                     LABELS harness TIMEOUT 300)

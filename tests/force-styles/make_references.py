@@ -1,17 +1,21 @@
 #!/usr/bin/env python3
 """Test system and reference numbers for LAMMPS' force-style harness on the PLANTCELL styles.
 
-    make_references.py write  [--harness DIR]   data.cells2d/3d, wall-state.in and the YAML files
-    make_references.py check  [--harness DIR]   recompute and compare with the YAML files
+    make_references.py write  [--harness DIR] [--only NAME ...]   data files, wall-state*.in, YAMLs
+    make_references.py check  [--harness DIR] [--only NAME ...]   recompute, compare with the YAMLs
+
+(--only: these cases, e.g. pair-plantcell_segment; write then leaves the other YAML files, and
+their date_generated, as they are.)
 
 The reference numbers do not come from the PLANTCELL C++ code:
 
 * plantcell/pectin: LAMMPS' stock bond_style harmonic with K = k_pectin/2, r0 = T_p on the same
   system, run by the harness' own generator (test_bond_style -g) in DIR (the build folder
   tests/force-styles); the numpy model below must agree with it.
-* plantcell/wall, plantcell/bend, plantcell/lj: the formulas of doc/*.rst written out in numpy
-  in reference_models.py (forces from the analytic gradient, checked against central differences of the energy;
-  the wall energy by 48-point Gauss-Legendre quadrature of the force), and the 4 steps of
+* plantcell/wall, plantcell/bend, plantcell/lj, plantcell/segment: the formulas of doc/*.rst
+  written out in numpy in reference_models.py (forces from the analytic gradient, checked
+  against central differences of the energy; the wall energy by 48-point Gauss-Legendre
+  quadrature of the force), and the 4 steps of
   fix nve that the harness runs integrated here with LAMMPS' velocity Verlet (the damping of
   plantcell/wall sees the half-step velocities, as in LAMMPS).
 
@@ -19,6 +23,10 @@ Units lj. Two 6-particle wall rings (molecules 1 and 2, type 1) with two fluid p
 (type 2); ring bonds (types 1, 2), ring angles (types 1, 2) and two angles of type 3 between
 fluid particles that share their centre atom 14. data.cells3d has out-of-plane displacements and
 velocities; data.cells2d is the same system in the plane (angle_style plantcell/bend needs 2d).
+data.cells3d-segment (pair_style plantcell/segment) has the same particles and topology with the
+two rings side by side, flat side to flat side and offset, so that wall particles meet the
+other wall's segments in their middle and at their ends (t = 0 and 1, both segments of a
+corner), all within r0 but no closer than the 0.9 r0 the style refuses at a run's first step.
 """
 
 import argparse
@@ -31,7 +39,7 @@ import tempfile
 
 import numpy as np
 
-from reference_models import LJ, MASS, Bend, Pectin, Wall, check_gradient, run
+from reference_models import LJ, MASS, Bend, Pectin, Segment, Wall, check_gradient, run
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 BOX3 = ((-3.0, 6.6), (-3.5, 3.5), (-3.0, 3.0))
@@ -67,6 +75,13 @@ def system(dim):
         v[:, 2] = vz
     x = np.round(x, 6)
     v = np.round(v, 6)
+    bonds, angles = topology()
+    return dict(x=x, v=v, mol=np.array(mol), type=np.array(typ), bonds=bonds, angles=angles,
+                box=BOX3 if dim == 3 else BOX2, dim=dim)
+
+
+def topology():
+    """ring bonds (types 1, 2), ring angles (types 1, 2) and the two type 3 angles"""
     bonds = []
     for base, btype in ((0, 1), (6, 2)):
         for k in range(6):
@@ -80,13 +95,56 @@ def system(dim):
     # documented limit): each must keep a reference of its own
     angles.append((3, 13, 14, 15))
     angles.append((3, 15, 14, 16))
-    return dict(x=x, v=v, mol=np.array(mol), type=np.array(typ), bonds=bonds, angles=angles,
-                box=BOX3 if dim == 3 else BOX2, dim=dim)
+    return bonds, angles
+
+
+SEGMENT_GAP, SEGMENT_DY = 0.5, 0.15
+
+
+def segment_system():
+    """data.cells3d-segment: the system of system(3) (16 particles, same molecules, types and
+    topology) for pair_style plantcell/segment. Ring 1 (counter-clockwise from 30 deg) turns its
+    closing segment 6-1 to +x; ring 2 (clockwise from 210 deg), SEGMENT_GAP further and
+    SEGMENT_DY higher, its segment 7-8 to -x. Small perturbations (0.01 in the plane, 0.03 out
+    of it), velocities as in system() plus 0.8 towards the other cell."""
+    rng = np.random.default_rng(20211929)
+    h = math.cos(math.radians(30.0))
+    cx, dy = 2.0 * h + SEGMENT_GAP, SEGMENT_DY
+    pos, mol, typ = [], [], []
+    for k in range(6):
+        th = math.radians(30.0 + 60.0 * k)
+        pos.append([math.cos(th), math.sin(th), 0.0])
+        mol.append(1)
+        typ.append(1)
+    for k in range(6):
+        th = math.radians(210.0 - 60.0 * k)
+        pos.append([cx + math.cos(th), dy + math.sin(th), 0.0])
+        mol.append(2)
+        typ.append(1)
+    for x, y, m in ((-0.3, 0.2, 1), (0.25, -0.25, 1), (cx - 0.25, dy + 0.3, 2),
+                    (cx + 0.3, dy - 0.2, 2)):
+        pos.append([x, y, 0.0])
+        mol.append(m)
+        typ.append(2)
+    x = np.array(pos)
+    n = len(x)
+    x[:, :2] += rng.uniform(-0.01, 0.01, (n, 2))
+    x[:, 2] = rng.uniform(-0.03, 0.03, n)
+    v = np.zeros((n, 3))
+    v[:, :2] = rng.normal(0.0, 0.6, (n, 2))
+    v[:, 2] = rng.normal(0.0, 0.4, n)
+    v[:, 0] += np.where(np.array(mol) == 1, 0.8, -0.8)
+    bonds, angles = topology()
+    return dict(x=np.round(x, 6), v=np.round(v, 6), mol=np.array(mol), type=np.array(typ),
+                bonds=bonds, angles=angles, box=BOX3, dim=3,
+                layout="rings side by side for plantcell/segment")
 
 
 def write_data(path, s):
     n = len(s["x"])
-    lines = [f"PLANTCELL force-style harness system ({s['dim']}d), by make_references.py", "",
+    layout = f", {s['layout']}" if "layout" in s else ""
+    lines = [f"PLANTCELL force-style harness system ({s['dim']}d{layout}), by make_references.py",
+             "",
              f"{n} atoms", "2 atom types", f"{len(s['bonds'])} bonds", "2 bond types",
              f"{len(s['angles'])} angles", "3 angle types", ""]
     for (lo, hi), ax in zip(s["box"], "xyz"):
@@ -116,6 +174,9 @@ WALL = {1: dict(G=2.0, Z0=1.5, T0=0.5, gamma=0.3, k_wc=0.8, beta=0.5, a=0.2, b=0
 L0_FACTOR = [0.95, 1.04, 0.9, 1.08, 0.97, 1.02]
 BEND = {1: (0.5, 10.0), 2: (0.8, "straight"), 3: (0.3, 170.0)}
 BEND_CAPTURE = {1: (0.5, "capture"), 2: (0.8, "capture"), 3: (0.3, "capture")}
+# pair plantcell/segment: f0, r0, L; wall-wall only (a ring is a cell's particles of the types
+# the style acts on, so the fluid type must be 'none'). r0: the closest contact at 0.906 r0
+SEGMENT = {(1, 1): (2.0, 0.538, 1.5), (1, 2): None, (2, 2): None}
 LJ_TERMS = {(1, 1): [("repulsive", 1.0, 1.1, None, "same"), ("repulsive", 2.0, 0.9, None, "other")],
             (1, 2): [("repulsive", 0.5, 0.8, None, "same"), ("attractive", 1.0, 0.8, 1.3, "same"),
                      ("repulsive", 0.05, 2.5, None, "other")],
@@ -173,8 +234,13 @@ def fmt_lj(key):
     return " ".join(words)
 
 
+def fmt_segment(key):
+    c = SEGMENT[key]
+    return f"{key[0]} {key[1]} " + ("none" if c is None else " ".join(map(str, c)))
+
+
 def cases():
-    s3, s2 = system(3), system(2)
+    s3, s2, sseg = system(3), system(2), segment_system()
     st = wall_state(s3)
     # common harness keys: pre_commands select what in.cells does (see README.md)
     out = {}
@@ -245,13 +311,28 @@ def cases():
         prerequisites=["atom angle", "pair plantcell/lj"],
         pre=["variable tested index pair"], post=[], extract=[], skip=[],
         source="numpy: eqns (5)-(6), (23), special_bonds 0.5/0.75/1.0, velocity Verlet")
-    return out, s3, s2, st
+    out["pair-plantcell_segment"] = dict(
+        kind="pair", style="plantcell/segment", system=sseg, model=Segment(sseg, SEGMENT),
+        coeff=[fmt_segment(k) for k in ((1, 1), (1, 2), (2, 2))],
+        prerequisites=["atom angle", "pair plantcell/segment"],
+        # the style requires newton on (doc): the harness skips its newton-off comparisons when
+        # the input forces newton_pair on, as here in every stage
+        pre=["variable tested index pair", "variable cells index 3d-segment",
+             "variable newton_pair delete", "variable newton_pair index on"],
+        post=[], extract=[], skip=[],
+        notes=["the style requires 'newton on': pre_commands force newton_pair on, so the",
+               "harness skips the newton-off half of 'plain'; no single() (the harness skips",
+               "that stage)"],
+        source="numpy: doc/pair_plantcell_segment.rst (eqn 23 on the distance to the nearest "
+               "point of each segment), velocity Verlet")
+    return out, s3, s2, st, sseg
 
 
 # ---------------------------------------------------------------------------------------------
 # YAML in the layout of the harness' generator
 
-EPSILON = {"bond-plantcell_pectin": 5e-14, "pair-plantcell_lj": 5e-13}
+EPSILON = {"bond-plantcell_pectin": 5e-14, "pair-plantcell_lj": 5e-13,
+           "pair-plantcell_segment": 5e-13}
 DEFAULT_EPSILON = 2e-13
 
 
@@ -272,6 +353,7 @@ def yaml_text(name, c, init, final, version):
     kind = c["kind"]
     eps = EPSILON.get(name, DEFAULT_EPSILON)
     y = ["---\n", f"# reference numbers: {c['source']} (make_references.py)\n"]
+    y += [f"# {line}\n" for line in c.get("notes", [])]
     if c.get("skip_newer"):
         tests, why = c["skip_newer"]
         y.append(f"# skip_tests_after_20210929: {' '.join(tests)} ({why})\n")
@@ -357,15 +439,22 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     ap.add_argument("mode", choices=["write", "check"])
     ap.add_argument("--harness", help="folder with test_bond_style (build/tests/force-styles)")
+    ap.add_argument("--only", nargs="+", metavar="NAME", help="these cases only")
     args = ap.parse_args()
     if args.harness:
         args.harness = os.path.abspath(args.harness)    # the harness runs in a scratch folder
 
-    all_cases, s3, s2, st = cases()
+    all_cases, s3, s2, st, sseg = cases()
+    if args.only:
+        unknown = set(args.only) - set(all_cases)
+        if unknown:
+            sys.exit(f"unknown case(s) {sorted(unknown)}; known: {sorted(all_cases)}")
+        all_cases = {k: v for k, v in all_cases.items() if k in args.only}
     version = lammps_version()
     if args.mode == "write":
         write_data(os.path.join(HERE, "data.cells3d"), s3)
         write_data(os.path.join(HERE, "data.cells2d"), s2)
+        write_data(os.path.join(HERE, "data.cells3d-segment"), sseg)
         write_wall_state(os.path.join(HERE, "wall-state.in"), s3, st)
         write_wall_state(os.path.join(HERE, "wall-state-owner.in"), s3, st, both=False)
 
@@ -375,6 +464,13 @@ def main():
         gerr = check_gradient(c["model"], c["system"]["x"])
         assert gerr < 1e-6, f"{name}: forces are not the gradient of the energy ({gerr:g})"
         print(f"{name}: analytic forces vs central differences of the energy: {gerr:.1e}")
+        if hasattr(c["model"], "closest"):
+            # pair plantcell/segment refuses a contact closer than 0.9 r0 at a run's first step
+            # (the harness starts every stage from these positions)
+            close = c["model"].closest(c["system"]["x"])
+            ncon = len(c["model"].contacts(c["system"]["x"]))
+            print(f"{name}: {ncon} contacts at step 0, the closest at {close:.4f} r0")
+            assert 0.9 < close < 1.0, close
         init, final = run(copy.deepcopy(c["model"]), c["system"])
         if "stock" in c:
             if not args.harness:

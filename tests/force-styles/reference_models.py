@@ -232,6 +232,78 @@ class LJ:
         return E, F, W
 
 
+class Segment:
+    """doc/pair_plantcell_segment.rst (eqn 23 against wall segments): every wall particle p
+    against every segment (a, b) of another cell's wall ring, the ring being the particles of
+    one molecule (cell) of the types the style acts on, in atom-ID order, the last joined to the
+    first. c = a + t (b - a) the nearest point of the segment (0 <= t <= 1), d = |p - c|; for
+    d < r0
+
+        F_p = f0 [(r0/d)^8 - (r0/d)^4] (p - c) / d^2,   F_a = -(1 - t) F_p,   F_b = -t F_p
+        U   = f0 [((r0/d)^8 - 1)/8 - ((r0/d)^4 - 1)/4]
+
+    with the coefficients of the type pair (p, a). Special-bond factors are not applied (the
+    doc). coeff[(ti, tj)] = (f0, r0, L) or None ('none'); the virial is sum_i x_i (x) F_i over
+    the three particles (at the images nearest to p), not the style's (p - c) (x) F_p."""
+
+    def __init__(self, s, coeff):
+        self.s = s
+        self.c = {tuple(sorted(k)): v for k, v in coeff.items()}
+        acts = {t for k, v in self.c.items() if v is not None for t in k}
+        self.rings = {}
+        for i in range(len(s["x"])):    # atom ID i + 1: in ID order
+            if s["type"][i] in acts:
+                self.rings.setdefault(int(s["mol"][i]), []).append(int(i))
+        for m, ring in self.rings.items():    # the documented requirement (checked at init)
+            assert ring == list(range(ring[0], ring[0] + len(ring))), f"cell {m}: IDs not in order"
+
+    def contacts(self, x):
+        """(p, a, b, t, p - c, d, coefficients) of every particle-segment pair with d < r0"""
+        s, out = self.s, []
+        for mp, ring_p in self.rings.items():
+            for p in ring_p:
+                for ma, ring in self.rings.items():
+                    if ma == mp:
+                        continue
+                    for k, a in enumerate(ring):
+                        b = ring[(k + 1) % len(ring)]
+                        c = self.c.get(tuple(sorted((s["type"][p], s["type"][a]))))
+                        if c is None:
+                            continue
+                        f0, r0, L = c
+                        ab = minimg(x[b] - x[a], s["box"])
+                        ap = minimg(x[p] - x[a], s["box"])
+                        assert np.linalg.norm(ab) <= L, "segment longer than L: the style stops"
+                        t = min(1.0, max(0.0, float(np.dot(ap, ab) / np.dot(ab, ab))))
+                        pc = ap - t * ab
+                        d = float(np.linalg.norm(pc))
+                        if d < r0:
+                            out.append((p, a, b, t, pc, d, c))
+        return out
+
+    def closest(self, x):
+        """smallest d / r0 over the contacts (the style refuses < 0.9 at a run's first step)"""
+        return min((d / c[1] for *_, d, c in self.contacts(x)), default=math.inf)
+
+    def __call__(self, x, v, energy=True):
+        s = self.s
+        E, F, W = 0.0, np.zeros_like(x), np.zeros(6)
+        for p, a, b, t, pc, d, (f0, r0, _) in self.contacts(x):
+            q = r0 / d
+            E += f0 * ((q ** 8 - 1) / 8 - (q ** 4 - 1) / 4)
+            fp = f0 * (q ** 8 - q ** 4) / d ** 2 * pc
+            F[p] += fp
+            F[a] -= (1.0 - t) * fp
+            F[b] -= t * fp
+            # sum x_i (x) F_i of the three, a and b at their images nearest to p, measured
+            # from p (the three forces sum to zero)
+            ra = -minimg(x[p] - x[a], s["box"])
+            rb = ra + minimg(x[b] - x[a], s["box"])
+            virial_add(W, ra, -(1.0 - t) * fp)
+            virial_add(W, rb, -t * fp)
+        return E, F, W
+
+
 def check_gradient(model, x, h=1e-6):
     """central differences of the energy vs the analytic forces, at zero velocity (no damping);
     captured per-bond/per-angle state is taken at x first and then kept"""

@@ -162,7 +162,7 @@ def test_data_file_mid_schedule_continues(tissue):
         # 29Sep2021 writes the values with 6 digits (%g)
         assert rho_after == pytest.approx(rho_before, rel=1e-5)
         lmp.command(f"run {STEPS} post no")
-        assert lmp.extract_fix("fluid", 0, 1, 1) == 0     # no leak
+        assert pt.fluid_value(lmp, "leaks") == 0     # no leak
     finally:
         lmp.close()
     assert [r["state"] for r in rows(tmp / "cont.csv")] == ["1"]

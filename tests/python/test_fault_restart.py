@@ -65,6 +65,11 @@ def test_killed_run_continues_from_its_last_restart(tmp_path):
     # killed before the end, its table complete up to its last row (no partial line)
     killed = (victim_dir / "run.csv").read_text()
     assert killed.endswith("\n") and 1 <= len(rows(victim_dir / "run.csv")) < 3
+    # and the per-cell table: whole rows, 7 per finished state, each with every column
+    cells = rows(victim_dir / "run.csv.cells")
+    assert (victim_dir / "run.csv.cells").read_text().endswith("\n")
+    assert len(cells) == 7 * len(rows(victim_dir / "run.csv"))
+    assert all(None not in r.values() and "" not in r.values() for r in cells)
 
     newest = max((victim_dir / n for n in ("a.restart", "b.restart") if (victim_dir / n).exists()),
                  key=lambda p: p.stat().st_mtime)

@@ -26,8 +26,8 @@ def test_fluid_at_rest_with_turgor_stays_at_rest(lmp):
     ss.fluid_box(lmp)
     lmp.command("run 10000 post no")
     assert max_speed(lmp) < 1e-9
-    assert lmp.extract_fix("fluid", 0, 1, 2) == pytest.approx(200e3, rel=1e-12)
-    assert lmp.extract_fix("fluid", 0, 1, 0) < 1e-12       # density deviation
+    assert pt.fluid_value(lmp, "pressure") == pytest.approx(200e3, rel=1e-12)
+    assert pt.fluid_value(lmp, "deviation") < 1e-12       # density deviation
 
 
 def test_fluid_box_needs_only_the_fluid_fix_and_the_pair(lmp):
@@ -35,8 +35,8 @@ def test_fluid_box_needs_only_the_fluid_fix_and_the_pair(lmp):
     schedule; at rest with P_T = 0 the mean pressure stays 0 and the density rho0."""
     ss.fluid_box(lmp, turgor=0.0)
     lmp.command("run 100 post no")
-    assert lmp.extract_fix("fluid", 0, 1, 0) < 1e-12
-    assert abs(lmp.extract_fix("fluid", 0, 1, 2)) < 1e-6
+    assert pt.fluid_value(lmp, "deviation") < 1e-12
+    assert abs(pt.fluid_value(lmp, "pressure")) < 1e-6
 
 
 def test_unstable_time_step_stops_before_nan(lmp):

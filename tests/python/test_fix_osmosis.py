@@ -18,10 +18,10 @@ def test_single_cell_inflates_to_turgor(lmp, tmp_path):
     exact, diameter within 0.5 % of the hoop balance of the wall law."""
     data, _ = cs.make_cell(tmp_path, n_wall=48)
     cs.run_cell(lmp, data, steps=40000, dt=4e-9)
-    p_mean = lmp.extract_fix("fluid", 0, 1, 2)
+    p_mean = pt.fluid_value(lmp, "pressure")
     assert p_mean == pytest.approx(200e3, rel=0.02)
-    assert lmp.extract_fix("fluid", 0, 1, 0) < 1e-3
-    assert lmp.extract_fix("fluid", 0, 1, 1) == 0
+    assert pt.fluid_value(lmp, "deviation") < 1e-3
+    assert pt.fluid_value(lmp, "leaks") == 0
     # mass: the fluid particles' masses now = initial fluid mass + everything exchanged
     n = lmp.extract_global("nlocal")
     typ = lmp.numpy.extract_atom("type")[:n]

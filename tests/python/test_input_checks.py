@@ -92,3 +92,13 @@ def test_wall_damping_reachable_under_hybrid():
         "bond_style hybrid plantcell/wall plantcell/pectin\n"
     pt.assert_fails("bond_coeff 1 plantcell/wall 18e6 1e-4 6e-6 1e-6 0 damping wet",
                     "damping must be bond or full, got 'wet'", setup=setup)
+
+
+def test_fluid_atom_outside_every_cell_refused():
+    # a fluid particle with molecule ID 0 belongs to no cell: no wall would ever hold it
+    setup = BOX + ("create_atoms 2 single 1e-5 0 0 units box\nset atom 1 mol 1\n"
+                   "pair_style plantcell/sph\npair_coeff * * none\n"
+                   "pair_coeff 2 2 1000 20e6 0.1 6e-6\ncomm_modify vel yes\n")
+    text = pt.assert_fails(FLUID + "run 0", "every atom needs a molecule (cell) ID >= 1, atom 2 "
+                           "(type 2) has 0", setup=setup)
+    assert "Fix plantcell/fluid:" in text

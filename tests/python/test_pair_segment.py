@@ -5,8 +5,10 @@ on the distance to the nearest point of a segment), doc/pair_plantcell_segment.r
     F_p = f0 [(r0/d)^8 - (r0/d)^4] / d^2 (p - c),  F_a = -(1 - t) F_p,  F_b = -t F_p
     U = f0 [((r0/d)^8 - 1)/8 - ((r0/d)^4 - 1)/4]
 
-Hand-computed forces and energy, central differences of the energy, bad input, and the
-24-particle tissue that the particle-particle contact cannot run.
+Hand-computed forces and energy, bad input, and the 24-particle tissue that the
+particle-particle contact cannot run. The standard checks (central differences of the energy,
+third law, restart, data file, si against micro, 1 against 2 ranks) are the row
+``pair-segment-cells`` of test_style_checks.py.
 """
 
 import numpy as np
@@ -65,35 +67,6 @@ def test_hand_computed_contact():
     np.testing.assert_allclose(f, fh, rtol=0, atol=1e-12 * np.abs(fh).max())
     assert e == pytest.approx(eh, rel=1e-12)
     assert np.abs(f.sum(axis=0)).max() < 1e-14 * np.abs(fh).max()    # third law over three
-
-
-@pytest.mark.parametrize("shift", [(0.0, 0.0), (-3.5e-6, 0.4e-6), (6.5e-6, 0.3e-6)],
-                         ids=["middle", "near-end-a", "past-end-b"])
-def test_forces_are_minus_the_energy_gradient(shift):
-    """Central differences of the energy in x and y of every particle, with the contact in the
-    middle of the segment, near its end a (t small), and past its end b (t = 1: the point
-    contact of b, with particle 2's other segment 2-3 out of reach)."""
-    pos = CELL1 + [(CELL2[0][0] + shift[0], CELL2[0][1] + shift[1])] + CELL2[1:]
-    h = 1e-11
-    lmp = pt.new_lammps()
-    try:
-        pt.run_commands(lmp, scene(pos))
-        f, _ = pt.forces_energy(lmp)
-        num = np.zeros_like(f)
-        for k in range(6):
-            for ax, name in ((0, "x"), (1, "y")):
-                e = []
-                for sign in (1, -1):
-                    moved = [list(q) for q in pos]
-                    moved[k][ax] += sign * h
-                    lmp.command(f"set atom {k + 1} {name} {moved[k][ax]!r}")
-                    e.append(pt.forces_energy(lmp)[1])
-                lmp.command(f"set atom {k + 1} {name} {pos[k][ax]!r}")
-                num[k, ax] = -(e[0] - e[1]) / (2 * h)
-    finally:
-        lmp.close()
-    assert np.abs(f).max() > 0
-    np.testing.assert_allclose(f, num, rtol=0, atol=1e-6 * np.abs(f).max())
 
 
 BAD = [
@@ -158,27 +131,3 @@ run 6000 post no
     assert [r["state"] for r in rows] == ["1", "2"]
     assert all(r["leaks"] == "0" and r["intrusions"] == "0" for r in rows)
     assert float(rows[1]["A"]) < 0.95          # the cells dried
-
-
-@pytest.mark.mpi
-def test_coarse_tissue_one_vs_two_ranks(tmp_path):
-    """tissue7 at 24 wall particles per cell with the segment contact, dried 1.0 -> 0.6 by the
-    shared deck at 1 and 2 ranks (segment ends found as ghosts across the decomposition): the
-    same state table within 0.5 %, no leak or intrusion. Every state settles (settle 0.25):
-    at 24 the contraction switched on at once in the second state blows the wall up (the
-    motion check stops it; measured with dt 8 ns and with dt auto 0.7)."""
-    import csv
-    from plantcell.scenes import cell as cs
-    res = {}
-    for n in (1, 2):
-        wd = tmp_path / f"np{n}"
-        wd.mkdir()
-        deck = "variable settle index 0.25\n" + cs.drying_deck(nwall=24, contact="segment", dt=8e-9)
-        pt.run_deck_mpi(deck, wd, n, dump=None)
-        res[n] = list(csv.DictReader(open(wd / "t7.csv")))
-    assert len(res[1]) == len(res[2]) == 2
-    for r1, r2 in zip(res[1], res[2]):
-        for q in ("A", "D", "P", "R"):
-            assert float(r2[q]) == pytest.approx(float(r1[q]), rel=5e-3), q
-        assert r1["leaks"] == r2["leaks"] == "0" and r1["intrusions"] == r2["intrusions"] == "0"
-    assert float(res[1][1]["A"]) < 0.97

@@ -139,3 +139,20 @@ def test_fluid_outside_its_wall(tmp_path, nprocs):
     log, _ = run_failing(tmp_path, nprocs, extra=f"set atom {last} mol 1\n")
     assert_stopped(log, "Fix plantcell/fluid:", "leak: 1 fluid particle(s) outside",
                    f"first: fluid atom {last} of cell 1 at (", "most likely fluid crossing a wall")
+
+
+@pytest.mark.parametrize("nprocs", NPROCS)
+def test_walls_alone_failure_reaches_the_log(tmp_path, nprocs):
+    # walls without fix plantcell/fluid (no registry to defer to): the wall bond across two
+    # cells is found by the rank that owns it, and still stops all ranks with it in log.lammps
+    a, b, ca, cb = pectin_pair()
+    data, _ = cs.make_cell(tmp_path, n_wall=48, rings=1)
+    deck = (cs.read_tissue_commands(data).replace("extra/special",
+                                                  "extra/bond/per/atom 2 extra/special")
+            + "comm_modify vel yes\nneighbor 1e-6 bin\npair_style zero 1e-5\npair_coeff * *\n"
+            + "group fluid type 2\ndelete_atoms group fluid\n"
+            + f"create_bonds single/bond 1 {a} {b} special no\n"
+            + "fix nve all nve\nfix 2d all enforce2d\ntimestep 1e-9\nrun 100\n")
+    log, _ = run_failing(tmp_path, nprocs, deck=deck)
+    assert_stopped(log, "Bond plantcell/wall:", f"joins cells {ca} and {cb}")
+    assert "PLANTCELL stops the run" in log

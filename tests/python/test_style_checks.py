@@ -10,9 +10,10 @@
     si_vs_micro         the scene in units si and units micro: the same, converted to SI
     ranks (mpi)         1 and 2 MPI ranks give the same run
 
-A row names its scene (plantcell.scenes; a function of the units), the checks that apply and
-their tolerances, and what a restart or a data file needs re-issued. What is particular to a
-style (hand-computed forces and energies, its physics, bad input) stays in its own file.
+A row names its scene (plantcell.scenes, or below; a function of the units), the checks that
+apply and their tolerances, and what a restart or a data file needs re-issued. What is
+particular to a style (hand-computed forces and energies, its physics, bad input) stays in its
+own file.
 """
 
 import re
@@ -70,6 +71,55 @@ class Style:
     ranks: Tol = Tol(x=1e-12, f=1e-9, e=None)
 
 
+# ---------------------------------------------------------------- pair plantcell/segment ---
+
+SEG_F0, SEG_R0, SEG_L = 3e-13, 2e-6, 12e-6      # N m, m, m: f0, r0, longest segment
+SEG_R, SEG_GAP, SEG_DY = 8e-6, 1.85e-6, 0.6e-6   # m: ring radius, gap, offset of ring 2 in y
+
+
+def segment_cells(u=SI, periodic=False, seed=5):
+    """pair plantcell/segment: two hexagonal rings of wall particles (radius 8 um, no bonds),
+    flat side to flat side 1.85 um apart across x = 0, ring 2 0.6 um higher, approaching at
+    1 m/s each (+-0.05 m/s at random):
+
+        ring 1: 1-6, counter-clockwise from 30 deg       1 o   o 8    ring 2: 7-12, clockwise
+        (the closing segment 6-1 faces ring 2)             |   |      from 210 deg (7-8 faces
+                                                         6 o   o 7    ring 1)
+
+    Eight contacts: 1 against 7-8 (t = 0.92) and 8-9 (t = 0), 7 against 6-1 (t = 0.08) and
+    5-6 (t = 1), 6 against both segments at corner 7 (7-8 at t = 0, 12-7 at t = 1), 8 against
+    both at corner 1 (6-1 at t = 1, 1-2 at t = 0), all starting between 0.9 r0 (what the style
+    refuses at a run's first step) and r0.
+    With dt 2 ns the rings press in to 0.68 r0 and rebound: all eight contacts are still on
+    after 300 steps (the ranks check), none after 400. Periodic: a 40 um box with the contact
+    across its x boundary (the segment ends are images)."""
+    rng = np.random.default_rng(seed)
+    cx = SEG_R * np.cos(np.pi / 6) + 0.5 * SEG_GAP
+    th1 = np.radians(30.0 + 60.0 * np.arange(6))
+    th2 = np.radians(210.0 - 60.0 * np.arange(6))
+    pos = np.vstack([np.c_[-cx + SEG_R * np.cos(th1), SEG_R * np.sin(th1)],
+                     np.c_[cx + SEG_R * np.cos(th2), SEG_DY + SEG_R * np.sin(th2)]])
+    pos += 0.02e-6 * rng.uniform(-1.0, 1.0, pos.shape)
+    vel = 0.05 * rng.standard_normal(pos.shape)
+    vel[:6, 0] += 1.0
+    vel[6:, 0] -= 1.0
+    half = 20e-6 if periodic else 50e-6
+    if periodic:
+        pos[:, 0] = np.mod(pos[:, 0] + 2.0 * half, 2.0 * half) - half
+    lines = [scenes.box_commands(u, half, periodic=periodic)]
+    for x, y in pos:
+        lines.append(f"create_atoms 1 single {u.to(x, 'length')!r} {u.to(y, 'length')!r} 0 "
+                     "units box\n")
+    lines.append(f"""set atom 1*6 mol 1
+set atom 7*12 mol 2
+mass * {u.to(1e-12, 'mass')!r}
+pair_style plantcell/segment
+pair_coeff 1 1 {u.to(SEG_F0, 'force_length')!r} {u.to(SEG_R0, 'length')!r} {u.to(SEG_L, 'length')!r}
+""")
+    lines.append(scenes.state_commands(u, pos, vel) + scenes.motion_commands(u, 2e-9))
+    return "".join(lines)
+
+
 ALL = frozenset(CHECKS)
 WALL_DATA = scenes.header_commands(SI)
 PLANTCELL_ATOM = "fix PLANTCELL_ATOM NULL PLANTCELL_ATOM"
@@ -114,6 +164,14 @@ STYLES = [
           data_after=sph.fluid_settings(SI), data_read=PLANTCELL_ATOM,
           data=Tol(f=1e-12, e=None), data_text=("PLANTCELL_ATOM", "d_pc_rhostar"), micro=Tol(x=1e-12, f=1e-9, e=None),
           ranks_steps=200),
+    # no newton (the style refuses newton off: test_pair_segment.py), no energy_sum (no single())
+    Style("pair-segment-cells", segment_cells,
+          frozenset({"central_difference", "third_law", "restart", "data_file", "si_vs_micro",
+                     "ranks"}),
+          periodic_scene=partial(segment_cells, periodic=True), rerun=styles.wall_rerun(),
+          data_before=WALL_DATA + "pair_style plantcell/segment\n",
+          data_after=scenes.settings_commands(SI),
+          data_text=(r"Pair Coeffs # plantcell/segment\s+1 3e-13 2e-06 1\.2e-05",)),
     Style("bond-wall-loaded-ring", partial(scenes.loaded_ring, pressure=200e3),
           frozenset({"si_vs_micro"}), micro_steps=10000, micro=Tol(x=1e-9, f=None, e=1e-9)),
 ]

@@ -130,6 +130,17 @@ def assert_same_state(got, ref, tol):
         np.testing.assert_allclose(got.e, ref.e, rtol=tol.e, atol=0, err_msg="energy")
 
 
+# fix plantcell/fluid's global vector, in the order of doc/fix_plantcell_fluid.rst
+FLUID_VECTOR = ("deviation", "leaks", "pressure", "mass")
+
+
+def fluid_value(lmp, name, fix_id="fluid"):
+    """One entry of fix plantcell/fluid's global vector by name: deviation (the largest
+    |rho/rho0 - 1|), leaks (fluid particles outside their wall), pressure (mean fluid pressure,
+    Pa), mass (fluid mass)."""
+    return lmp.extract_fix(fix_id, 0, 1, FLUID_VECTOR.index(name))
+
+
 def local_sum(lmp, compute_id, column):
     """Sum of one column of a local compute (with two or more values) over all entries.
 
