@@ -10,11 +10,9 @@ the steps and whether the state was steady, the case's core-seconds) and prints,
 the values at the last state for each factor varied with the others at 1.
 """
 
-import argparse
-import csv
-import pathlib
-import sqlite3
 import sys
+
+from plantcell.sweep import tables
 
 FACTORS = ("G_scale", "k_pectin_scale", "k_wc_scale")
 COLUMNS = ("X_nominal", "moisture", "A", "A_sd", "P", "P_sd", "R", "R_sd", "EL", "C", "steps",
@@ -22,31 +20,23 @@ COLUMNS = ("X_nominal", "moisture", "A", "A_sd", "P", "P_sd", "R", "R_sd", "EL",
 
 
 def rows(db):
-    con = sqlite3.connect(db)
-    con.row_factory = sqlite3.Row
     out = []
-    for case in con.execute("SELECT * FROM cases WHERE outcome = 'completed'"):
+    for case in tables.cases(db):
         factors = {f: float(case[f"v_{f}"]) for f in FACTORS}
-        for s in con.execute("SELECT * FROM states WHERE case_id = ? ORDER BY state_row",
-                             (case["case_id"],)):
+        for s in case["states"]:
             out.append({**factors, **{c: s[c] for c in COLUMNS}, "core_s": round(case["core_s"], 1)})
     return out
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("db", type=pathlib.Path, help="the sweep's results file (SQLite)")
-    args = ap.parse_args(argv)
-    if not args.db.is_file():
-        ap.error(f"db: no such file: {args.db}")
+    ap = tables.results_parser(__doc__)
+    args = tables.checked(ap, ap.parse_args(argv))
     table = rows(args.db)
     if not table:
         ap.error(f"db: {args.db} holds no completed case")
-    out = args.db.with_suffix(".csv")
-    with open(out, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(table[0]))
-        w.writeheader()
-        w.writerows(sorted(table, key=lambda r: tuple(r[f] for f in FACTORS) + (-r["X_nominal"],)))
+    out = tables.write_csv(args.db.with_suffix(".csv"),
+                           sorted(table, key=lambda r: tuple(r[f] for f in FACTORS)
+                                  + (-r["X_nominal"],)))
     last = min(r["X_nominal"] for r in table)
     print(f"| factor | value | A/A0 | P/P0 | R/R0 | moisture reached | core-s |  (X/X0 = {last:g})")
     print("|---|---|---|---|---|---|---|")

@@ -12,13 +12,11 @@ bound_factor, dt, dt_auto, outcome, the check that stopped it, the states it com
 the largest stable factor per (water, N).
 """
 
-import argparse
-import json
 import pathlib
 import re
-import sqlite3
 import sys
-import csv
+
+from plantcell.sweep import tables
 
 
 def check_of(message):
@@ -35,13 +33,10 @@ def check_of(message):
 
 
 def rows(db):
-    con = sqlite3.connect(db)
-    con.row_factory = sqlite3.Row
     out = []
-    for c in con.execute("SELECT * FROM cases"):
-        var = json.loads(c["variables"])
-        states = con.execute("SELECT count(*) FROM states WHERE case_id = ?",
-                             (c["case_id"],)).fetchone()[0]
+    for c in tables.cases(db, completed=False):
+        var = c["variables"]
+        states = len(c["states"])
         # 'dt auto F': the deck's dt_safety = F with no fixed dt (dt_auto in the first map)
         auto = float(var.get("dt_safety", var.get("dt_auto", 0)) or 0) if "dt" not in var else 0.0
         out.append({"water": var.get("water", "turgor"), "nwall": int(var["nwall"]),
@@ -84,18 +79,14 @@ def plot(table, png):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("db", type=pathlib.Path)
+    ap = tables.results_parser(__doc__)
     ap.add_argument("--out", type=pathlib.Path)
-    args = ap.parse_args(argv)
-    if not args.db.is_file():
-        ap.error(f"no results file {args.db}")
+    args = tables.checked(ap, ap.parse_args(argv))
     table = rows(args.db)
+    if not table:
+        ap.error(f"db: {args.db} holds no case")
     stem = re.sub(r"\.sqlite$", "", args.db.name)
-    with open(args.db.with_name(stem + "-map.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(table[0]))
-        w.writeheader()
-        w.writerows(table)
+    tables.write_csv(args.db.with_name(stem + "-map.csv"), table)
     plot(table, args.out or args.db.with_name(stem + "-map.png"))
     for water in sorted({r["water"] for r in table}):
         for n in sorted({r["nwall"] for r in table}):

@@ -19,12 +19,13 @@
 namespace LAMMPS_NS {
 namespace PlantCellWallLaw {
 
-  // eqn (3): alpha(lambda) for the constant beta in [0, 1]; alpha(1) = 1
-  inline double alpha(double lambda, double beta)
+  // eqn (3): alpha(lambda)^2 for the constant beta in [0, 1]; alpha(1) = 1
+  inline double alpha_squared(double lambda, double beta)
   {
     const double l6 = lambda * lambda * lambda * lambda * lambda * lambda;
-    return std::sqrt(0.5 * (beta + std::sqrt(beta * beta - 4.0 * (beta - 1.0) / l6)));
+    return 0.5 * (beta + std::sqrt(beta * beta - 4.0 * (beta - 1.0) / l6));
   }
+  inline double alpha(double lambda, double beta) { return std::sqrt(alpha_squared(lambda, beta)); }
 
   // eqn (18): cell height Z at the mean wall stretch lambda
   inline double cell_height(double lambda, double beta, double z0)
@@ -35,14 +36,17 @@ namespace PlantCellWallLaw {
   // eqn (2) per G Z0 T0: F^e / (G Z0 T0) = lambda - 1 / (alpha^2 lambda^5)
   inline double stiff_force_ratio(double lambda, double beta)
   {
-    const double a = alpha(lambda, beta);
     const double l5 = lambda * lambda * lambda * lambda * lambda;
-    return lambda - 1.0 / (a * a * l5);
+    return lambda - 1.0 / (alpha_squared(lambda, beta) * l5);
   }
 
   // the energy of eqn (2) per L0 G Z0 T0: (lambda^2 - 1)/2 - I(lambda), I = int_1^lambda
-  // ds / (alpha(s)^2 s^5) by composite 8-point Gauss-Legendre in ln s (panels of at most 0.05:
-  // relative error below 1e-14 for 0.2 < lambda < 5)
+  // ds / (alpha(s)^2 s^5) by composite 8-point Gauss-Legendre in ln s, panels of at most 0.3
+  // (one panel for 0.74 < lambda < 1.35). Against a 30-digit quadrature (mpmath), beta 0, 0.5,
+  // 1: relative error below 4e-14 for 0.2 < lambda < 5 and |lambda - 1| >= 0.01, where only the
+  // cancellation in the difference remains (3e-11 at |lambda - 1| = 1e-3); panels of 0.05 give
+  // the same values to 3e-15. One panel of 8 points instead of up to 7: the energy is needed at
+  // every minimizer iteration
   inline double stiff_energy_ratio(double lambda, double beta)
   {
     static const double xg[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
@@ -50,18 +54,21 @@ namespace PlantCellWallLaw {
     static const double wg[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
                                  0.1012285362903763};
     const double span = std::log(lambda);
-    const int npanel = 1 + (int) (std::fabs(span) / 0.05);
+    const int npanel = 1 + (int) (std::fabs(span) / 0.3);
     double integral = 0.0;
     for (int p = 0; p < npanel; p++) {
-      // panel in ln s: s = exp(u), ds = s du
+      // panel in ln s: s = exp(u), ds = s du, so the integrand is 1 / (alpha^2 s^4) du; the
+      // nodes mid +- half xg as exp(mid) exp(+-half xg)
       const double u0 = span * p / npanel, u1 = span * (p + 1) / npanel;
       const double mid = 0.5 * (u0 + u1), half = 0.5 * (u1 - u0);
-      for (int g = 0; g < 4; g++)
-        for (int sgn = -1; sgn <= 1; sgn += 2) {
-          const double s = std::exp(mid + sgn * half * xg[g]);
-          const double a = alpha(s, beta);
-          integral += wg[g] * half * s / (a * a * s * s * s * s * s);
-        }
+      const double smid = std::exp(mid);
+      for (int g = 0; g < 4; g++) {
+        const double e = std::exp(half * xg[g]);
+        const double sp = smid * e, sm = smid / e;
+        const double sp4 = sp * sp * sp * sp, sm4 = sm * sm * sm * sm;
+        integral += wg[g] * half *
+            (1.0 / (alpha_squared(sp, beta) * sp4) + 1.0 / (alpha_squared(sm, beta) * sm4));
+      }
     }
     return 0.5 * (lambda * lambda - 1.0) - integral;
   }

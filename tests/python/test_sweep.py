@@ -365,3 +365,22 @@ n = [3]
     pe = {r: [s["pe"] for s in rows(db, "SELECT pe FROM states WHERE case_id = ? ORDER BY state_row",
                                         c["case_id"])] for r, c in by_ranks.items()}
     assert pe[2] == pytest.approx(pe[1], rel=1e-6)
+
+
+def test_tables_read_the_cases_of_a_results_file(grid, tmp_path):
+    # plantcell.sweep.tables (the examples/sweeps scripts' reader): every completed case with
+    # its parsed variables and ordered state rows, the same as the results file's own rows
+    from plantcell.sweep import tables
+    _, db, _ = grid
+    got = sorted(tables.cases(db), key=lambda c: (c["variables"]["n"], c["variables"]["temp"]))
+    want = rows(db, "SELECT * FROM cases ORDER BY v_n, v_temp")
+    assert [c["case_id"] for c in got] == [c["case_id"] for c in want]
+    for c in got:
+        assert c["variables"]["name"] == "tiny" and c["outcome"] == "completed"
+        assert [(s["state_row"], s["state"], s["step"]) for s in c["states"]] == [
+            (1, 1, 200), (2, 2, 400)]
+    out = tables.write_csv(tmp_path / "t.csv", [{"a": 1, "b": 2.5}, {"a": 3, "b": 4.5}])
+    assert out.read_text().splitlines() == ["a,b", "1,2.5", "3,4.5"]
+    with pytest.raises(SystemExit) as stop:
+        tables.results_argument("Title line.", [str(tmp_path / "missing.sqlite")])
+    assert stop.value.code == 2

@@ -11,12 +11,11 @@ steps and the core-seconds, with the ratio of SPH's core-seconds to the level's.
 ``<sweep>-compare.csv`` beside the results file and prints a markdown table (one row per case).
 """
 
-import argparse
 import csv
-import json
 import pathlib
-import sqlite3
 import sys
+
+from plantcell.sweep import tables
 
 MEANS = ("A", "P", "R", "EL", "C")
 # the per-cell differences in two groups: size and outline, and the moment-ellipse shape (EL,
@@ -32,7 +31,8 @@ def level(variables):
     name = "coarse" if cells in ("none", "") else f"mixed (SPH cells {cells})"
     extra = [f"N = {variables['nwall']}"] if variables.get("nwall") != "48" else []
     extra += [f"{variables['contact']} contact"] if variables.get("contact") == "segment" else []
-    extra += ["quasi-static"] if variables.get("method") == "quasistatic" else []
+    if variables.get("method") == "quasistatic":
+        extra += [f"quasi-static, ftol {float(variables.get('min_ftol', 1e-8)):.0e}"]
     return name + (f", {', '.join(extra)}" if extra else "")
 
 
@@ -47,16 +47,12 @@ def per_cell(directory, name):
 
 
 def cases(db):
-    con = sqlite3.connect(db)
-    con.row_factory = sqlite3.Row
     out = []
-    for c in con.execute("SELECT * FROM cases WHERE outcome = 'completed'"):
-        v = json.loads(c["variables"])
-        states = [dict(s) for s in con.execute(
-            "SELECT * FROM states WHERE case_id = ? ORDER BY state_row", (c["case_id"],))]
-        key = v.get("rings", "0")
-        out.append({"key": key, "vars": v, "level": level(v), "core_s": c["core_s"],
-                    "states": states, "cells": per_cell(c["directory"], v.get("name", "tissue"))})
+    for c in tables.cases(db):
+        v = c["variables"]
+        out.append({"key": v.get("rings", "0"), "vars": v, "level": level(v),
+                    "core_s": c["core_s"], "states": c["states"],
+                    "cells": per_cell(c["directory"], v.get("name", "tissue"))})
     return out
 
 
@@ -81,11 +77,8 @@ def compare(level_case, sph):
 
 
 def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("db", type=pathlib.Path, help="the sweep's results file (SQLite)")
-    args = ap.parse_args(argv)
-    if not args.db.is_file():
-        ap.error(f"db: no such file: {args.db}")
+    ap = tables.results_parser(__doc__)
+    args = tables.checked(ap, ap.parse_args(argv))
     all_cases = cases(args.db)
     sph = {c["key"]: c for c in all_cases if c["level"] == "sph" and c["vars"].get("nwall") == "48"}
     table, summary = [], []
@@ -104,11 +97,7 @@ def main(argv=None):
                         all(r["steady"] for r in rows), c["core_s"], ref["core_s"]))
     if not table:
         ap.error(f"db: {args.db} holds no level with a full-SPH case to compare with")
-    out = args.db.with_name(args.db.stem + "-compare.csv")
-    with open(out, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(table[0]))
-        w.writeheader()
-        w.writerows(table)
+    out = tables.write_csv(args.db.with_name(args.db.stem + "-compare.csv"), table)
     print("| tissue | level | internal-cell means (A, P, R, EL, C), all states | per cell: A, P, R "
           "| per cell: EL, C | every state steady | core-s (SPH) | SPH / level |")
     print("|---|---|---|---|---|---|---|---|")
