@@ -24,7 +24,7 @@ Writes results/tissue_cost.csv (the numbers) and results/tissue_cost_breakdown.c
 runs in a temporary folder.
 
     . build/env.sh && /usr/bin/python3 bench/tissue_cost.py [--steps 200] [--warmup 100]
-        [--time-steps 1500] [--repeats 3] [--no-timing]
+        [--time-steps 1500] [--repeats 3] [--no-timing] [--nwall 96] [--out CSV]
 """
 
 import argparse
@@ -46,6 +46,9 @@ RECIPE = ROOT / "examples" / "common" / "drying.in"
 TOGGLE = "LAMMPS_NS::Verlet::run(int)"
 
 
+NWALL = 96    # wall particles per cell of the tissue cases (--nwall)
+
+
 def tissue_deck(warmup, steps, recipe=RECIPE):
     """examples/tissue19/tissue19.in with its recipe included by absolute path, its own run
     made 0 steps, then 'run warmup' and 'run steps'. The first state is made 4 x warmup steps
@@ -61,7 +64,7 @@ def tissue_deck(warmup, steps, recipe=RECIPE):
         raise SystemExit(f"{TISSUE} does not include ../common/drying.in any more")
     # the recipe's defaults run states to steady state with dt auto and one settling state;
     # here: states of fixed length, each settling a quarter, at the examples' former 2 ns
-    head = (f"variable nstates index 0\nvariable images index no\n"
+    head = (f"variable nwall index {NWALL}\nvariable nstates index 0\nvariable images index no\n"
             f"variable steps index {4 * warmup}\nvariable thermo_every index 1000000000\n"
             "variable steady_tol index 0\nvariable settle index 0.25\nvariable dt index 2e-9\n")
     return head + text + f"\nrun {warmup}\nrun {steps}\n"
@@ -272,8 +275,12 @@ def main():
                     help="timed steps (c); the tissue's warm-up is then a third of them")
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--no-timing", action="store_true", help="skip (c)")
+    ap.add_argument("--nwall", type=int, default=96,
+                    help="wall particles per cell of the tissue (default 96, full resolution)")
     ap.add_argument("--out", type=pathlib.Path, default=HERE / "results" / "tissue_cost.csv")
     args = ap.parse_args()
+    global NWALL
+    NWALL = args.nwall
 
     cases = (("tissue19", tissue_deck), ("fluid box", box_deck))
     rows, brows, cost = [], [], {}
@@ -284,7 +291,9 @@ def main():
         for name, deck_of in cases:
             r = per_step_cost(deck_of, args.steps, args.warmup, tmp, name.replace(" ", "_"))
             cost[name] = r
-            rows.append(dict(case=name, build=build, atoms=r["atoms"], ranks=1, method="callgrind",
+            rows.append(dict(case=name, build=build, atoms=r["atoms"],
+                             nwall=NWALL if name.startswith("tissue") else "", ranks=1,
+                             method="callgrind",
                              steps=args.steps, warmup=args.warmup,
                              value=round(r["per_particle_step"], 1),
                              unit="instructions per particle-step"))
@@ -301,7 +310,8 @@ def main():
         times = {}
         # the tissue's first state is 4 x warm-up steps long (tissue_deck): a third of the timed
         # steps as warm-up keeps the timed steps in the same part of the state as under callgrind
-        warm = {"tissue19": -(-args.time_steps // 3), "fluid box": args.warmup}
+        warm = {name: -(-args.time_steps // 3) if name.startswith("tissue19") else args.warmup
+                for name, _ in cases}
         if not args.no_timing:
             for nprocs in (1, 2):
                 for rep in range(args.repeats):  # interleaved: the machine's load varies
