@@ -34,10 +34,11 @@ static const char STYLE[] = "Fix plantcell/osmosis";
 
 /* ----------------------------------------------------------------------
    fix ID group plantcell/osmosis permeability L_p [osmotic Pi] [area total|lateral]
+        [floor P|none]
 ------------------------------------------------------------------------- */
 
 FixPlantCellOsmosis::FixPlantCellOsmosis(LAMMPS *_lmp, int narg, char **arg) :
-    Fix(_lmp, narg, arg), l_p0(NAN), osmotic0(NAN), area_total(1), fluid(nullptr)
+    Fix(_lmp, narg, arg), l_p0(NAN), osmotic0(NAN), p_floor(0.0), area_total(1), fluid(nullptr)
 {
   using namespace PlantCellUtils;
   int iarg = 3;
@@ -52,6 +53,9 @@ FixPlantCellOsmosis::FixPlantCellOsmosis(LAMMPS *_lmp, int narg, char **arg) :
       osmotic0 = numeric(FLERR, error, STYLE, "osmotic", v);
       if (osmotic0 > 0.0)
         error->all(FLERR, "{}: osmotic potential Pi must be <= 0, got {}", STYLE, osmotic0);
+    } else if (strcmp(key, "floor") == 0) {
+      // 'water mass': the lowest pressure the drained target may ask for (none: no floor)
+      p_floor = (strcmp(v, "none") == 0) ? -HUGE_VAL : numeric(FLERR, error, STYLE, "floor", v);
     } else if (strcmp(key, "area") == 0) {
       if (strcmp(v, "total") == 0)
         area_total = 1;
@@ -111,6 +115,11 @@ void FixPlantCellOsmosis::init()
   if (!fluid) error->all(FLERR, "{}: fix plantcell/fluid is gone", STYLE);
   if (PlantCellUtils::find_fix_style(modify, style) != this)
     error->all(FLERR, "{}: only one instance is allowed", STYLE);
+  if (p_floor < 0.0 && fluid->fluid_atoms() > 0)
+    error->all(FLERR,
+               "{}: floor {} < 0 needs cells without fluid particles (fix plantcell/coarse): "
+               "SPH fluid under tension is unstable; {} fluid particles present",
+               STYLE, p_floor, fluid->fluid_atoms());
   resize(fluid->cells().ncell());
 }
 
@@ -144,10 +153,10 @@ void FixPlantCellOsmosis::update_cells()
     p_osmotic[c] = (p_t0 > 0.0 && s.turgor[c] != p_t0) ? osmotic0 / p_t0 * s.turgor[c] : osmotic0;
     // water mass: the surroundings' water potential drains the cell to its target m*: Pi is
     // lowered by K (m/m* - 1), K the EOS constant (one step closes about 1/7 of the gap in
-    // any units), never below a pressure of 0
+    // any units), never below a pressure of 'floor' (0 by default: no suction)
     const double target = s.target_mass[c];
     if (target > 0.0 && g.mfluid[c] > 0.0)
-      p_osmotic[c] = -MAX(0.0, s.turgor[c] - k_mod * (g.mfluid[c] / target - 1.0));
+      p_osmotic[c] = -MAX(p_floor, s.turgor[c] - k_mod * (g.mfluid[c] / target - 1.0));
   }
 }
 

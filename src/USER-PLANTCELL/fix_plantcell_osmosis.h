@@ -47,6 +47,7 @@ class FixPlantCellOsmosis : public Fix {
 
  protected:
   double l_p0, osmotic0;
+  double p_floor;    // 'floor': the lowest drained pressure target (-HUGE_VAL: none)
   int area_total;
   class FixPlantCellFluid *fluid;
   std::vector<double> l_p, p_osmotic, area_c;

@@ -154,6 +154,27 @@ def test_coarse_cell_dries_to_the_closed_form(tmp_path, method):
         assert sum(int(r["steps"]) for r in rows) < 2000     # iterations; the dynamics: 40,000+
 
 
+def test_drained_coarse_cell_without_floor_loses_its_water(tmp_path):
+    """'water mass' with fix plantcell/osmosis 'floor none' (the deck's -var floor none): the
+    coarse cell drains to its target m* = X m0 and its wall buckles, holding no pressure. The
+    steady state of the drained law (P + Pi = 0, Pi = -(P_T - K (m/m* - 1))) at P = 0 is
+    m/m0 = X (1 + X P_T0 / K): 0.8064 at X/X0 = 0.8 (P_T0 200 kPa, K 20 MPa). With the default
+    floor 0 the cell keeps P >= 0, its wall stays taut, and it stops at 0.86."""
+    deck = ("variable name index cell\nvariable rings index 0\nvariable nwall index 48\n"
+            "variable fluid index coarse\nvariable water index mass\nvariable floor index none\n"
+            "variable states index \"1.0 0.8\"\nvariable nstates index 2\n"
+            "variable images index no\n"
+            + (cs.ROOT / "examples" / "common" / "drying.in").read_text())
+    pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
+    rows = list(csv.DictReader(open(tmp_path / "cell.csv")))
+    k_eos = params.read("apple")[0]["pc_K"]
+    assert [r["steady"] for r in rows] == ["1", "1"]
+    x = 0.8
+    assert float(rows[1]["moisture"]) == pytest.approx(x * (1 + x * cc.P_T / k_eos), rel=1e-4)
+    assert abs(float(rows[1]["P_mean"])) < 1e-3 * cc.P_T        # buckled: no pressure held
+    assert float(rows[1]["R"]) < 0.95                            # and no longer round
+
+
 DRYING = "fix drying all plantcell/drying states 1.0 0.8 steps 100 wall_mass fixed{extra}\n"
 MINIMIZE = "fix_modify coarse energy yes\nmin_style fire\nminimize 0 1e-10 100 1000\n"
 

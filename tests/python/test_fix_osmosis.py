@@ -62,6 +62,7 @@ OSMOSIS_BAD = [
     ("permeability 0 area sides", "area must be total or lateral, got 'sides'"),
     ("permeability 0 colour red", "unknown keyword 'colour'"),
     ("permeability", "keyword 'permeability' needs a value"),
+    ("permeability 0 floor low", "floor must be a finite number, got 'low'"),
 ]
 
 
@@ -75,3 +76,11 @@ def test_bad_osmosis_input(extra, message):
 def test_osmosis_needs_the_fluid_fix():
     pt.assert_fails("fix o all plantcell/osmosis permeability 0",
                     "needs fix plantcell/fluid, defined first", setup=ss.lone_particle())
+
+
+def test_negative_floor_refused_with_fluid_particles():
+    # suction (floor < 0) is for coarse cells: SPH fluid under tension is unstable
+    out = pt.assert_fails("fix o all plantcell/osmosis permeability 0 floor -1e3\nrun 0",
+                          "floor -1000 < 0 needs cells without fluid particles",
+                          setup=ss.fluid_box_commands(nx=4, ny=4))
+    assert "Fix plantcell/osmosis:" in out
