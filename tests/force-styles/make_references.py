@@ -1,13 +1,13 @@
 #!/usr/bin/env python3
 """Test system and reference numbers for LAMMPS' force-style harness on the PLANTCELL styles.
 
-    make_references.py write  [--harness DIR] [--only NAME ...]   data files, wall-state*.in, YAMLs
+    make_references.py write  [--harness DIR] [--only NAME ...]   data files, *-state*.in, YAMLs
     make_references.py check  [--harness DIR] [--only NAME ...]   recompute, compare with the YAMLs
 
 (--only: these cases, e.g. pair-plantcell_segment; write then leaves the other YAML files, and
 their date_generated, as they are.)
 
-The reference numbers do not come from the PLANTCELL C++ code:
+The reference numbers do not come from the PLANTCELL C++ code, except for plantcell/sph:
 
 * plantcell/pectin: LAMMPS' stock bond_style harmonic with K = k_pectin/2, r0 = T_p on the same
   system, run by the harness' own generator (test_bond_style -g) in DIR (the build folder
@@ -18,11 +18,19 @@ The reference numbers do not come from the PLANTCELL C++ code:
   quadrature of the force), and the 4 steps of
   fix nve that the harness runs integrated here with LAMMPS' velocity Verlet (the damping of
   plantcell/wall sees the half-step velocities, as in LAMMPS).
+* plantcell/sph (with fix plantcell/fluid, units si, on data.cells2d): the harness generator
+  (test_pair_style -g) in DIR on the current code writes the numbers (write needs --harness);
+  write and check compare them with reference_models.SPH, the eqns of doc/pair_plantcell_sph.rst
+  and doc/fix_plantcell_fluid.rst in numpy (rho* half steps, the viscosity correction of the
+  previous evaluation, velocity Verlet). check needs no harness for it; it also compares
+  sph-state.in (the step-0 fluid state the YAML includes) with SPH_STATE.
 
-Units lj. Two 6-particle wall rings (molecules 1 and 2, type 1) with two fluid particles each
-(type 2); ring bonds (types 1, 2), ring angles (types 1, 2) and two angles of type 3 between
-fluid particles that share their centre atom 14. data.cells3d has out-of-plane displacements and
-velocities; data.cells2d is the same system in the plane (angle_style plantcell/bend needs 2d).
+Units lj (plantcell/sph: si, which fix plantcell/fluid requires; O(1) numbers). Two 6-particle
+wall rings (molecules 1 and 2, type 1) with two fluid particles each (type 2); ring bonds
+(types 1, 2), ring angles (types 1, 2) and two angles of type 3 between fluid particles that
+share their centre atom 14. data.cells3d has out-of-plane displacements and velocities;
+data.cells2d is the same system in the plane (angle_style plantcell/bend and pair_style
+plantcell/sph need 2d).
 data.cells3d-segment (pair_style plantcell/segment) has the same particles and topology with the
 two rings side by side, flat side to flat side and offset, so that wall particles meet the
 other wall's segments in their middle and at their ends (t = 0 and 1, both segments of a
@@ -39,7 +47,7 @@ import tempfile
 
 import numpy as np
 
-from reference_models import LJ, MASS, Bend, Pectin, Segment, Wall, check_gradient, run
+from reference_models import LJ, MASS, SPH, Bend, Pectin, Segment, Wall, check_gradient, run
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 BOX3 = ((-3.0, 6.6), (-3.5, 3.5), (-3.0, 3.0))
@@ -177,6 +185,16 @@ BEND_CAPTURE = {1: (0.5, "capture"), 2: (0.8, "capture"), 3: (0.3, "capture")}
 # pair plantcell/segment: f0, r0, L; wall-wall only (a ring is a cell's particles of the types
 # the style acts on, so the fluid type must be 'none'). r0: the closest contact at 0.906 r0
 SEGMENT = {(1, 1): (2.0, 0.538, 1.5), (1, 2): None, (2, 2): None}
+# pair plantcell/sph on data.cells2d (units si: fix plantcell/fluid takes si or micro only; the
+# numbers are O(1)): fluid type 2, no wall type (Z = Z0, D/D0 = 1). h0 = 1.2: the two fluid
+# pairs of each cell at S = 0.65 and 0.55, and atoms 14 (cell 1) and 15 (cell 2) at S = 1.93,
+# inside the kernel's support but in different cells (no force)
+SPH_COEFF = dict(rho0=0.8, K=2.0, mu=0.1, h0=1.2)
+SPH_FIX = dict(z0=1.5, turgor=0.5)
+# per fluid atom: mass, rho* (= Z rho: rho/rho0 = 1.03, 0.98, 1.01, 0.97) and the viscosity
+# correction of the step-0 forces; short decimals, exact through a data file (6 digits)
+SPH_STATE = {13: (0.45, 1.236, 1.3), 14: (0.55, 1.176, 0.8), 15: (0.5, 1.212, 1.1),
+             16: (0.6, 1.164, 0.6)}
 LJ_TERMS = {(1, 1): [("repulsive", 1.0, 1.1, None, "same"), ("repulsive", 2.0, 0.9, None, "other")],
             (1, 2): [("repulsive", 0.5, 0.8, None, "same"), ("attractive", 1.0, 0.8, 1.3, "same"),
                      ("repulsive", 0.05, 2.5, None, "other")],
@@ -212,6 +230,24 @@ def write_wall_state(path, s, st, both=True):
             words.append(f"i2_pcwall_key[{slot}] {p} d2_pcwall_L0[{slot}] {L0!r} "
                          f"d2_pcwall_Lt0[{slot}] {Lt0!r}")
         lines.append(" ".join(words))
+    with open(path, "w") as fp:
+        fp.write("\n".join(lines) + "\n")
+
+
+def write_sph_state(path):
+    """set commands for the fluid's per-atom state at step 0 (sph-state.in): masses and rho*
+    where the data file has none (data.cells2d), the viscosity correction also after the
+    harness' read_data (the data file holds the one measured at the end of step 0)"""
+    lines = ["# per-atom state of pair plantcell/sph + fix plantcell/fluid at step 0 for",
+             "# data.cells2d (make_references.py). sph_set (pair-plantcell_sph.yaml):",
+             "# none = read from data.cells2d, which has no PLANTCELL_ATOM section: masses",
+             "# and rho* here; PLANTCELL_ATOM = read from the harness' data file, which has",
+             "# them (exact, short decimals) and the correction measured at the end of step 0,",
+             "# not the one the step-0 forces used: that is set again."]
+    sets = [f'"set atom {a} mass {m!r} d_pc_rhostar {r!r}"' for a, (m, r, _) in SPH_STATE.items()]
+    lines.append('if "${sph_set} == none" then &')
+    lines += [f"  {s} &" for s in sets[:-1]] + [f"  {sets[-1]}"]
+    lines += [f"set atom {a} d_pc_visc {c!r}" for a, (_, _, c) in SPH_STATE.items()]
     with open(path, "w") as fp:
         fp.write("\n".join(lines) + "\n")
 
@@ -325,6 +361,40 @@ def cases():
                "that stage)"],
         source="numpy: doc/pair_plantcell_segment.rst (eqn 23 on the distance to the nearest "
                "point of each segment), velocity Verlet")
+    sph_model = SPH(s2, SPH_COEFF, 2, SPH_FIX["z0"], SPH_FIX["turgor"], SPH_STATE)
+    out["pair-plantcell_sph"] = dict(
+        kind="pair", style="plantcell/sph", system=s2, model=sph_model,
+        coeff=["1 1 none", "1 2 none",
+               "2 2 " + " ".join(repr(SPH_COEFF[k]) for k in ("rho0", "K", "mu", "h0"))],
+        prerequisites=["atom angle", "pair plantcell/sph", "fix plantcell/fluid"],
+        pre=["variable tested index pair", "variable cells index 2d", "dimension 2",
+             "variable units index si"],
+        # what the pair needs, in every stage (the harness re-runs post_commands after
+        # read_restart and read_data): ghost velocities, a skin for the fix's motion check (the
+        # si default is 1 mm) and fix plantcell/fluid. sph_set: PLANTCELL_ATOM not yet defined =
+        # after read_restart (which restores the state exactly; the fix swaps in the saved
+        # state of the step-0 force evaluation), else the data_fix of in.cells: none (init
+        # stages) or PLANTCELL_ATOM (the data-file stage)
+        post=["comm_modify vel yes", "neighbor 0.3 bin",
+              'if "$(is_defined(fix,PLANTCELL_ATOM))" then "variable sph_set string ${data_fix}" '
+              'else "variable sph_set string restart"',
+              f"fix fluid all plantcell/fluid fluid 2 height {SPH_FIX['z0']!r} "
+              f"turgor {SPH_FIX['turgor']!r}",
+              'if "${sph_set} != restart" then "include ${input_dir}/sph-state.in"'],
+        extract=["rho0 2", "K 2", "mu 2", "h0 2"], skip=[], energy=False,
+        skip_newer=(["single"], "later LAMMPS: create_atoms single in 2-d needs z = 0, "
+                                "the harness' single() puts atoms at z = 0.4"),
+        generated=True,     # references: the harness generator on this case (write mode)
+        notes=["init/run numbers: the harness' generator (test_pair_style -g) on the current",
+               "code, checked by make_references.py against reference_models.SPH (numpy, the",
+               "eqns of the docs, rho* and the viscosity correction over the 4 steps).",
+               "post_commands: fix plantcell/fluid in every stage; sph-state.in sets the",
+               "step-0 fluid state (all of it on data.cells2d, the correction after the",
+               "harness' read_data); nothing after read_restart (restored exactly).",
+               "single: the harness' atoms are types 1, 2 in molecules 1, 2, which the style",
+               "never couples: it compares zero forces (passes, checks no SPH force)"],
+        source="harness generator, checked against numpy: doc/pair_plantcell_sph.rst eqns "
+               "(10)-(12), (14), (16), doc/fix_plantcell_fluid.rst")
     return out, s3, s2, st, sseg
 
 
@@ -332,7 +402,7 @@ def cases():
 # YAML in the layout of the harness' generator
 
 EPSILON = {"bond-plantcell_pectin": 5e-14, "pair-plantcell_lj": 5e-13,
-           "pair-plantcell_segment": 5e-13}
+           "pair-plantcell_segment": 5e-13, "pair-plantcell_sph": 5e-13}
 DEFAULT_EPSILON = 2e-13
 
 
@@ -389,11 +459,17 @@ def yaml_text(name, c, init, final, version):
 
 def stock_reference(name, c, harness, version):
     """run the stock style through the harness generator; returns init and run tuples"""
-    import yaml
     stock = c["stock"]
+    spec = dict(c, style=stock["style"], coeff=stock["coeff"],
+                prerequisites=["atom angle", stock["prerequisite"]])
+    return generated_reference(name, spec, harness, version)
+
+
+def generated_reference(name, spec, harness, version):
+    """the harness generator (test_<kind>_style -g) on the case spec; init and run tuples"""
+    import yaml
+    c = spec
     with tempfile.TemporaryDirectory() as tmp:
-        spec = dict(c, style=stock["style"], coeff=stock["coeff"],
-                    prerequisites=["atom angle", stock["prerequisite"]])
         dummy = (0.0, np.zeros_like(c["system"]["x"]), np.zeros(6))
         src = os.path.join(tmp, "stock.yaml")
         with open(src, "w") as fp:
@@ -411,8 +487,9 @@ def stock_reference(name, c, harness, version):
     def stress(text):
         return np.array(list(map(float, text.split())))
 
-    init = (float(g["init_energy"]), forces(g["init_forces"]), stress(g["init_stress"]))
-    final = (float(g["run_energy"]), forces(g["run_forces"]), stress(g["run_stress"]))
+    ek = "vdwl" if c["kind"] == "pair" else "energy"
+    init = (float(g[f"init_{ek}"]), forces(g["init_forces"]), stress(g["init_stress"]))
+    final = (float(g[f"run_{ek}"]), forces(g["run_forces"]), stress(g["run_stress"]))
     return init, final
 
 
@@ -457,13 +534,23 @@ def main():
         write_data(os.path.join(HERE, "data.cells3d-segment"), sseg)
         write_wall_state(os.path.join(HERE, "wall-state.in"), s3, st)
         write_wall_state(os.path.join(HERE, "wall-state-owner.in"), s3, st, both=False)
+        write_sph_state(os.path.join(HERE, "sph-state.in"))
 
     bad = 0
+    if args.mode == "check" and "pair-plantcell_sph" in all_cases:
+        # the fluid state that pair-plantcell_sph.yaml includes: as SPH_STATE writes it
+        with tempfile.TemporaryDirectory() as tmp:
+            write_sph_state(os.path.join(tmp, "sph-state.in"))
+            same = open(os.path.join(tmp, "sph-state.in")).read() == \
+                open(os.path.join(HERE, "sph-state.in")).read()
+        bad += not same
+        print(f"sph-state.in vs SPH_STATE: {'ok' if same else 'MISMATCH'}")
     for name, c in all_cases.items():
         import copy
-        gerr = check_gradient(c["model"], c["system"]["x"])
-        assert gerr < 1e-6, f"{name}: forces are not the gradient of the energy ({gerr:g})"
-        print(f"{name}: analytic forces vs central differences of the energy: {gerr:.1e}")
+        if c.get("energy", True):
+            gerr = check_gradient(c["model"], c["system"]["x"])
+            assert gerr < 1e-6, f"{name}: forces are not the gradient of the energy ({gerr:g})"
+            print(f"{name}: analytic forces vs central differences of the energy: {gerr:.1e}")
         if hasattr(c["model"], "closest"):
             # pair plantcell/segment refuses a contact closer than 0.9 r0 at a run's first step
             # (the harness starts every stage from these positions)
@@ -471,7 +558,25 @@ def main():
             ncon = len(c["model"].contacts(c["system"]["x"]))
             print(f"{name}: {ncon} contacts at step 0, the closest at {close:.4f} r0")
             assert 0.9 < close < 1.0, close
-        init, final = run(copy.deepcopy(c["model"]), c["system"])
+        if hasattr(c["model"], "run"):      # a model with its own integrator (pair sph)
+            init, final = copy.deepcopy(c["model"]).run(c["system"])
+            mom = max(np.abs(init[1].sum(axis=0)).max(), np.abs(final[1].sum(axis=0)).max())
+            print(f"{name}: no energy; numpy forces sum to {mom:.1e} (third law)")
+            assert mom < 1e-12 * np.abs(init[1]).max()
+        else:
+            init, final = run(copy.deepcopy(c["model"]), c["system"])
+        if "generated" in c and args.mode == "write":
+            # the references come from the harness generator on the current code; the numpy
+            # model must agree with them (check mode compares the YAML with the model alone)
+            if not args.harness:
+                sys.exit(f"{name}: needs --harness (its references come from the harness)")
+            g_init, g_final = generated_reference(name, c, args.harness, version)
+            dev = max(compare(init[0], g_init[0]), compare(init[1], g_init[1]),
+                      compare(init[2], g_init[2]), compare(final[0], g_final[0]),
+                      compare(final[1], g_final[1]), compare(final[2], g_final[2]))
+            print(f"{name}: numpy model vs harness generator: max rel. deviation {dev:.2e}")
+            assert dev <= EPSILON.get(name, DEFAULT_EPSILON), dev
+            init, final = g_init, g_final
         if "stock" in c:
             if not args.harness:
                 sys.exit(f"{name}: needs --harness (the stock reference runs the harness)")

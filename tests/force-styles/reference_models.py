@@ -304,6 +304,102 @@ class Segment:
         return E, F, W
 
 
+class SPH:
+    """doc/pair_plantcell_sph.rst, eqns (10)-(12), (14), (16), and the integration of
+    doc/fix_plantcell_fluid.rst (rho* in two velocity Verlet half steps with the rates of the old
+    and new positions), for a system without a wall type in fix plantcell/fluid (Z = Z0 and
+    D/D0 = 1 in every cell, so h = h0). Only fluid pairs of one cell (molecule) interact. state:
+    per fluid atom (ID) mass, rho* and the viscosity correction c that the step-0 forces use
+    ('viscosity corrected': c_ij = (c_i + c_j)/2, each step's c_i = -2/tr M_i bounded to
+    [0.5, 2], measured at the previous force evaluation, tr M_i = sum_j V_j r dW/dr with the
+    2-d volume V = m/rho*). No potential energy (the style tallies none)."""
+
+    # eqn (12): W = 15/(7 pi h^2) P(S), P(S) = 2/3 - 9/8 S^2 + 19/24 S^3 - 5/32 S^4, S = r/h <= 2
+    POLY = np.array([2.0 / 3.0, 0.0, -9.0 / 8.0, 19.0 / 24.0, -5.0 / 32.0])
+    DPOLY = np.polynomial.polynomial.polyder(POLY)
+
+    def __init__(self, s, coeff, fluid_type, z0, turgor, state, corrected=True):
+        self.s, self.c, self.ft, self.z0, self.pt = s, coeff, fluid_type, z0, turgor
+        self.state, self.corrected = state, corrected
+        n = len(s["x"])
+        self.fluid = [i for i in range(n) if s["type"][i] == fluid_type]
+        self.m = np.array([state[i + 1][0] if i in self.fluid else MASS[s["type"][i]]
+                           for i in range(n)])
+
+    def dwdr(self, r):
+        h = self.c["h0"]
+        S = r / h
+        if S >= 2.0:
+            return 0.0
+        return 15.0 / (7.0 * math.pi * h * h) * np.polynomial.polynomial.polyval(S, self.DPOLY) / h
+
+    def pressure(self, rho):
+        c = self.c
+        return self.pt + c["K"] * ((rho / c["rho0"]) ** 7 - 1.0)
+
+    def forces(self, x, v, rhostar, corr):
+        """forces, d rho*/dt, tr M and the virial [xx yy zz xy xz yz] (sum over pairs of
+        (x_i - x_j) (x) F_i, as LAMMPS tallies a pair)"""
+        s, c, Z = self.s, self.c, self.z0
+        F, D, trM, W = np.zeros_like(x), np.zeros(len(x)), np.zeros(len(x)), np.zeros(6)
+        for a, i in enumerate(self.fluid):
+            for j in self.fluid[a + 1:]:
+                if s["mol"][i] != s["mol"][j]:
+                    continue           # cells never interact
+                d = minimg(x[i] - x[j], s["box"])
+                r = np.linalg.norm(d)
+                g = self.dwdr(r) * d / r                       # grad_i W
+                if not g.any():
+                    continue
+                mi, mj = self.m[i], self.m[j]
+                rho_i, rho_j = rhostar[i] / Z, rhostar[j] / Z  # eqn (15): rho = rho*/Z
+                fp = -mi * mj * (self.pressure(rho_i) / rho_i ** 2 +
+                                 self.pressure(rho_j) / rho_j ** 2) / Z * g        # eqn (10)
+                vij = v[i] - v[j]
+                fv = (mi * mj * 2.0 * c["mu"] * vij / (rho_i * rho_j) / Z *
+                      self.dwdr(r) / r)                                            # eqn (11)
+                if self.corrected:
+                    fv = fv * 0.5 * (corr[i] + corr[j])
+                fi = fp + fv
+                F[i] += fi
+                F[j] -= fi
+                virial_add(W, d, fi)
+                D[i] += mj * np.dot(vij, g)                     # eqn (16)
+                D[j] += mi * np.dot(-vij, -g)
+                trM[i] += mj / rhostar[j] * r * self.dwdr(r)
+                trM[j] += mi / rhostar[i] * r * self.dwdr(r)
+        return F, D, trM, W
+
+    @staticmethod
+    def correction(trM):
+        assert (trM < 0.0).all(), trM      # every fluid particle here has a neighbour
+        return np.clip(-2.0 / trM, 0.5, 2.0)
+
+    def run(self, s):
+        """init (step 0) and after NSTEPS steps of fix nve + fix plantcell/fluid: per step rho*
+        += dt/2 D and velocity Verlet's first half, the forces (half-step velocities, the
+        correction measured at the previous evaluation), rho* += dt/2 D and the second half"""
+        x, v = s["x"].copy(), s["v"].copy()
+        m = self.m[:, None]
+        rho = np.zeros(len(x))
+        corr = np.ones(len(x))
+        for i in self.fluid:
+            rho[i], corr[i] = self.state[i + 1][1], self.state[i + 1][2]
+        F, D, trM, W = self.forces(x, v, rho, corr)
+        init = (0.0, F.copy(), W)
+        fl = self.fluid
+        dtf = 0.5 * DT
+        for _ in range(NSTEPS):
+            corr[fl] = self.correction(trM[fl])
+            rho = rho + dtf * D
+            v = v + dtf * F / m
+            x = x + DT * v
+            F, D, trM, W = self.forces(x, v, rho, corr)
+            rho = rho + dtf * D
+            v = v + dtf * F / m
+        return init, (0.0, F, W)
+
+
 def check_gradient(model, x, h=1e-6):
     """central differences of the energy vs the analytic forces, at zero velocity (no damping);
     captured per-bond/per-angle state is taken at x first and then kept"""
