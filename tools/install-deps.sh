@@ -7,6 +7,7 @@ PKGS=(
   build-essential cmake pkg-config ca-certificates xz-utils dpkg-dev
   openmpi-bin libopenmpi-dev
   python3 python3-dev python3-numpy python3-pytest python3-matplotlib python3-yaml
+  python3-scipy python3-skimage
   libeigen3-dev googletest libgtest-dev libyaml-dev
   libpng-dev zlib1g-dev
 )

@@ -19,7 +19,14 @@ def pectin_bonds_per_side(tissue):
     return int(round(tissue.side / tissue.spacing)) + 1
 
 
-def write_coefficients(tissue, path, formulation="length", contact="particle"):
+def _longest_wall_element(tissue):
+    """The longest wall bond (type 1) of a tissue, in metres."""
+    p = tissue.positions
+    return max(float(((p[a - 1] - p[b - 1]) ** 2).sum()) ** 0.5
+               for t, a, b in tissue.bonds if t == 1)
+
+
+def write_coefficients(tissue, path, formulation="length", contact=None):
     """Write the LAMMPS include that matches the data file.
 
     It holds the geometry-dependent values and every coefficient line; the physical values
@@ -30,9 +37,10 @@ def write_coefficients(tissue, path, formulation="length", contact="particle"):
     not the model. The per-element coefficients are the parameter file's per-length values
     divided by this tissue's wall spacing L0 (damping gamma, eqn 4; bending k_b, eqn 7;
     contraction k_wc, eqn 8); the pectin layer's stiffness per unit length of shared wall is
-    spread over the bonds of each side (eqn 22). The wall-fluid contact is the repulsion
-    alone (eqn 5): it holds the fluid in; the attraction F^a (eqn 6), which pulls the dried
-    wall into a zig-zag of wavelength 2 L0, is left out. The cell-cell contact is the
+    spread over the bonds of each side (eqn 22; an irregular tissue, whose ``pectin_share`` is
+    set, gives every bond the same share of the shared wall). The wall-fluid contact is the
+    repulsion alone (eqn 5): it holds the fluid in; the attraction F^a (eqn 6), which pulls
+    the dried wall into a zig-zag of wavelength 2 L0, is left out. The cell-cell contact is the
     paper's (eqn 23): range T_p/2, at least 0.65 L0 so that no wall particle fits between two
     of the other wall. (With fewer than 42 wall particles per cell, L0 > T_p/1.3 puts the
     pectin partners inside that range: such tissues stop at once, "the cells start in
@@ -55,23 +63,41 @@ def write_coefficients(tissue, path, formulation="length", contact="particle"):
     spacing L0, so the wall-fluid and wall-wall strengths scale with (L0/L0_ref)^2 and the
     cell-cell strength (range fixed) with L0/L0_ref.
     """
+    share = getattr(tissue, "pectin_share", None)
+    if contact is None:      # the default: particles for hexagons, segments for irregular walls
+        contact = "particle" if share is None else "segment"
     if contact not in CONTACTS:
         raise BuildError("contact", f"contact must be one of {', '.join(CONTACTS)}, got {contact!r}")
     if formulation not in FORMULATIONS:
         raise BuildError("formulation", f"formulation must be one of {', '.join(FORMULATIONS)}, "
                                         f"got {formulation!r}")
     s = tissue.spacing
-    nps = pectin_bonds_per_side(tissue)
+    # the longest wall element: L0 for hexagons; an irregular tissue's wall spacing varies
+    # (0.5-1.5 s), and the contact ranges and the segment search must cover its longest one
+    lmax = s if share is None else _longest_wall_element(tissue)
+    if share is not None and contact == "particle" and 0.65 * lmax >= tissue.pectin_gap:
+        raise BuildError("contact", f"an irregular tissue's wall elements are up to {lmax:.3g} m "
+                         f"long: the particle contact's range 0.65 x that reaches the pectin "
+                         f"partners {tissue.pectin_gap:.3g} m apart (the cells would start in "
+                         f"contact); use contact 'segment' (its default), got 'particle'")
+    if share is None:
+        nps = pectin_bonds_per_side(tissue)
+        pectin = f"""# eqn (22): k_pectin per unit length of shared wall x side length, over the side's {nps} bonds
+variable pc_k_pectin_e equal v_pc_k_pectin_L*{tissue.side!r}/{nps}
+"""
+    else:
+        # irregular cells: the faces' shared wall over all their pectin bonds
+        pectin = f"""# eqn (22): k_pectin per unit length of shared wall x the shared wall per pectin bond (m)
+variable pc_k_pectin_e equal v_pc_k_pectin_L*{share!r}
+"""
     if formulation == "length":
         laws = f"""# formulation 'length': wall laws per unit wall length, per element = per length / L0
 variable pc_gamma_e    equal v_pc_gamma_L/v_pc_spacing    # N s/m, eqn (4) dashpot per element
 variable pc_k_b_e      equal v_pc_k_b_L/v_pc_spacing      # N m,   eqn (7) moment per joint
 variable pc_k_wc_e     equal v_pc_k_wc_L/v_pc_spacing     # N/m,   eqn (8) per element
-# eqn (22): k_pectin per unit length of shared wall x side length, over the side's {nps} bonds
-variable pc_k_pectin_e equal v_pc_k_pectin_L*{tissue.side!r}/{nps}
-# cell-cell r0 = T_p/2 (eqn 23), but never below 0.65 L0: a wall particle must not fit through
+{pectin}# cell-cell r0 = T_p/2 (eqn 23), but never below 0.65 L0: a wall particle must not fit through
 # the gap between two particles of the other wall (coarse walls, L0 > T_p/1.3)
-variable pc_r0_c       equal {max(0.5 * tissue.pectin_gap, 0.65 * s)!r}
+variable pc_r0_c       equal {max(0.5 * tissue.pectin_gap, 0.65 * lmax)!r}
 """
         wall_fluid = "repulsive ${pc_f0_rf_L} ${pc_spacing} cells same"
     else:
@@ -82,7 +108,7 @@ variable pc_k_wc_e     equal v_pc_k_wc
 variable pc_k_pectin_e equal v_pc_k_pectin
 # cell-cell r0 = T_p/2 (eqn 23), but never below 0.65 L0: a wall particle must not fit through
 # the gap between two particles of the other wall (coarse walls, L0 > T_p/1.3)
-variable pc_r0_c       equal {max(0.5 * tissue.pectin_gap, 0.65 * s)!r}
+variable pc_r0_c       equal {max(0.5 * tissue.pectin_gap, 0.65 * lmax)!r}
 variable pc_f0_a_L     equal v_pc_f0_a*v_pc_scale^2
 variable pc_rc_a       equal v_pc_spacing*v_pc_rc_a_ratio
 """
@@ -92,7 +118,7 @@ variable pc_rc_a       equal v_pc_spacing*v_pc_rc_a_ratio
         # range T_p/2 at every spacing; segments searched up to 1.5 L0 (the wall bond's bound)
         cell_cell = ("pair_coeff 1 1 plantcell/lj repulsive ${pc_f0_rw_L} ${pc_r0_w} cells same\n"
                      f"pair_coeff 1 1 plantcell/segment ${{pc_f0_c_L}} {0.5 * tissue.pectin_gap!r} "
-                     f"{1.5 * s!r}")
+                     f"{1.5 * lmax!r}")
     else:
         cell_cell = ("pair_coeff 1 1 plantcell/lj repulsive ${pc_f0_rw_L} ${pc_r0_w} cells same "
                      "repulsive ${pc_f0_c_L} ${pc_r0_c} cells other")

@@ -73,6 +73,13 @@ class Tissue:
     centres: np.ndarray            # (ncell, 2)
     rings: dict = field(default_factory=dict)   # cell ID -> ring index (0 = centre)
     pectin_gap: float = 8e-6       # T_p
+    # irregular tissues (plantcell.irregular), None for hexagons: metres of shared wall per
+    # pectin bond (the include's pectin stiffness per bond), each cell's outline (its polygon
+    # with its half of the pectin layer), the area of the tissue's disc, achieved statistics
+    pectin_share: float = None
+    outlines: list = None
+    region_area: float = None
+    stats: dict = None
 
     @property
     def ncell(self):

@@ -1,6 +1,9 @@
 """The command line of the tissue builder, ``python3 -m plantcell.tissue``: checks its
 arguments (bounds, a writable --out) before any work, prints the size and memory of a large
 tissue first, and writes the data file and its include (:mod:`plantcell.coefficients`).
+Hexagonal tissues (--rings, --slab; :mod:`plantcell.tissue`) or irregular ones (--voronoi N
+and its options --seed, --regularity or --area-cv, --elongation, --orientation, --spaces;
+:mod:`plantcell.irregular`).
 """
 
 import argparse
@@ -8,6 +11,7 @@ import re
 import sys
 
 from . import cli
+from . import irregular
 from .coefficients import CONTACTS, FORMULATIONS, write_coefficients
 from .tissue import (ESTIMATE_ABOVE, MAX_N_WALL, MAX_PARTICLES, MAX_RINGS, BuildError, build,
                      estimate, write_data)
@@ -28,7 +32,13 @@ def _available_memory():
 _OPTION = {"rings": "--rings", "diameter": "--diameter", "n_wall": "--n-wall",
            "clearance": "--clearance", "pectin_gap": "--pectin-gap", "voids": "--voids",
            "formulation": "--formulation", "contact": "--contact", "sph_cells": "--sph-cells",
-           "slab": "--slab"}
+           "slab": "--slab", "cells": "--voronoi", "seed": "--seed", "regularity": "--regularity",
+           "area_cv": "--area-cv", "elongation": "--elongation", "orientation": "--orientation",
+           "spaces": "--spaces"}
+
+# the options of an irregular tissue (--voronoi) and their defaults
+_IRREGULAR = {"seed": 1, "regularity": 4.0, "area_cv": None, "elongation": 1.0,
+              "orientation": 0.0, "spaces": 0.0}
 
 
 _VOID_INDEX = cli.integer(name="void index")
@@ -49,7 +59,9 @@ def _slab(text):
 
 
 def main(argv=None):
-    ap = cli.Parser("tissue", description="Build a hexagonal PLANTCELL tissue (SI units).",
+    ap = cli.Parser("tissue", description="Build a PLANTCELL tissue (SI units): hexagonal "
+                    "cells in rings (--rings) or a slab (--slab), or irregular cells from a "
+                    "Voronoi tessellation (--voronoi).",
                     epilog="Bad input gives one line on stderr and exit status 2. Above "
                            f"{ESTIMATE_ABOVE:,} particles the size and memory are printed "
                            f"before building; more than {MAX_PARTICLES:,} particles (or more "
@@ -59,8 +71,11 @@ def main(argv=None):
                          f"(0-{MAX_RINGS})")
     ap.add_argument("--diameter", type=cli.positive("diameter"), default=150e-6,
                     help="D0 in m (default 150e-6)")
-    ap.add_argument("--n-wall", type=cli.integer(6, MAX_N_WALL, multiple_of=6, name="n_wall"),
-                    default=96, help=f"wall particles per cell (multiple of 6, 6-{MAX_N_WALL})")
+    # checked after parsing: a multiple of 6 for hexagons, any for --voronoi
+    ap.add_argument("--n-wall", default="96",
+                    help=f"wall particles per cell (multiple of 6, 6-{MAX_N_WALL}; with "
+                         f"--voronoi the mean per cell, 6-{MAX_N_WALL}: the wall spacing is the "
+                         "mean wall perimeter over it)")
     ap.add_argument("--clearance", type=cli.positive("clearance"), default=0.95,
                     help="smallest fluid-wall particle distance in spacings (default 0.95; "
                          "> 0, and at most about 1.5 fit)")
@@ -72,15 +87,45 @@ def main(argv=None):
                     help="wall and contact laws: 'length' (default), per unit wall length, "
                          "the same model at every resolution; 'paper', Table 1's "
                          "per-element values (the paper's numbers at 96 wall particles)")
-    ap.add_argument("--contact", choices=CONTACTS, default="particle",
-                    help="cell-cell contact: 'particle' (default), between wall particles; "
-                         "'segment', a wall particle against the other cell's wall segments "
-                         "(range T_p/2 at any resolution; needed below 42 wall particles per "
-                         "cell in tissues; the deck adds pair plantcell/segment)")
+    ap.add_argument("--contact", choices=CONTACTS, default=None,
+                    help="cell-cell contact: 'particle' (the default for hexagons), between "
+                         "wall particles; 'segment' (the default for --voronoi), a wall "
+                         "particle against the other cell's wall segments (range T_p/2 at any "
+                         "resolution; needed below 42 wall particles per cell in hexagonal "
+                         "tissues and for irregular walls, whose elements vary in length; the "
+                         "deck adds pair plantcell/segment)")
     ap.add_argument("--slab", type=_slab, default=None, metavar="COLSxROWS",
                     help="a rectangular slab of COLS x ROWS cells instead of rings (e.g. 40x25; "
                          "--voids index its cells row by row from the lower left; internal "
                          "cells: those off its border)")
+    g = ap.add_argument_group("irregular tissue (--voronoi)")
+    g.add_argument("--voronoi", type=cli.integer(1, irregular.MAX_CELLS, name="voronoi"),
+                   default=None, metavar="N",
+                   help="N irregular cells from a Voronoi tessellation of a disc instead of "
+                        "rings (mean cell area pi D0^2/4 inside the walls; cell 1 the centre "
+                        "one, IDs outwards; internal cells: those off the disc's border; "
+                        f"1-{irregular.MAX_CELLS:,})")
+    g.add_argument("--seed", type=cli.integer(0, 2 ** 63 - 1, name="seed"), default=None,
+                   help="seed of the random seeds: the same seed, the same tissue (default 1)")
+    g.add_argument("--regularity", type=cli.real(0.0, irregular.MAX_REGULARITY, name="regularity"),
+                   default=None, metavar="K",
+                   help="Lloyd iterations: 0 a Poisson-Voronoi tissue (wide spread of sizes), "
+                        "4 (default) moderately, 20 nearly regular; a fraction is a partial step")
+    g.add_argument("--area-cv", type=cli.real(0.0, 1.0, lo_open=True, hi_open=True, name="area_cv"),
+                   default=None, metavar="CV",
+                   help="instead of --regularity: the coefficient of variation of the internal "
+                        "cells' areas to reach (the regularity is searched)")
+    g.add_argument("--elongation", type=cli.real(1.0, irregular.MAX_ELONGATION, name="elongation"),
+                   default=None, metavar="E",
+                   help="stretch of the tessellation: regular cells get a major/minor axis ratio "
+                        f"E along --orientation (1-{irregular.MAX_ELONGATION:g}, default 1)")
+    g.add_argument("--orientation", type=cli.real(name="orientation"), default=None, metavar="DEG",
+                   help="direction of the elongation, degrees from x (default 0)")
+    g.add_argument("--spaces", type=cli.real(0.0, irregular.MAX_SPACES, hi_open=True, name="spaces"),
+                   default=None, metavar="F",
+                   help="area fraction of the disc in intercellular spaces: the junctions of "
+                        "three or more cells cut off (0 default, below "
+                        f"{irregular.MAX_SPACES:g})")
     ap.add_argument("--fluid", choices=("sph", "coarse"), default="sph",
                     help="the cells' fluid: 'sph' (default), particles in every cell; "
                          "'coarse', none (fix plantcell/coarse: one fluid mass per cell) but "
@@ -96,6 +141,19 @@ def main(argv=None):
                     help=f"build even above {MAX_PARTICLES:,} particles or the available memory")
     args = ap.parse_args(argv)
     args.voids = [v for v in args.voids if v is not None]
+    n_wall_type = (cli.integer(6, MAX_N_WALL, name="n_wall") if args.voronoi is not None else
+                   cli.integer(6, MAX_N_WALL, multiple_of=6, name="n_wall"))
+    try:
+        args.n_wall = n_wall_type(args.n_wall)
+    except argparse.ArgumentTypeError as err:
+        ap.fail("--n-wall", str(err))
+    if args.voronoi is not None:
+        return _irregular(ap, args)
+    for name in _IRREGULAR:
+        if getattr(args, name) is not None:
+            option = _OPTION[name]
+            ap.fail(option, f"{option} is an option of an irregular tissue: needs --voronoi N",
+                    getattr(args, name))
     coeffs = args.out + ".coeffs"
     why = cli.check_writable(coeffs)
     if why:
@@ -138,6 +196,69 @@ def main(argv=None):
         ap.fail("--out", f"cannot write {err.filename or args.out} ({err.strerror or err})", args.out)
     print(f"{args.out}: {t.ncell} cells, {len(t.positions)} atoms "
           f"({t.count(1)} wall, {t.count(2)} fluid), {len(t.bonds)} bonds, {len(t.angles)} angles")
+    return 0
+
+
+def _irregular(ap, args):
+    """The rest of main() for --voronoi: checks, estimate, build, write, summary."""
+    if args.rings or args.slab is not None:
+        ap.fail("--voronoi", "an irregular tissue has no rings or slab: give --voronoi alone",
+                f"--voronoi {args.voronoi} " + (f"--rings {args.rings}" if args.rings else
+                                                 "--slab {}x{}".format(*args.slab)))
+    if args.regularity is not None and args.area_cv is not None:
+        ap.fail("--area-cv", "give --regularity or --area-cv, not both", args.area_cv)
+    opts = {name: (_IRREGULAR[name] if getattr(args, name) is None else getattr(args, name))
+            for name in _IRREGULAR}
+    coeffs = args.out + ".coeffs"
+    why = cli.check_writable(coeffs)
+    if why:
+        ap.fail("--out", f"the include {coeffs}: {why}", args.out)
+    if args.sph_cells and args.fluid != "coarse":
+        ap.fail("--sph-cells", "--sph-cells needs --fluid coarse (with --fluid sph every cell "
+                "has fluid particles)", args.sph_cells[0])
+    sph_cells = None if args.fluid == "sph" else args.sph_cells
+    params = dict(opts, diameter=args.diameter, n_wall=args.n_wall, clearance=args.clearance,
+                  pectin_gap=args.pectin_gap, voids=args.voids)
+    try:
+        irregular.check_irregular(args.voronoi, **params)
+        ncell = args.voronoi - len(set(args.voids))
+        bad = sorted(c for c in set(args.sph_cells) if not 1 <= c <= ncell)
+        if bad:
+            ap.fail("--sph-cells", f"SPH cell {bad[0]} outside 1-{ncell} (molecule IDs, 1 = "
+                                   "the centre cell)", bad[0])
+        size = irregular.estimate_irregular(args.voronoi, args.n_wall, args.diameter,
+                                            args.clearance, sph_cells, args.voids)
+    except BuildError as err:
+        ap.fail(_OPTION[err.parameter], str(err))
+    if args.estimate or size.particles > ESTIMATE_ABOVE:
+        print(f"{args.out}: about {size.describe()}", flush=True)
+    if args.estimate:
+        return 0
+    free = _available_memory()
+    if not args.force:
+        if size.particles > MAX_PARTICLES:
+            ap.fail("--voronoi", f"{args.voronoi:,} cells of about {args.n_wall} wall particles "
+                    f"make about {size.particles:,} particles, more than the limit of "
+                    f"{MAX_PARTICLES:,} (--force builds it anyway)", args.voronoi)
+        if free is not None and size.builder_bytes > free:
+            ap.fail("--voronoi", f"building about {size.particles:,} particles needs about "
+                    f"{size.builder_bytes / 1024 ** 2:,.0f} MiB, more than the "
+                    f"{free / 1024 ** 2:,.0f} MiB available (--force builds it anyway)",
+                    args.voronoi)
+    try:
+        t = irregular.build_irregular(args.voronoi, sph_cells=sph_cells, **params)
+        write_coefficients(t, coeffs, args.formulation, args.contact)    # checks the contact
+        write_data(t, args.out, title="PLANTCELL irregular tissue")
+    except BuildError as err:
+        ap.fail(_OPTION[err.parameter], str(err))
+    except MemoryError:
+        ap.fail("--voronoi", f"out of memory building about {size.particles:,} particles",
+                args.voronoi)
+    except OSError as err:
+        ap.fail("--out", f"cannot write {err.filename or args.out} ({err.strerror or err})", args.out)
+    print(f"{args.out}: {t.ncell} cells, {len(t.positions)} atoms "
+          f"({t.count(1)} wall, {t.count(2)} fluid), {len(t.bonds)} bonds, {len(t.angles)} angles")
+    print(irregular.summary(t))
     return 0
 
 
