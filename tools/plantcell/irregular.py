@@ -56,7 +56,7 @@ import time
 
 import numpy as np
 
-from .tissue import (BuildError, Size, Tissue, _clear_of, _positive_finite, _sph_cells,
+from .tissue import (BuildError, Size, Tissue, _positive_finite, _sph_cells, fill_clear_of,
                      hexagon_side)
 
 MAX_CELLS = 100_000
@@ -652,31 +652,15 @@ def _fluid(wall, spacing, clearance):
         grid = np.column_stack([gx.ravel(), gy.ravel()]) + c
         depth = np.min(off[None, :] - grid @ nrm.T, axis=1)   # distance inside every edge line
 
-        def clear(margin):
-            inside = depth >= margin
+        def inside(margin):
+            return depth >= margin
+
+        def near(mask):
             # a point at least `limit` inside every edge line is that far from every particle
-            return _clear_of(grid[inside & (depth < limit * (1 + 1e-6))], w, limit)
+            return grid[mask & (depth < limit * (1 + 1e-6))]
 
-        def filled(k):
-            return bool(np.any(depth >= margins[k]))
-
-        if not filled(0):
-            continue
-        last = len(margins) - 1
-        if not filled(last):
-            lo = 0
-            while last - lo > 1:
-                mid = (lo + last) // 2
-                lo, last = (mid, last) if filled(mid) else (lo, mid)
-            last = lo
-        if not clear(margins[last]):
-            continue
-        lo, hi = -1, last
-        while hi - lo > 1:
-            mid = (lo + hi) // 2
-            lo, hi = (lo, mid) if clear(margins[mid]) else (mid, hi)
-        sel = grid[depth >= margins[hi]]
-        if best is None or len(sel) > len(best):
+        sel = fill_clear_of(grid, inside, near, w, limit, margins)
+        if sel is not None and (best is None or len(sel) > len(best)):
             best = sel
     return best if best is not None else np.zeros((0, 2))
 

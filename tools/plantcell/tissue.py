@@ -168,39 +168,50 @@ def fluid_points(side, spacing, centre=(0.0, 0.0), clearance=0.95, wall=None):
         reach = np.max((grid - np.asarray(centre)) @ normals.T, axis=1)
         margins = np.linspace(0.0, 1.5, 151) * spacing
 
-        def clear(margin):
-            inside = reach <= apothem - margin
+        def inside(margin):
+            return reach <= apothem - margin
+
+        def near(mask):
             # a point inside, at least `limit` from the hexagon's lines, is that far from every
             # wall particle on or outside them: only the band along the wall is measured
-            near = grid[inside & (apothem - reach < limit + 2 * tol)] if on_lines else grid[inside]
-            return _clear_of(near, wall, limit)
+            return grid[mask & (apothem - reach < limit + 2 * tol)] if on_lines else grid[mask]
 
-        # the smallest margin whose (non-empty) grid keeps clear of the wall: a larger margin
-        # keeps a subset of the points, so both tests are monotonic and bisection finds it
-        def filled(k):
-            return bool(np.any(reach <= apothem - margins[k]))
-
-        if not filled(0):
-            continue
-        last = len(margins) - 1               # the last margin with points
-        if not filled(last):
-            lo = 0
-            while last - lo > 1:
-                mid = (lo + last) // 2
-                lo, last = (mid, last) if filled(mid) else (lo, mid)
-            last = lo
-        if not clear(margins[last]):
-            continue
-        lo, hi = -1, last                      # first clear margin in (lo, hi]
-        while hi - lo > 1:
-            mid = (lo + hi) // 2
-            lo, hi = (lo, mid) if clear(margins[mid]) else (mid, hi)
-        sel = grid[reach <= apothem - margins[hi]]
-        if best is None or len(sel) > len(best):
+        sel = fill_clear_of(grid, inside, near, wall, limit, margins)
+        if sel is not None and (best is None or len(sel) > len(best)):
             best = sel
     if best is None:
         raise BuildError("clearance", f"no fluid grid keeps {clearance} spacings from the wall")
     return best
+
+
+def fill_clear_of(grid, inside, near, wall, limit, margins):
+    """The grid points inside the cell at the smallest of ``margins`` from its wall lines that
+    keeps every point ``limit`` from every wall particle, or None if none does. ``inside(m)``:
+    the mask of the points at least m inside; ``near(mask)``: the points of a mask that need
+    measuring. A larger margin keeps a subset of the points, so both tests are monotonic and
+    bisection finds it (the hexagonal and the irregular builder's fluid)."""
+    def clear(margin):
+        return _clear_of(near(inside(margin)), wall, limit)
+
+    def filled(k):
+        return bool(np.any(inside(margins[k])))
+
+    if not filled(0):
+        return None
+    last = len(margins) - 1               # the last margin with points
+    if not filled(last):
+        lo = 0
+        while last - lo > 1:
+            mid = (lo + last) // 2
+            lo, last = (mid, last) if filled(mid) else (lo, mid)
+        last = lo
+    if not clear(margins[last]):
+        return None
+    lo, hi = -1, last                      # first clear margin in (lo, hi]
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        lo, hi = (lo, mid) if clear(margins[mid]) else (mid, hi)
+    return grid[inside(margins[hi])]
 
 
 def _clear_of(points, wall, limit, chunk=1_000_000):

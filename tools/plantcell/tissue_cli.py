@@ -44,6 +44,25 @@ _IRREGULAR = {"seed": 1, "regularity": 4.0, "area_cv": None, "elongation": 1.0,
 _VOID_INDEX = cli.integer(name="void index")
 
 
+def _size_first(ap, args, size, option, value, too_many):
+    """Before building: the size and memory estimate printed when asked (--estimate) or when
+    the tissue is large; exit 2 naming ``option`` above the particle limit (``too_many``) or
+    the memory available, unless --force. True when only the estimate was asked for."""
+    if args.estimate or size.particles > ESTIMATE_ABOVE:
+        print(f"{args.out}: about {size.describe()}", flush=True)
+    if args.estimate:
+        return True
+    free = _available_memory()
+    if not args.force:
+        if size.particles > MAX_PARTICLES:
+            ap.fail(option, too_many, value)
+        if free is not None and size.builder_bytes > free:
+            ap.fail(option, f"building {size.particles:,} particles needs about "
+                    f"{size.builder_bytes / 1024 ** 2:,.0f} MiB, more than the "
+                    f"{free / 1024 ** 2:,.0f} MiB available (--force builds it anyway)", value)
+    return False
+
+
 def _void(text):
     """argparse type of --voids: a cell index, or 'none' (no void: dropped)."""
     return None if text.strip() == "none" else _VOID_INDEX(text)
@@ -167,22 +186,13 @@ def main(argv=None):
         size = estimate(*params, sph_cells=sph_cells, slab=args.slab)
     except BuildError as err:     # each message quotes the value at fault
         ap.fail(_OPTION[err.parameter], str(err))
-    if args.estimate or size.particles > ESTIMATE_ABOVE:
-        print(f"{args.out}: about {size.describe()}", flush=True)
-    if args.estimate:
+    if _size_first(ap, args, size, "--rings", args.rings,
+                   f"{args.rings} ring(s) of {args.n_wall}-particle cells make "
+                   f"{size.particles:,} particles, more than the limit of {MAX_PARTICLES:,} "
+                   f"(about {size.builder_bytes / 1024 ** 3:,.1f} GiB to build, "
+                   f"{size.lammps_bytes / 1024 ** 3:,.1f} GiB in LAMMPS; --force builds it "
+                   "anyway)"):
         return 0
-    free = _available_memory()
-    if not args.force:
-        if size.particles > MAX_PARTICLES:
-            ap.fail("--rings", f"{args.rings} ring(s) of {args.n_wall}-particle cells make "
-                    f"{size.particles:,} particles, more than the limit of {MAX_PARTICLES:,} "
-                    f"(about {size.builder_bytes / 1024 ** 3:,.1f} GiB to build, "
-                    f"{size.lammps_bytes / 1024 ** 3:,.1f} GiB in LAMMPS; --force builds it "
-                    "anyway)", args.rings)
-        if free is not None and size.builder_bytes > free:
-            ap.fail("--rings", f"building {size.particles:,} particles needs about "
-                    f"{size.builder_bytes / 1024 ** 2:,.0f} MiB, more than the "
-                    f"{free / 1024 ** 2:,.0f} MiB available (--force builds it anyway)", args.rings)
     try:
         t = build(*params, sph_cells=sph_cells, slab=args.slab)
         write_data(t, args.out)
@@ -230,21 +240,11 @@ def _irregular(ap, args):
                                             args.clearance, sph_cells, args.voids)
     except BuildError as err:
         ap.fail(_OPTION[err.parameter], str(err))
-    if args.estimate or size.particles > ESTIMATE_ABOVE:
-        print(f"{args.out}: about {size.describe()}", flush=True)
-    if args.estimate:
+    if _size_first(ap, args, size, "--voronoi", args.voronoi,
+                   f"{args.voronoi:,} cells of about {args.n_wall} wall particles make about "
+                   f"{size.particles:,} particles, more than the limit of {MAX_PARTICLES:,} "
+                   "(--force builds it anyway)"):
         return 0
-    free = _available_memory()
-    if not args.force:
-        if size.particles > MAX_PARTICLES:
-            ap.fail("--voronoi", f"{args.voronoi:,} cells of about {args.n_wall} wall particles "
-                    f"make about {size.particles:,} particles, more than the limit of "
-                    f"{MAX_PARTICLES:,} (--force builds it anyway)", args.voronoi)
-        if free is not None and size.builder_bytes > free:
-            ap.fail("--voronoi", f"building about {size.particles:,} particles needs about "
-                    f"{size.builder_bytes / 1024 ** 2:,.0f} MiB, more than the "
-                    f"{free / 1024 ** 2:,.0f} MiB available (--force builds it anyway)",
-                    args.voronoi)
     try:
         t = irregular.build_irregular(args.voronoi, sph_cells=sph_cells, **params)
         write_coefficients(t, coeffs, args.formulation, args.contact)    # checks the contact
