@@ -190,13 +190,14 @@ int FixPlantCellFluid::ncell_grow()
 
 int FixPlantCellFluid::setmask()
 {
-  return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE | END_OF_STEP | MIN_PRE_FORCE;
+  return INITIAL_INTEGRATE | PRE_FORCE | FINAL_INTEGRATE | END_OF_STEP | MIN_PRE_FORCE | POST_RUN;
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixPlantCellFluid::init()
 {
+  registry->clear_failure();    // a failure raised in an earlier run (caught from Python) is done
   const int ncell = ncell_grow();    // cells may have been added since the fix was defined
   int count = 0;
   for (int i = 0; i < modify->nfix; i++)
@@ -334,7 +335,17 @@ void FixPlantCellFluid::pre_force(int /*vflag*/)
 
 void FixPlantCellFluid::min_pre_force(int /*vflag*/)
 {
-  geometry->update(*registry, rhostar(), rho_ref);
+  checks->check_step(geometry->update(*registry, rhostar(), rho_ref), *registry);
+}
+
+/* ----------------------------------------------------------------------
+   a failure a style found in the run's last force evaluation (the next step would have
+   raised it): raised on all ranks before the run is recorded
+------------------------------------------------------------------------- */
+
+void FixPlantCellFluid::post_run()
+{
+  PlantCellUtils::error_if_any(FLERR, lmp, registry->failure());
 }
 
 /* ----------------------------------------------------------------------

@@ -41,6 +41,7 @@ class FixPlantCellFluid : public Fix, protected PlantCellFluidSettings {
   void pre_force(int) override;
   void final_integrate() override;
   void min_pre_force(int) override;
+  void post_run() override;
   void end_of_step() override;
   void reset_dt() override;
   double compute_scalar() override;

@@ -119,7 +119,8 @@ void FixPlantCellOsmosis::init()
     error->all(FLERR,
                "{}: floor {} < 0 needs cells without fluid particles (fix plantcell/coarse): "
                "SPH fluid under tension is unstable; {} fluid particles present",
-               STYLE, p_floor, fluid->fluid_atoms());
+               STYLE, std::isinf(p_floor) ? std::string("none") : fmt::format("{}", p_floor),
+               fluid->fluid_atoms());
   resize(fluid->cells().ncell());
 }
 

@@ -194,3 +194,25 @@ def test_quasi_static_states_are_checked(case, message):
     else:
         text += MINIMIZE * (3 if case == "complete" else 1)
     pt.assert_fails(text, "Fix plantcell/drying: " + message)
+
+
+@pytest.mark.parametrize("how", ["minimize", "run 0"])
+def test_failure_in_a_minimize_or_the_last_evaluation_is_raised(tmp_path, how):
+    """A failure a style finds inside compute() (here a wall bond across two cells) is raised
+    at the next step's check; a minimize has no steps and a run's last evaluation no next step:
+    both raise it too (fix plantcell/fluid's min_pre_force and post_run)."""
+    t = tissue.build(rings=1, n_wall=48, sph_cells=[])
+    data = tmp_path / "t7.data"
+    tissue.write_data(t, data)
+    from plantcell import coefficients
+    coefficients.write_coefficients(t, str(data) + ".coeffs")
+    a, b = next((x, y) for kind, x, y in t.bonds if kind == 2)
+    run = ("fix_modify coarse energy yes\nmin_style fire\nminimize 0 1e-10 50 50\n"
+           if how == "minimize" else "run 0\n")
+    pt.assert_fails(
+        cs.read_tissue_commands(data).replace("extra/special", "extra/bond/per/atom 2 extra/special")
+        + "comm_modify vel yes\nneighbor 1e-6 bin\n"
+        + "fix fluid all plantcell/fluid fluid 2 wall 1 turgor ${pc_P_T} height ${pc_Z0}\n"
+        + "fix coarse all plantcell/coarse damp 0.1\nfix nve all nve\nfix 2d all enforce2d\n"
+        + "timestep 2e-9\n" + f"create_bonds single/bond 1 {a} {b} special no\n" + run,
+        "Bond plantcell/wall: bond")

@@ -251,6 +251,9 @@ def _irregular(ap, args):
         write_data(t, args.out, title="PLANTCELL irregular tissue")
     except BuildError as err:
         ap.fail(_OPTION[err.parameter], str(err))
+    except ImportError as err:     # scipy (Debian: python3-scipy; tools/install-deps.sh)
+        ap.fail("--voronoi", f"an irregular tissue needs scipy ({err}): apt-get install "
+                "python3-scipy", args.voronoi)
     except MemoryError:
         ap.fail("--voronoi", f"out of memory building about {size.particles:,} particles",
                 args.voronoi)

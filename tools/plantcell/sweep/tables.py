@@ -23,9 +23,19 @@ def results_parser(doc):
 
 
 def checked(ap, args):
-    """The parsed arguments, with a one-line error (exit 2) if the results file is missing."""
+    """The parsed arguments, with a one-line error (exit 2) if the results file is missing or
+    is not a sweep's results file."""
     if not args.db.is_file():
         ap.error(f"db: no such file: {args.db}")
+    try:
+        con = sqlite3.connect(f"{args.db.resolve().as_uri()}?mode=ro", uri=True)
+        try:
+            con.execute("SELECT case_id, outcome, variables FROM cases LIMIT 1").fetchall()
+            con.execute("SELECT case_id, state_row FROM states LIMIT 1").fetchall()
+        finally:
+            con.close()
+    except sqlite3.Error as err:
+        ap.error(f"db: {args.db} is not a sweep's results file ({err})")
     return args
 
 
