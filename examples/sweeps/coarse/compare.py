@@ -86,6 +86,9 @@ def main(argv=None):
         if c["level"] == "sph" or c["key"] not in sph:
             continue
         ref = sph[c["key"]]
+        if len(c["states"]) != len(ref["states"]):
+            ap.error(f"db: {c['level']} (rings {c['key']}) has {len(c['states'])} states, its "
+                     f"SPH reference {len(ref['states'])}: compare runs of the same schedule")
         rows = compare(c, ref)
         ncell = {1: 7, 2: 19, 3: 37}.get(int(c["vars"].get("rings", 0)), "?")
         for r in rows:
