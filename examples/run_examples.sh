@@ -39,6 +39,8 @@ for n in "${names[@]}"; do
   rm -rf "$scratch/$n" && mkdir -p "$scratch/$n" "$scratch/common"
   cp "$here/common/drying.in" "$scratch/common/"
   cp "$here/$n/$n.in" "$scratch/$n/"
+  # an example's own input files (micrograph27's label image)
+  for f in "$here/$n"/*.png "$here/$n"/*.tif; do [ -e "$f" ] && cp -L "$f" "$scratch/$n/"; done
   t0=$SECONDS
   if ! (cd "$scratch/$n" && mpirun -np "$ranks" stdbuf -oL lmp -in "$n.in" "${v[@]}" -log log.lammps -nocite > screen.txt); then
     echo "$n: FAILED after $((SECONDS - t0)) s: $(grep -m1 ERROR "$scratch/$n/screen.txt")"

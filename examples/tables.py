@@ -2,7 +2,8 @@
 README's numbers come from the files next to it: `python3 examples/tables.py`.
 
 Tables: the full-resolution tissue19 series; each quick example at X/X0 = 0.3 at 1 and 2
-ranks; tissue size; the old-vs-new comparison of the split of fix plantcell/drying.
+ranks; tissue size; the old-vs-new comparison of the split of fix plantcell/drying; the
+hexagonal, irregular and micrograph tissues against the Gala apple experiments.
 """
 
 import csv
@@ -84,11 +85,55 @@ def size():
         print(f"| {name} | {vals} | {t} s |")
 
 
+# the tissues compared with the experiments: (example, results folder, what it is)
+AGAINST_EXPERIMENT = [
+    ("tissue19", "results-quick-2ranks", "hexagons, turgor, to 0.3"),
+    ("drained19", "results-quick-1ranks", "hexagons, drained, to 0.1"),
+    ("irregular61", "results-quick-2ranks", "Voronoi, turgor, to 0.3"),
+    ("micrograph27", "results-quick-2ranks", "micrograph, turgor, to 0.3"),
+]
+
+
+def experiment():
+    """Fresh shapes (state 1, internal cells' means from the .cells file) against the fresh
+    apple cells, and the last state's normalised values against the end of drying."""
+    sys.path.insert(0, str(HERE.parent / "tools"))
+    from plantcell.plot import EXPERIMENT_END, EXPERIMENT_FRESH
+    q = ("A", "D", "P", "R", "EL", "C")
+    print("\nagainst the Gala apple experiments: fresh internal cells (state 1)\n")
+    print("| tissue | A (um^2) | D (um) | P (um) | R | EL | C |")
+    print("|---|---|---|---|---|---|---|")
+    f = EXPERIMENT_FRESH
+    print(f"| Gala apple, fresh | {f['A'] * 1e12:,.0f} | {f['D'] * 1e6:.0f} | {f['P'] * 1e6:.0f} | "
+          f"{f['R']:.2f} | {f['EL']:.2f} | {f['C']:.2f} |")
+    for name, folder, what in AGAINST_EXPERIMENT:
+        p = HERE / name / folder / f"{name}.csv.cells"
+        if not p.exists():
+            continue
+        c = [r for r in rows(p) if r["state"] == "1" and r["internal"] == "1"]
+        m = {k: sum(float(r[k]) for r in c) / len(c) for k in q}
+        print(f"| {name} ({what}) | {m['A'] * 1e12:,.0f} | {m['D'] * 1e6:.0f} | "
+              f"{m['P'] * 1e6:.0f} | {m['R']:.3f} | {m['EL']:.3f} | {m['C']:.3f} |")
+    print("\nthe last state, normalised by the fresh state (internal cells)\n")
+    print("| tissue | X/X0 | moisture reached | A/A0 | D/D0 | P/P0 | R/R0 | EL/EL0 | C/C0 |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    e = EXPERIMENT_END
+    print("| Gala apple, end of drying | | | " + " | ".join(f"{e[k]:.2f}" for k in q) + " |")
+    for name, folder, what in AGAINST_EXPERIMENT:
+        p = HERE / name / folder / f"{name}.csv"
+        if not p.exists():
+            continue
+        s = rows(p)[-1]
+        print(f"| {name} ({what}) | {float(s['X_nominal']):g} | {float(s['moisture']):.3f} | " +
+              " | ".join(f"{float(s[k]):.3f}" for k in q) + " |")
+
+
 def main():
     series("tissue19")
     series("wrinkling19")
     one_vs_two()
     size()
+    experiment()
     return 0
 
 

@@ -4,12 +4,8 @@ achieved elongation and orientation, pectin pairs exactly T_p long between diffe
 wall spacing within [0.5 s, 1.5 s], walls that do not overlap, the space fraction, the
 coefficient include, data files LAMMPS reads and runs, and the command line's bad input."""
 
-import concurrent.futures
 import math
-import os
 import pathlib
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -279,12 +275,7 @@ def test_coefficients_pectin_share_and_hexagons_unchanged(tmp_path, built):
 
 # ------------------------------------------------------------------ LAMMPS -------------------
 
-FLUID = """
-comm_modify vel yes
-neighbor 1e-6 bin
-neigh_modify delay 0 every 1 check yes
-fix fluid all plantcell/fluid fluid 2 wall 1 turgor ${pc_P_T} height ${pc_Z0} dt auto 0.7
-"""
+FLUID = cs.TISSUE_FLUID
 
 
 def write(t, path):
@@ -316,33 +307,20 @@ def test_coarse_tissue_dries_200_steps(tmp_path, lmp):
     t = irregular.build_irregular(20, seed=5, regularity=4, elongation=1.3, orientation=30,
                                   spaces=0.03, n_wall=48, sph_cells=[])
     data = write(t, tmp_path / "t.data")
-    csv_path = tmp_path / "t.csv"
-    pt.run_commands(lmp, cs.read_tissue_commands(data, contact="segment") + FLUID + f"""
-fix coarse all plantcell/coarse damp 0.1
-fix osmosis all plantcell/osmosis permeability ${{pc_L_p}}
-fix drying all plantcell/drying states 1.0 0.8 steps 100 internal pc_internal output {csv_path}
-fix nve all nve
-fix 2d all enforce2d
-timestep 2e-9
-run 200
-""")
+    rows = cs.dry_coarse_tissue(lmp, data, tmp_path / "t.csv")
     x = lmp.numpy.extract_atom("x")[: lmp.extract_global("nlocal")]
     assert np.all(np.isfinite(x))
     for c, w in enumerate(walls(t), start=1):
         assert cs.registry(lmp, "area", c) == pytest.approx(polygon_area(w), rel=0.05)
-    rows = csv_path.read_text().splitlines()
-    head = rows[0].split(",")
-    assert len(rows) == 3
-    for row in rows[1:]:
-        r = dict(zip(head, row.split(",")))
+    assert len(rows) == 2
+    for r in rows:
         assert r["leaks"] == "0" and r["intrusions"] == "0"
 
 
 # ------------------------------------------------------------------ the command line ---------
 
 def run_tool(args, cwd):
-    return subprocess.run([sys.executable, "-m", "plantcell.tissue", *args], capture_output=True,
-                          text=True, cwd=cwd, env=dict(os.environ), timeout=120)
+    return pt.run_tool("tissue", args, cwd)
 
 
 def test_cli_builds_and_prints_the_statistics(tmp_path):
@@ -395,23 +373,16 @@ BAD = [
 @pytest.fixture(scope="module")
 def bad_runs(tmp_path_factory):
     d = tmp_path_factory.mktemp("irregular_cli")
-    with concurrent.futures.ThreadPoolExecutor(max(2, os.cpu_count() or 2)) as pool:
-        runs = pool.map(lambda c: run_tool(c[0].split() + ["--out", str(d / "never.data")],
-                                           ROOT / "tools"), BAD)
-        return d, dict(zip((c[0] for c in BAD), runs))
+    runs = pt.run_tools([("tissue", c[0].split() + ["--out", str(d / "never.data")]) for c in BAD],
+                        ROOT / "tools")
+    return d, dict(zip((c[0] for c in BAD), runs))
 
 
 @pytest.mark.parametrize("case", BAD, ids=[c[0] for c in BAD])
 def test_cli_bad_input_exits_2_with_one_line(bad_runs, case):
     d, runs = bad_runs
     args, option, value = case
-    proc = runs[args]
-    err = proc.stderr
-    assert proc.returncode == 2, (proc.returncode, err)
-    assert "Traceback" not in err and err.count("\n") == 1, err
-    assert err.startswith(f"plantcell.tissue: {option}: "), err
-    assert value in err, err
-    assert not (d / "never.data").exists()
+    pt.assert_one_line_failure(runs[args], "tissue", option, value, d / "never.data")
 
 
 def test_cli_hexagons_still_want_multiples_of_six(tmp_path):

@@ -4,17 +4,14 @@ a traceback; a few good inputs still exit 0. Each case runs the tool as a subpro
 current environment. The files the cases read are written once per module (tmp dir ``{d}``).
 The table of the cases by tool and class is in tests/README.md."""
 
-import concurrent.futures
 import math
-import os
 import pathlib
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 
 from plantcell import cli, dump, tissue
+from plantcell import testing as pt
 
 RUN_HEADER = ("state,X_nominal,time,P_T,P_mean,moisture,A,A_sd,D,D_sd,P,P_sd,R,R_sd,EL,EL_sd,C,"
               "C_sd,area_change_last10pct,leaks,intrusions,density_deviation,density_rms")
@@ -97,8 +94,7 @@ def d(tmp_path_factory):
 
 
 def run_tool(tool, args, cwd):
-    return subprocess.run([sys.executable, "-m", f"plantcell.{tool}", *args], capture_output=True,
-                          text=True, cwd=cwd, env=dict(os.environ), timeout=60)
+    return pt.run_tool(tool, args, cwd, timeout=60)
 
 
 # (id, class, tool, arguments, argument named in the error, value named in the error)
@@ -225,23 +221,15 @@ def bad_runs(request, d):
     wanted = {item.callspec.id for item in request.session.items
               if getattr(item, "originalname", None) == "test_bad_input_exits_2_with_one_line"}
     cases = [c for c in BAD if c[0] in wanted]
-    with concurrent.futures.ThreadPoolExecutor(max(2, os.cpu_count() or 2)) as pool:
-        runs = pool.map(lambda c: run_tool(c[2], case_args(d, c)[0], d), cases)
-        return dict(zip((c[0] for c in cases), runs))
+    runs = pt.run_tools([(c[2], case_args(d, c)[0]) for c in cases], d)
+    return dict(zip((c[0] for c in cases), runs))
 
 
 @pytest.mark.parametrize("case", BAD, ids=[c[0] for c in BAD])
 def test_bad_input_exits_2_with_one_line(d, bad_runs, case):
     name, cls, tool, args, argument, value = case
-    proc = bad_runs[name]
-    never = case_args(d, case)[1]
-    err = proc.stderr
-    assert proc.returncode == 2, (proc.returncode, err)
-    assert "Traceback" not in err
-    assert err.count("\n") == 1 and err.endswith("\n"), err
-    assert err.startswith(f"plantcell.{tool}: {argument}: "), err
-    assert value.replace("{d}", str(d)) in err, err
-    assert not never.exists()       # refused before any work
+    pt.assert_one_line_failure(bad_runs[name], tool, argument, value.replace("{d}", str(d)),
+                               case_args(d, case)[1])
 
 
 def test_the_cases_cover_every_class_and_tool():

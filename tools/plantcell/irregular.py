@@ -530,9 +530,10 @@ def _pectin_samples(lo, hi, s, tol, ok):
     return [u for u in (start + (end - start) * k / n for k in range(n + 1)) if ok(u)]
 
 
-def _wall_points(wall, labels, fixed, s, tol):
+def _wall_points(wall, labels, fixed, s, tol, soft=None):
     """Wall particles of one cell: every corner of ``wall`` (closer than MERGE x s ones
-    merged) but those between two edges on the disc's border (a fine polygon of the circle),
+    merged) but those between two edges on the disc's border (a fine polygon of the circle;
+    or those ``soft`` says),
     the ``fixed`` points (arc position, (x, y), pectin keys) and points filling the rest at
     about s. Returns [(x, y, keys)] counter-clockwise."""
     n = len(wall)
@@ -550,8 +551,9 @@ def _wall_points(wall, labels, fixed, s, tol):
         return (p[0] + f * (q[0] - p[0]), p[1] + f * (q[1] - p[1]))
 
     # breakpoints: [arc position, (x, y), keys or None (a corner)]
-    pts = [[cum[k], wall[k], None] for k in range(n)
-           if not labels[k - 1] == labels[k] == BOUNDARY] or [[0.0, wall[0], None]]
+    if soft is None:
+        soft = [labels[k - 1] == labels[k] == BOUNDARY for k in range(n)]
+    pts = [[cum[k], wall[k], None] for k in range(n) if not soft[k]] or [[0.0, wall[0], None]]
     pts += [[t, xy, list(keys)] for t, xy, keys in fixed]
     pts.sort(key=lambda b: b[0])
     # a pectin point on a corner replaces it; pectin points on one spot are one particle
@@ -841,8 +843,120 @@ def build_irregular(cells, seed=1, regularity=4.0, area_cv=None, elongation=1.0,
     else:
         regularity, seeds, geo = _fit_cv(seeds, args, area_cv)
     outlines, out_labels, walls, lam, chamfer, region_area = geo
-    ncell = len(outlines)
+    t, nwalls, n_pectin, shared = _assemble(outlines, out_labels, walls, n_wall, h, clearance,
+                                            sph_cells, rho0, area0, height,
+                                            wall_mass_fraction, diameter, region_area)
+    t.stats = statistics(t, nwalls)
+    t.stats.update(seed=seed, regularity=regularity, requested_elongation=elongation,
+                   requested_orientation=orientation, requested_spaces=spaces, chamfer=chamfer * lam,
+                   pectin_bonds=n_pectin, shared_wall=shared, seconds=time.perf_counter() - t_start)
+    return t
 
+
+def _face_edge(wall, other, ax, ay, tx, ty, length):
+    """The edge of a cell's wall (polygon, labels) that runs along the outline's face with the
+    cell ``other`` (from (ax, ay) along the unit vector (tx, ty), ``length`` long): the only
+    edge labelled ``other`` (a Voronoi cell shares one face with a neighbour); else, of those
+    parallel to the face (a wall is its outline moved inwards), the one whose projection
+    overlaps the face most (a traced face is a polyline). None if there is none."""
+    w, lab = wall
+    cand = [k for k in range(len(lab)) if lab[k] == other]
+    if len(cand) <= 1:
+        return cand[0] if cand else None
+    best, best_k = 0.0, None
+    for k in cand:
+        p, q = w[k], w[(k + 1) % len(w)]
+        dx, dy = q[0] - p[0], q[1] - p[1]
+        ln = math.hypot(dx, dy)
+        if ln == 0.0 or abs(dx * tx + dy * ty) < 0.99 * ln:
+            continue
+        u = sorted(((r[0] - ax) * tx + (r[1] - ay) * ty) for r in (p, q))
+        over = min(u[1], length) - max(u[0], 0.0)
+        if over > best:
+            best, best_k = over, k
+    return best_k
+
+
+def _runs(labels):
+    """The faces of an outline: [(label, [edge indices])], each a run of consecutive edges with
+    one label (a Voronoi face is one edge, a traced one a polyline), in order; a run across
+    the outline's start is one run."""
+    n = len(labels)
+    start = next((k for k in range(n) if labels[k] != labels[k - 1]), 0)
+    runs = []
+    for m in range(n):
+        k = (start + m) % n
+        if runs and labels[k] == runs[-1][0]:
+            runs[-1][1].append(k)
+        else:
+            runs.append((labels[k], [k]))
+    return runs
+
+
+def _face_pectin(edges, wi, wj, corners_i, corners_j, arcs_i, arcs_j, fixed_i, fixed_j, h, s, tol,
+                 npairs):
+    """The pectin pairs along one face between cells i and j: ``edges`` its consecutive edges
+    from cell i's side (A, unit direction t, outward normal n, length, the wall edge of each
+    cell along it). Samples u along the face (arc length from its first corner) from where both
+    walls begin to where both end, about s apart, each pair u -/+ h n about the face point (so
+    exactly T_p apart), kept clear of the walls' corners (``_pectin_samples``); appended to the
+    cells' fixed points with their arc positions on the walls. Returns (pairs so far, length
+    sampled)."""
+    starts = [0.0]
+    for e in edges[:-1]:
+        starts.append(starts[-1] + e[6])
+
+    def ends(e, wi=wi, wj=wj):
+        ax, ay, tx, ty, _, _, _, ki, kj = e
+        ui = sorted(((q[0] - ax) * tx + (q[1] - ay) * ty) for q in (wi[ki], wi[(ki + 1) % len(wi)]))
+        uj = sorted(((q[0] - ax) * tx + (q[1] - ay) * ty) for q in (wj[kj], wj[(kj + 1) % len(wj)]))
+        return max(ui[0], uj[0]), min(ui[1], uj[1])
+
+    lo = ends(edges[0])[0]
+    hi = starts[-1] + ends(edges[-1])[1]
+    if hi <= lo:
+        return npairs, 0.0
+
+    def at(u):
+        """The face edge holding u and u's distance along it."""
+        e = 0
+        while e + 1 < len(edges) and u >= starts[e + 1]:
+            e += 1
+        return edges[e], u - starts[e]
+
+    def ok(u):
+        (ax, ay, tx, ty, nx, ny, _, _, _), v = at(u)
+        cx, cy = ax + v * tx, ay + v * ty
+        for (px, py), cs in (((cx - h * nx, cy - h * ny), corners_i),
+                             ((cx + h * nx, cy + h * ny), corners_j)):
+            for qx, qy in cs:
+                d = math.hypot(px - qx, py - qy)
+                if SNAP * s < d < SPACING_MIN * s - tol:
+                    return False
+        return True
+
+    for u in _pectin_samples(lo, hi, s, tol, ok):
+        (ax, ay, tx, ty, nx, ny, _, ki, kj), v = at(u)
+        # arc positions: cell i runs along +t from its wall edge's start, cell j along -t
+        u_i0 = (wi[ki][0] - ax) * tx + (wi[ki][1] - ay) * ty
+        u_j0 = (wj[kj][0] - ax) * tx + (wj[kj][1] - ay) * ty
+        key = npairs
+        npairs += 1
+        cx, cy = ax + v * tx, ay + v * ty
+        fixed_i.append((arcs_i[ki] + (v - u_i0), (cx - h * nx, cy - h * ny), [("a", key)]))
+        fixed_j.append((arcs_j[kj] + (u_j0 - v), (cx + h * nx, cy + h * ny), [("b", key)]))
+    return npairs, hi - lo
+
+
+def _assemble(outlines, out_labels, walls, n_wall, h, clearance, sph_cells, rho0, area0, height,
+              wall_mass_fraction, diameter, region_area, soft_of=None):
+    """From the cells' outlines (with their edge labels) and walls to the :class:`Tissue`: the
+    pectin pairs along every shared face, the wall particles, the fluid, bonds and angles
+    (shared by the Voronoi and the micrograph builder). ``soft_of(wall, labels)``: per wall
+    vertex, True where it is no corner (no particle of its own, no corner for the pectin to
+    keep clear of); None: the Voronoi rule (only the disc's fine polygon is soft). Returns
+    (tissue, wall polygons, pectin bonds, metres of shared wall)."""
+    ncell = len(outlines)
     # wall spacing from the mean wall perimeter
     s = float(np.mean([_perimeter(w) for w, _ in walls])) / n_wall
     tol = 1e-9 * s
@@ -854,52 +968,39 @@ def build_irregular(cells, seed=1, regularity=4.0, area_cv=None, elongation=1.0,
             q = w[(k + 1) % len(w)]
             cum.append(cum[-1] + math.hypot(q[0] - w[k][0], q[1] - w[k][1]))
         arcs.append(cum)
-    edge_of = [{lab[k]: k for k in range(len(lab)) if lab[k] >= 0} for _, lab in walls]
+    soft = [soft_of(w, lab) if soft_of else None for w, lab in walls]
+    # the wall corners a pectin particle keeps clear of (all vertices of a Voronoi wall)
+    corners = [list(w) if sf is None else [q for q, x in zip(w, sf) if not x]
+               for (w, _), sf in zip(walls, soft)]
     shared, npairs = 0.0, 0
     for i in range(ncell):
         p, lab = outlines[i], out_labels[i]
-        for k, j in enumerate(lab):
+        for j, run in _runs(lab):
             if j <= i:
                 continue
-            # the face, from cell i's side: A -> B, outward normal nrm
-            ax, ay = p[k]
-            bx, by = p[(k + 1) % len(p)]
-            ln = math.hypot(bx - ax, by - ay)
-            tx, ty = (bx - ax) / ln, (by - ay) / ln
-            nx, ny = ty, -tx
-            ki, kj = edge_of[i].get(j), edge_of[j].get(i)
-            if ki is None or kj is None:
-                continue            # the face vanished in one of the walls
-            wi, wj = walls[i][0], walls[j][0]
-            pi0, pi1 = wi[ki], wi[(ki + 1) % len(wi)]
-            pj0, pj1 = wj[kj], wj[(kj + 1) % len(wj)]
-            ui = sorted(((q[0] - ax) * tx + (q[1] - ay) * ty) for q in (pi0, pi1))
-            uj = sorted(((q[0] - ax) * tx + (q[1] - ay) * ty) for q in (pj0, pj1))
-            lo, hi = max(ui[0], uj[0]), min(ui[1], uj[1])
-            if hi <= lo:
-                continue
-            shared += hi - lo
-
-            def ok(u, wi=wi, wj=wj, ax=ax, ay=ay, tx=tx, ty=ty, nx=nx, ny=ny):
-                cx, cy = ax + u * tx, ay + u * ty
-                for (px, py), corners in (((cx - h * nx, cy - h * ny), wi),
-                                          ((cx + h * nx, cy + h * ny), wj)):
-                    for qx, qy in corners:
-                        d = math.hypot(px - qx, py - qy)
-                        if SNAP * s < d < SPACING_MIN * s - tol:
-                            return False
-                return True
-
-            samples = _pectin_samples(lo, hi, s, tol, ok)
-            # arc positions: cell i runs along +t from pi0, cell j along -t from pj0
-            u_i0 = (pi0[0] - ax) * tx + (pi0[1] - ay) * ty
-            u_j0 = (pj0[0] - ax) * tx + (pj0[1] - ay) * ty
-            for u in samples:
-                key = npairs
-                npairs += 1
-                cx, cy = ax + u * tx, ay + u * ty
-                fixed[i].append((arcs[i][ki] + (u - u_i0), (cx - h * nx, cy - h * ny), [("a", key)]))
-                fixed[j].append((arcs[j][kj] + (u_j0 - u), (cx + h * nx, cy + h * ny), [("b", key)]))
+            # the face, from cell i's side, edge by edge: A -> B, outward normal, the two
+            # cells' wall edges along it; a face vanished in one of the walls is cut there
+            pieces, cur = [], []
+            for k in run:
+                ax, ay = p[k]
+                bx, by = p[(k + 1) % len(p)]
+                ln = math.hypot(bx - ax, by - ay)
+                tx, ty = (bx - ax) / ln, (by - ay) / ln
+                ki = _face_edge(walls[i], j, ax, ay, tx, ty, ln)
+                kj = _face_edge(walls[j], i, ax, ay, tx, ty, ln)
+                if ki is None or kj is None:
+                    if cur:
+                        pieces.append(cur)
+                    cur = []
+                    continue
+                cur.append((ax, ay, tx, ty, ty, -tx, ln, ki, kj))
+            if cur:
+                pieces.append(cur)
+            for edges in pieces:
+                npairs, length = _face_pectin(edges, walls[i][0], walls[j][0], corners[i],
+                                              corners[j], arcs[i], arcs[j], fixed[i], fixed[j],
+                                              h, s, tol, npairs)
+                shared += length
 
     # two pectin particles of a cell closer than SPACING_MIN x s (each snapped to the other
     # cell's corner on either side of a junction): the second pair goes
@@ -926,7 +1027,7 @@ def build_irregular(cells, seed=1, regularity=4.0, area_cv=None, elongation=1.0,
     centres = []
     nwalls = []
     for c in range(1, ncell + 1):
-        pts = _wall_points(walls[c - 1][0], walls[c - 1][1], fixed[c - 1], s, tol)
+        pts = _wall_points(walls[c - 1][0], walls[c - 1][1], fixed[c - 1], s, tol, soft[c - 1])
         if len(pts) < MIN_WALL:
             raise BuildError("n_wall", f"cell {c} gets only {len(pts)} wall particles at "
                                        f"--n-wall {n_wall} (at least {MIN_WALL}): raise n_wall "
@@ -968,14 +1069,10 @@ def build_irregular(cells, seed=1, regularity=4.0, area_cv=None, elongation=1.0,
     masses = {1: wall_mass_fraction * m_fluid_table / n_wall, 2: rho0 * s ** 2 * height}
     rings = {c: int(BOUNDARY in out_labels[c - 1]) for c in range(1, ncell + 1)}
     t = Tissue(np.array(pos).reshape(-1, 2), np.array(typ), np.array(mol), bonds, angles, masses,
-               s, hexagon_side(diameter), np.array(centres), rings, pectin_gap,
+               s, hexagon_side(diameter), np.array(centres), rings, 2.0 * h,
                pectin_share=shared / n_pectin if n_pectin else None,
                outlines=[np.array(p) for p in outlines], region_area=region_area)
-    t.stats = statistics(t, nwalls)
-    t.stats.update(seed=seed, regularity=regularity, requested_elongation=elongation,
-                   requested_orientation=orientation, requested_spaces=spaces, chamfer=chamfer * lam,
-                   pectin_bonds=n_pectin, shared_wall=shared, seconds=time.perf_counter() - t_start)
-    return t
+    return t, nwalls, n_pectin, shared
 
 
 def _fit_cv(seeds, args, target):

@@ -25,6 +25,8 @@ QUANTITIES = [("A", "A/A$_0$ (area)"), ("D", "D/D$_0$ (equivalent diameter)"),
 # Gala apple parenchyma, end of drying (Karunasena et al., Drying Technology 32 (2014) 455):
 # area -60 %, diameter -40 %, perimeter -30 %, roundness and elongation +5 %, compactness 0
 EXPERIMENT_END = {"A": 0.40, "D": 0.60, "P": 0.70, "R": 1.05, "EL": 1.05, "C": 1.00}
+# the same paper's fresh cells (A in m^2, D and P in m; its section 3)
+EXPERIMENT_FRESH = {"A": 20000e-12, "D": 160e-6, "P": 600e-6, "R": 0.76, "EL": 1.45, "C": 0.84}
 
 
 # the columns of the per-state CSV the panels use, and of the .cells file

@@ -28,11 +28,13 @@ restart, data file, si vs micro, 1 vs 2 ranks) are built from these in
 tests/python/test_style_checks.py, one table row per style scene.
 """
 
+import concurrent.futures
 import os
 import pathlib
 import re
 import shutil
 import subprocess
+import sys
 from dataclasses import dataclass
 from typing import NamedTuple, Optional
 
@@ -394,3 +396,31 @@ def assert_fails(commands, message, setup=""):
         return text
     finally:
         lmp.close()
+
+
+# ------------------------------------------------------------------ the Python tools' CLIs ----
+
+def run_tool(tool, args, cwd, timeout=120):
+    """``python3 -m plantcell.<tool> args`` in ``cwd``, output captured."""
+    return subprocess.run([sys.executable, "-m", f"plantcell.{tool}", *args], capture_output=True,
+                          text=True, cwd=cwd, env=dict(os.environ), timeout=timeout)
+
+
+def run_tools(calls, cwd):
+    """[(tool, args)] run two or more at a time (each a subprocess); the results in order."""
+    with concurrent.futures.ThreadPoolExecutor(max(2, os.cpu_count() or 2)) as pool:
+        return list(pool.map(lambda c: run_tool(c[0], c[1], cwd), calls))
+
+
+def assert_one_line_failure(proc, tool, argument, value, never=None):
+    """A refused command line: exit status 2, no traceback, one line on stderr that starts
+    with ``plantcell.<tool>: <argument>: `` and names ``value``; ``never`` (a file it was to
+    write) not written."""
+    err = proc.stderr
+    assert proc.returncode == 2, (proc.returncode, err)
+    assert "Traceback" not in err
+    assert err.count("\n") == 1 and err.endswith("\n"), err
+    assert err.startswith(f"plantcell.{tool}: {argument}: "), err
+    assert value in err, err
+    if never is not None:
+        assert not pathlib.Path(never).exists()       # refused before any work

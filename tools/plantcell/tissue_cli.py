@@ -1,9 +1,11 @@
 """The command line of the tissue builder, ``python3 -m plantcell.tissue``: checks its
 arguments (bounds, a writable --out) before any work, prints the size and memory of a large
 tissue first, and writes the data file and its include (:mod:`plantcell.coefficients`).
-Hexagonal tissues (--rings, --slab; :mod:`plantcell.tissue`) or irregular ones (--voronoi N
+Hexagonal tissues (--rings, --slab; :mod:`plantcell.tissue`), irregular ones (--voronoi N
 and its options --seed, --regularity or --area-cv, --elongation, --orientation, --spaces;
-:mod:`plantcell.irregular`).
+:mod:`plantcell.irregular`) or the cells of a segmented micrograph (--micrograph LABELS
+--pixel-size M and --smooth, --tolerance, --expand, --min-area, --keep-border;
+:mod:`plantcell.micrograph`).
 """
 
 import argparse
@@ -12,6 +14,7 @@ import sys
 
 from . import cli
 from . import irregular
+from . import micrograph
 from .coefficients import CONTACTS, FORMULATIONS, write_coefficients
 from .tissue import (ESTIMATE_ABOVE, MAX_N_WALL, MAX_PARTICLES, MAX_RINGS, BuildError, build,
                      estimate, write_data)
@@ -34,12 +37,18 @@ _OPTION = {"rings": "--rings", "diameter": "--diameter", "n_wall": "--n-wall",
            "formulation": "--formulation", "contact": "--contact", "sph_cells": "--sph-cells",
            "slab": "--slab", "cells": "--voronoi", "seed": "--seed", "regularity": "--regularity",
            "area_cv": "--area-cv", "elongation": "--elongation", "orientation": "--orientation",
-           "spaces": "--spaces"}
+           "spaces": "--spaces", "micrograph": "--micrograph", "pixel_size": "--pixel-size",
+           "smooth": "--smooth", "tolerance": "--tolerance", "expand": "--expand",
+           "min_area": "--min-area", "keep_border": "--keep-border"}
 
 # the options of an irregular tissue (--voronoi) and their defaults
 _IRREGULAR = {"seed": 1, "regularity": 4.0, "area_cv": None, "elongation": 1.0,
               "orientation": 0.0, "spaces": 0.0}
 
+
+# the options of a micrograph tissue (--micrograph) and their defaults
+_MICROGRAPH = {"pixel_size": None, "smooth": 1.0, "tolerance": 0.25, "expand": 0,
+               "min_area": 0.1, "keep_border": False}
 
 _VOID_INDEX = cli.integer(name="void index")
 
@@ -68,6 +77,12 @@ def _void(text):
     return None if text.strip() == "none" else _VOID_INDEX(text)
 
 
+def _micrograph_file(text):
+    """argparse type of --micrograph: a readable file, or 'none' (no micrograph: the deck's
+    default)."""
+    return None if text.strip() == "none" else cli.input_file(text)
+
+
 def _slab(text):
     """argparse type of --slab: COLSxROWS, two whole numbers >= 1 (e.g. 40x25)."""
     m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", text)
@@ -79,8 +94,9 @@ def _slab(text):
 
 def main(argv=None):
     ap = cli.Parser("tissue", description="Build a PLANTCELL tissue (SI units): hexagonal "
-                    "cells in rings (--rings) or a slab (--slab), or irregular cells from a "
-                    "Voronoi tessellation (--voronoi).",
+                    "cells in rings (--rings) or a slab (--slab), irregular cells from a "
+                    "Voronoi tessellation (--voronoi) or the cells of a segmented micrograph "
+                    "(--micrograph).",
                     epilog="Bad input gives one line on stderr and exit status 2. Above "
                            f"{ESTIMATE_ABOVE:,} particles the size and memory are printed "
                            f"before building; more than {MAX_PARTICLES:,} particles (or more "
@@ -145,6 +161,30 @@ def main(argv=None):
                    help="area fraction of the disc in intercellular spaces: the junctions of "
                         "three or more cells cut off (0 default, below "
                         f"{irregular.MAX_SPACES:g})")
+    g = ap.add_argument_group("micrograph tissue (--micrograph)")
+    g.add_argument("--micrograph", type=_micrograph_file, default=None, metavar="LABELS",
+                   help="a label image (PNG or TIFF, one whole number per cell, 0 for spaces "
+                        "and background) whose cells to build; cell 1 the one nearest the "
+                        "tissue's centroid, IDs outwards; internal cells: those off the "
+                        "outside; 'none': no micrograph")
+    g.add_argument("--pixel-size", type=cli.positive("pixel_size"), default=None, metavar="M",
+                   help="side of a pixel in m (required with --micrograph)")
+    g.add_argument("--smooth", type=cli.real(0.0, micrograph.MAX_SMOOTH, name="smooth"),
+                   default=None, metavar="PX",
+                   help="Gaussian smoothing of each traced wall face, pixels (default 1; 0 "
+                        "keeps the pixel staircase)")
+    g.add_argument("--tolerance", type=cli.real(0.0, micrograph.MAX_TOLERANCE, name="tolerance"),
+                   default=None, metavar="PX",
+                   help="Douglas-Peucker tolerance of the outlines, pixels (default 0.25)")
+    g.add_argument("--expand", type=cli.integer(0, micrograph.MAX_EXPAND, name="expand"),
+                   default=None, metavar="PX",
+                   help="grow the labels into 0 by this many pixels first: closes the thin "
+                        "unlabelled lines some segmentations leave between cells (default 0)")
+    g.add_argument("--min-area", type=cli.real(0.0, 1.0, hi_open=True, name="min_area"),
+                   default=None, metavar="F",
+                   help="drop cells smaller than F x the median cell area (default 0.1)")
+    g.add_argument("--keep-border", action="store_const", const=True, default=None,
+                   help="keep the cells cut by the image's edge (dropped by default)")
     ap.add_argument("--fluid", choices=("sph", "coarse"), default="sph",
                     help="the cells' fluid: 'sph' (default), particles in every cell; "
                          "'coarse', none (fix plantcell/coarse: one fluid mass per cell) but "
@@ -166,6 +206,13 @@ def main(argv=None):
         args.n_wall = n_wall_type(args.n_wall)
     except argparse.ArgumentTypeError as err:
         ap.fail("--n-wall", str(err))
+    if args.micrograph is not None:
+        return _micrograph(ap, args)
+    for name in _MICROGRAPH:
+        if getattr(args, name) is not None:
+            option = _OPTION[name]
+            ap.fail(option, f"{option} is an option of a micrograph tissue: needs --micrograph "
+                    "LABELS", getattr(args, name))
     if args.voronoi is not None:
         return _irregular(ap, args)
     for name in _IRREGULAR:
@@ -209,6 +256,42 @@ def main(argv=None):
     return 0
 
 
+def _outputs_and_fluid(ap, args):
+    """The include's path (checked writable) and the SPH cells (None: all) of an irregular or
+    micrograph tissue; exit 2 on --sph-cells without --fluid coarse."""
+    coeffs = args.out + ".coeffs"
+    why = cli.check_writable(coeffs)
+    if why:
+        ap.fail("--out", f"the include {coeffs}: {why}", args.out)
+    if args.sph_cells and args.fluid != "coarse":
+        ap.fail("--sph-cells", "--sph-cells needs --fluid coarse (with --fluid sph every cell "
+                "has fluid particles)", args.sph_cells[0])
+    return coeffs, (None if args.fluid == "sph" else args.sph_cells)
+
+
+def _build_and_write(ap, args, build, coeffs, kind, option, packages, too_big):
+    """``build()`` the tissue, write its include and data file and print its counts; exit 2
+    naming the option at fault (``option`` for a missing Debian package in ``packages`` or
+    memory, with ``too_big``). Returns the tissue."""
+    try:
+        t = build()
+        write_coefficients(t, coeffs, args.formulation, args.contact)    # checks the contact
+        write_data(t, args.out, title=f"PLANTCELL {kind} tissue")
+    except BuildError as err:
+        ap.fail(_OPTION.get(err.parameter, option), str(err))
+    except ImportError as err:     # tools/install-deps.sh installs them
+        ap.fail(option, f"{kind} tissues need {packages} ({err}): apt-get install {packages}",
+                getattr(args, option.lstrip("-").replace("-", "_")))
+    except MemoryError:
+        ap.fail(option, f"out of memory building {too_big}",
+                getattr(args, option.lstrip("-").replace("-", "_")))
+    except OSError as err:
+        ap.fail("--out", f"cannot write {err.filename or args.out} ({err.strerror or err})", args.out)
+    print(f"{args.out}: {t.ncell} cells, {len(t.positions)} atoms "
+          f"({t.count(1)} wall, {t.count(2)} fluid), {len(t.bonds)} bonds, {len(t.angles)} angles")
+    return t
+
+
 def _irregular(ap, args):
     """The rest of main() for --voronoi: checks, estimate, build, write, summary."""
     if args.rings or args.slab is not None:
@@ -219,14 +302,7 @@ def _irregular(ap, args):
         ap.fail("--area-cv", "give --regularity or --area-cv, not both", args.area_cv)
     opts = {name: (_IRREGULAR[name] if getattr(args, name) is None else getattr(args, name))
             for name in _IRREGULAR}
-    coeffs = args.out + ".coeffs"
-    why = cli.check_writable(coeffs)
-    if why:
-        ap.fail("--out", f"the include {coeffs}: {why}", args.out)
-    if args.sph_cells and args.fluid != "coarse":
-        ap.fail("--sph-cells", "--sph-cells needs --fluid coarse (with --fluid sph every cell "
-                "has fluid particles)", args.sph_cells[0])
-    sph_cells = None if args.fluid == "sph" else args.sph_cells
+    coeffs, sph_cells = _outputs_and_fluid(ap, args)
     params = dict(opts, diameter=args.diameter, n_wall=args.n_wall, clearance=args.clearance,
                   pectin_gap=args.pectin_gap, voids=args.voids)
     try:
@@ -245,23 +321,37 @@ def _irregular(ap, args):
                    f"{size.particles:,} particles, more than the limit of {MAX_PARTICLES:,} "
                    "(--force builds it anyway)"):
         return 0
-    try:
-        t = irregular.build_irregular(args.voronoi, sph_cells=sph_cells, **params)
-        write_coefficients(t, coeffs, args.formulation, args.contact)    # checks the contact
-        write_data(t, args.out, title="PLANTCELL irregular tissue")
-    except BuildError as err:
-        ap.fail(_OPTION[err.parameter], str(err))
-    except ImportError as err:     # scipy (Debian: python3-scipy; tools/install-deps.sh)
-        ap.fail("--voronoi", f"an irregular tissue needs scipy ({err}): apt-get install "
-                "python3-scipy", args.voronoi)
-    except MemoryError:
-        ap.fail("--voronoi", f"out of memory building about {size.particles:,} particles",
-                args.voronoi)
-    except OSError as err:
-        ap.fail("--out", f"cannot write {err.filename or args.out} ({err.strerror or err})", args.out)
-    print(f"{args.out}: {t.ncell} cells, {len(t.positions)} atoms "
-          f"({t.count(1)} wall, {t.count(2)} fluid), {len(t.bonds)} bonds, {len(t.angles)} angles")
+    t = _build_and_write(ap, args, lambda: irregular.build_irregular(args.voronoi,
+                                                                   sph_cells=sph_cells, **params),
+                         coeffs, "irregular", "--voronoi", "python3-scipy",
+                         f"about {size.particles:,} particles")
     print(irregular.summary(t))
+    return 0
+
+
+def _micrograph(ap, args):
+    """The rest of main() for --micrograph: checks, build, write, summary."""
+    if args.rings or args.slab is not None or args.voronoi is not None or args.voids:
+        option = ("--voronoi" if args.voronoi is not None else "--voids" if args.voids else
+                  "--rings" if args.rings else "--slab")
+        ap.fail(option, f"a micrograph tissue takes its cells from the image: no {option}")
+    for name in _IRREGULAR:
+        if getattr(args, name) is not None:
+            ap.fail(_OPTION[name], f"{_OPTION[name]} is an option of a Voronoi tissue "
+                    "(--voronoi), not of --micrograph", getattr(args, name))
+    if args.pixel_size is None:
+        ap.fail("--pixel-size", "a micrograph tissue needs the pixel size in m (e.g. "
+                "--pixel-size 1e-6)")
+    opts = {name: (_MICROGRAPH[name] if getattr(args, name) is None else getattr(args, name))
+            for name in _MICROGRAPH}
+    coeffs, sph_cells = _outputs_and_fluid(ap, args)
+    params = dict(opts, n_wall=args.n_wall, clearance=args.clearance,
+                  pectin_gap=args.pectin_gap)
+    t = _build_and_write(ap, args, lambda: micrograph.build_micrograph(args.micrograph,
+                                                                     sph_cells=sph_cells, **params),
+                         coeffs, "micrograph", "--micrograph", "python3-scipy python3-skimage",
+                         "the tissue")
+    print(micrograph.summary(t))
     return 0
 
 

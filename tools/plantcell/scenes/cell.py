@@ -38,6 +38,33 @@ include {data}.coeffs
 """
 
 
+# the fluid fix and neighbour settings of a tissue (as the drying deck's)
+TISSUE_FLUID = """
+comm_modify vel yes
+neighbor 1e-6 bin
+neigh_modify delay 0 every 1 check yes
+fix fluid all plantcell/fluid fluid 2 wall 1 turgor ${pc_P_T} height ${pc_Z0} dt auto 0.7
+"""
+
+
+def dry_coarse_tissue(lmp, data, csv_path, contact="segment", steps=200):
+    """Read a builder's tissue of coarse cells, dry it with the drying deck's fixes through
+    X/X0 1.0 -> 0.8 (``steps`` steps of 2 ns, two states) and return the per-state table's rows
+    (dicts of strings)."""
+    pt.run_commands(lmp, read_tissue_commands(data, contact=contact) + TISSUE_FLUID + f"""
+fix coarse all plantcell/coarse damp 0.1
+fix osmosis all plantcell/osmosis permeability ${{pc_L_p}}
+fix drying all plantcell/drying states 1.0 0.8 steps {steps // 2} internal pc_internal output {csv_path}
+fix nve all nve
+fix 2d all enforce2d
+timestep 2e-9
+run {steps}
+""")
+    rows = pathlib.Path(csv_path).read_text().splitlines()
+    head = rows[0].split(",")
+    return [dict(zip(head, r.split(","))) for r in rows[1:]]
+
+
 def drying_deck(water="turgor", steps=6000, dt=4e-9, nwall=48, contact="particle"):
     """The 7-cell tissue (``nwall`` wall particles per cell, cell-cell ``contact``) dried
     1.0 -> 0.6 by examples/common/drying.in, no pictures; writes t7.csv, t7.csv.cells and
