@@ -303,6 +303,25 @@ def test_plot_map_of_the_cells(d):
     assert "state 2: A/A0 over 7 cells: mean 0.9000, min 0.9000, max 0.9000" in proc.stdout
 
 
+def test_map_draws_the_voronoi_regions_of_the_centroids():
+    """--map's cell polygons for a hexagonal tissue (2 rings): the internal cells get the
+    Voronoi regions of a hexagonal lattice of spacing d, hexagons of area sqrt(3)/2 d^2; the
+    border cells the cut of their region by the disc of 1.25 x their radius."""
+    from plantcell.plot import cell_polygons
+    t = tissue.build(rings=2, n_wall=48)
+    area = 3 * math.sqrt(3) / 2 * t.side ** 2            # the cells' hexagon area
+    polys = cell_polygons(t.centres, np.full(t.ncell, area))
+    d = np.linalg.norm(t.centres[1] - t.centres[0])      # the lattice spacing
+    shoelace = [0.5 * abs(np.sum(p[:, 0] * np.roll(p[:, 1], -1) - np.roll(p[:, 0], -1) * p[:, 1]))
+                for p in polys]
+    for c in t.internal_cells():
+        assert shoelace[c - 1] == pytest.approx(math.sqrt(3) / 2 * d ** 2, rel=1e-9)
+        assert len(polys[c - 1]) == 6
+    outer = [c for c in range(1, t.ncell + 1) if c not in t.internal_cells()]
+    for c in outer:
+        assert shoelace[c - 1] < math.pi * (1.25 ** 2) * area / math.pi
+
+
 @pytest.mark.parametrize("tool", ["tissue", "plot", "wrinkle", "voids"])
 def test_help(d, tool):
     proc = run_tool(tool, ["--help"], d)

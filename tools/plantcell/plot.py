@@ -175,10 +175,50 @@ def plot_rings(cells_csv, out_png, title=None):
     return curves
 
 
+def cell_polygons(xy, areas, reach=1.25, sides=24):
+    """A polygon per cell for the map: the Voronoi region of its centroid among all the
+    centroids (scipy; a hexagonal tissue's internal cells get their hexagons, an irregular
+    one's cells about their shapes), cut to the disc of ``reach`` x the radius of the cell's
+    area about its centroid (the tissue's border and its voids)."""
+    from scipy.spatial import Voronoi
+    from .irregular import _clip
+    n = len(xy)
+    r = reach * np.sqrt(areas / np.pi)
+    if n < 3:
+        regions = [None] * n
+    else:
+        span = np.ptp(xy, axis=0).max() + 4 * r.max()
+        centre = xy.mean(axis=0)
+        ang = 2 * np.pi * np.arange(16) / 16
+        ghosts = centre + 2 * span * np.column_stack([np.cos(ang), np.sin(ang)])
+        vor = Voronoi(np.vstack([xy, ghosts]))
+        regions = [vor.vertices[vor.regions[vor.point_region[i]]] for i in range(n)]
+    ang = 2 * np.pi * np.arange(sides) / sides
+    out = []
+    for i in range(n):
+        disc = [tuple(xy[i] + r[i] * np.array([np.cos(a), np.sin(a)])) for a in ang]
+        poly = disc
+        if regions[i] is not None and len(regions[i]) >= 3:
+            reg = regions[i]
+            c = reg.mean(axis=0)
+            reg = reg[np.argsort(np.arctan2(reg[:, 1] - c[1], reg[:, 0] - c[0]))]
+            for k in range(len(reg)):            # the disc cut by every edge line of the region
+                p, q = reg[k], reg[(k + 1) % len(reg)]
+                nx, ny = q[1] - p[1], -(q[0] - p[0])
+                if nx == 0 and ny == 0:
+                    continue
+                poly, _ = _clip(poly, [0] * len(poly), nx, ny, nx * p[0] + ny * p[1], 0)
+                if len(poly) < 3:
+                    break
+        out.append(np.array(poly) if len(poly) >= 3 else np.array(disc))
+    return out
+
+
 def plot_map(cells_csv, out_png, title=None):
-    """A picture that stays readable at any number of cells: every cell at its centroid,
-    coloured by its A/A0 (its own fresh area) at the last state, and the histogram of A/A0
-    over the cells at each state. Returns {state: array of A/A0}."""
+    """A picture that stays readable at any number of cells: every cell drawn as the
+    Voronoi region of its centroid (:func:`cell_polygons`), coloured by its A/A0 (its own
+    fresh area) at the last state, and the histogram of A/A0 over the cells at each state.
+    Returns {state: array of A/A0}."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -192,12 +232,14 @@ def plot_map(cells_csv, out_png, title=None):
              for s in states}
     last = [r for r in rows if int(r["state"]) == states[-1]]
     fig, (ax, hx) = plt.subplots(1, 2, figsize=(12, 5.2), gridspec_kw={"width_ratios": [1.2, 1]})
+    from matplotlib.collections import PolyCollection
     xy = np.array([(float(r["cx"]), float(r["cy"])) for r in last]) * 1e3
-    span = np.ptp(xy, axis=0).max() if len(xy) > 1 else 1.0
-    size = max(2.0, 2.2e4 / max(len(xy), 1) * (1.0 if span > 0 else 1.0))
-    sc = ax.scatter(xy[:, 0], xy[:, 1], c=ratio[states[-1]], s=size, marker="h", cmap="viridis",
-                    linewidths=0)
-    fig.colorbar(sc, ax=ax, label=f"A/A$_0$ at X/X$_0$ = {float(last[0]['X_nominal']):g}")
+    areas = np.array([float(r["A"]) for r in last]) * 1e6
+    pc = PolyCollection(cell_polygons(xy, areas), array=ratio[states[-1]], cmap="viridis",
+                        edgecolors="white", linewidths=0.2 if len(xy) > 200 else 0.6)
+    ax.add_collection(pc)
+    ax.autoscale_view()
+    fig.colorbar(pc, ax=ax, label=f"A/A$_0$ at X/X$_0$ = {float(last[0]['X_nominal']):g}")
     ax.set_aspect("equal")
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
