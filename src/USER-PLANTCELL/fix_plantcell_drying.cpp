@@ -75,15 +75,7 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
                STYLE, arg[1]);
   window.tol = steady_tol;
   window.window = steady_window;
-  fluid =
-      dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
-  if (!fluid)
-    error->all(FLERR, "{}: needs fix plantcell/fluid (the registry), defined first", STYLE);
-  if (fluid->wall_type() == 0)
-    error->all(FLERR,
-               "{}: a moisture schedule needs the wall atom type: fix plantcell/fluid "
-               "... wall Tw",
-               STYLE);
+  fluid = find_fluid("needs fix plantcell/fluid (the registry), defined first");
   // read by pair plantcell/sph's init_one, which LAMMPS calls before the fixes' init()
   fluid->cells_rw().schedule_rw().later_states_settle =
       (states.size() > 1 && settle_steps(1) > 0) ? 1 : 0;
@@ -99,6 +91,24 @@ FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
 
 FixPlantCellDrying::~FixPlantCellDrying() = default;
 
+/* ----------------------------------------------------------------------
+   the partner fix plantcell/fluid (the registry), with a wall type; else an error saying
+   'missing' (in the constructor: not defined yet; in init(): unfixed since)
+------------------------------------------------------------------------- */
+
+FixPlantCellFluid *FixPlantCellDrying::find_fluid(const char *missing)
+{
+  auto f =
+      dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
+  if (!f) error->all(FLERR, "{}: {}", STYLE, missing);
+  if (f->wall_type() == 0)
+    error->all(FLERR,
+               "{}: a moisture schedule needs the wall atom type: fix plantcell/fluid "
+               "... wall Tw",
+               STYLE);
+  return f;
+}
+
 /* ---------------------------------------------------------------------- */
 
 int FixPlantCellDrying::setmask()
@@ -110,16 +120,9 @@ int FixPlantCellDrying::setmask()
 
 void FixPlantCellDrying::init()
 {
-  fluid =
-      dynamic_cast<FixPlantCellFluid *>(PlantCellUtils::find_fix_style(modify, "plantcell/fluid"));
-  if (!fluid) error->all(FLERR, "{}: fix plantcell/fluid is gone", STYLE);
+  fluid = find_fluid("fix plantcell/fluid is gone");
   if (PlantCellUtils::find_fix_style(modify, style) != this)
     error->all(FLERR, "{}: only one instance is allowed", STYLE);
-  if (fluid->wall_type() == 0)
-    error->all(FLERR,
-               "{}: a moisture schedule needs the wall atom type: fix plantcell/fluid "
-               "... wall Tw",
-               STYLE);
   const int wtype = fluid->wall_type();
   if (scale_wall_mass && (!atom->rmass_flag || !atom->mass || !atom->mass_setflag[wtype]))
     error->all(FLERR,

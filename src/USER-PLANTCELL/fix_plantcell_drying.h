@@ -57,6 +57,7 @@ class FixPlantCellDrying : public Fix, protected PlantCellSchedule {
     REC_HEADER
   };
   class FixPlantCellFluid *fluid;
+  class FixPlantCellFluid *find_fluid(const char *missing);
   int internal_group;
   int state;                       // current state, -1 before the schedule, states.size() when done
   bigint state_start;              // step at which it started

@@ -350,27 +350,18 @@ void FixPlantCellFluid::post_run()
 
 /* ----------------------------------------------------------------------
    second half step of rho*, then the osmotic mass exchange of eqn (19): the mass changes
-   and rho* with it (the third term of eqn 15)
+   and rho* with it (the third term of eqn 15; fix plantcell/osmosis applies it)
 ------------------------------------------------------------------------- */
 
 void FixPlantCellFluid::final_integrate()
 {
   elapsed += update->dt;
   double *rs = rhostar(), *drs = drhostar();
-  double *rmass = atom->rmass;
   int *type = atom->type;
   const int nlocal = atom->nlocal;
   for (int i = 0; i < nlocal; i++)
     if (type[i] == ftype) rs[i] += dtf * drs[i];
-  if (!osmosis) return;
-  dm.assign(nlocal, 0.0);
-  if (!osmosis->exchange(update->dt, dm.data())) return;
-  for (int i = 0; i < nlocal; i++) {
-    if (dm[i] == 0.0) continue;
-    const double mnew = rmass[i] + dm[i];
-    rs[i] *= mnew / rmass[i];
-    rmass[i] = mnew;
-  }
+  if (osmosis) osmosis->exchange(update->dt);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -559,5 +550,5 @@ void FixPlantCellFluid::unpack_forward_comm(int n, int first, double *buf)
 
 double FixPlantCellFluid::memory_usage()
 {
-  return (double) dm.capacity() * sizeof(double) + 20.0 * (registry->ncell() + 1) * sizeof(double);
+  return 20.0 * (registry->ncell() + 1) * sizeof(double);
 }

@@ -108,7 +108,7 @@ class FixPlantCellFluid : public Fix, protected PlantCellFluidSettings {
   PlantCellWallGeometry *geometry;
   PlantCellHealth *checks;
   class FixPlantCellOsmosis *osmosis;
-  std::vector<double> p_mean, dm;
+  std::vector<double> p_mean;
   class PlantCellForceState *force_state;
   class PlantCellTimeStep *time_step;    // 'dt auto F', else null
   double elapsed;                        // see elapsed_time()

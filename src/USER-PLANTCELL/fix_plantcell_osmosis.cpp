@@ -94,6 +94,8 @@ void FixPlantCellOsmosis::resize(int ncell)
   l_p.resize(n1, l_p0);
   p_osmotic.resize(n1, osmotic0);
   area_c.resize(n1, 0.0);
+  conductance.resize(n1, -1.0);
+  count_c.resize(n1, 0.0);
   flux_local.resize(n1, 0.0);
   flux_total.resize(n1, 0.0);
   size_array_rows = ncell;
@@ -162,36 +164,47 @@ void FixPlantCellOsmosis::update_cells()
 }
 
 /* ----------------------------------------------------------------------
-   dm of each fluid atom: eqn (19) per particle, dm_i/dt = -A_c L_p rho_i (P_i + Pi) / n_i
+   dm of each fluid atom: eqn (19) per particle, dm_i/dt = -A_c L_p rho_i (P_i + Pi) / n_i,
+   applied at once: the mass changes and rho* with it (the third term of eqn 15). One pass:
+   dm_i depends on atom i's own rho* and mass and on the cell's values only
 ------------------------------------------------------------------------- */
 
-bool FixPlantCellOsmosis::exchange(double dt, double *dm)
+bool FixPlantCellOsmosis::exchange(double dt)
 {
   update_cells();
   const PlantCellRegistry &cells = fluid->cells();
   const auto &g = cells.geometry();
   const auto &s = cells.schedule();
+  // per cell once: A_c L_p where the cell exchanges water (-1 where not) and its count n
   bool any = false;
-  for (int c = 1; c <= cells.ncell(); c++)
-    if (l_p[c] > 0.0 && area_c[c] > 0.0 && g.nfluid[c] > 0) any = true;
+  for (int c = 1; c <= cells.ncell(); c++) {
+    const bool on = l_p[c] > 0.0 && area_c[c] > 0.0 && g.nfluid[c] > 0;
+    conductance[c] = on ? area_c[c] * l_p[c] : -1.0;
+    count_c[c] = g.nfluid[c];
+    any = any || on;
+  }
   if (!any) return false;
 
   const double k_mod = fluid->k_eos(), rho0 = fluid->rho0();
-  const double *rhostar = fluid->rhostar();
-  const double *rmass = atom->rmass;
+  double *rhostar = fluid->rhostar();
+  double *rmass = atom->rmass;
   const int *type = atom->type;
   const tagint *molecule = atom->molecule;
   const int ftype = fluid->fluid_type();
   for (int i = 0; i < atom->nlocal; i++) {
     if (type[i] != ftype) continue;
     const tagint c = molecule[i];
-    if (l_p[c] <= 0.0 || area_c[c] <= 0.0 || g.nfluid[c] == 0) continue;
+    if (conductance[c] < 0.0) continue;
     const double rho = rhostar[i] / g.z[c];
     const double p = PlantCellSPH::pressure(rho, rho0, k_mod, s.turgor[c]);
-    const double kflux = area_c[c] * l_p[c] * rho / g.nfluid[c];
+    const double kflux = conductance[c] * rho / count_c[c];
     const double dpdm = PlantCellSPH::pressure_slope(rho, rho0, k_mod) * rho / rmass[i];
-    dm[i] = osmotic_step(dt, kflux, p + p_osmotic[c], dpdm);
-    flux_local[c] += dm[i];
+    const double dm = osmotic_step(dt, kflux, p + p_osmotic[c], dpdm);
+    flux_local[c] += dm;
+    if (dm == 0.0) continue;
+    const double mnew = rmass[i] + dm;
+    rhostar[i] *= mnew / rmass[i];
+    rmass[i] = mnew;
   }
   return true;
 }

@@ -16,6 +16,8 @@ PairStyle(plantcell/sph,PairPlantCellSPH);
 
 #include "pair.h"
 
+#include <vector>
+
 namespace LAMMPS_NS {
 
 class PairPlantCellSPH : public Pair {
@@ -53,13 +55,35 @@ class PairPlantCellSPH : public Pair {
   int **visc_corrected;    // Laplacian renormalization on/off
   double **cut;
   class FixPlantCellFluid *fluid;    // the integrator: per-atom rho*, the per-cell registry
-  double *pfac;                      // per atom: P / rho^2
-  double *rho;                       // per atom: rho = rho* / Z
-  double *vol;                       // per atom: 2-d volume m / rho*
-  double *trace_m;                   // per atom: tr(M) of the viscous Laplacian correction
+  // per atom (local and ghost), what the pair loop reads of a neighbour, in one place
+  struct FluidAtom {
+    double pfac;    // P / rho^2
+    double vol;     // 2-d volume m / rho*
+    double corr;    // the viscosity correction of the previous step
+    double mass;
+  };
+  // per atom, what it sums: the density rate (to the fix's d_pc_drhostar) and tr(M) of the
+  // viscous Laplacian correction
+  struct Rate {
+    double drho, trace_m;
+  };
+  FluidAtom *fatom;
+  Rate *rate;
+  tagint *cell_of;    // per atom: the cell of a fluid atom, -1 for the others
   int nmax;
 
+  // the neighbours of the loop when trimmed (trim_list()): trim_num[i] from trim_first[i] (in
+  // trim_j); per cell the largest 2h they hold
+  bool trimmed;
+  std::vector<int> trim_j, trim_num;
+  std::vector<int *> trim_first;
+  std::vector<double> trim_kernel;
+  static constexpr double TRIM_MARGIN = 0.02;    // room for 2h to grow before the next copy
+
   void allocate();
+  void trim_list();
+  bool precompute();    // the per-atom values above; returns whether the fluid is planar
+  template <int NEWTON_PAIR, int EVFLAG, int CORRECTED, int PLANAR> void eval();
   void ensure_masses();
 };
 

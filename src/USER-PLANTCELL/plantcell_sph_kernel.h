@@ -15,10 +15,16 @@ namespace LAMMPS_NS {
 namespace PlantCellSPH {
 
   // (1/r) dW/dr of eqn (12) from S = r/h, without a division by r: the pair loop's form
-  // (1/r) dW/dr = 15/(7 pi h^4) (-9/4 + 19/8 S - 5/8 S^2), S < 2
+  // (1/r) dW/dr = 15/(7 pi h^4) (-9/4 + 19/8 S - 5/8 S^2), for S < 2 only (the caller has
+  // tested r^2 < 4 h^2: no second test per pair)
+  inline double kernel_derivative_over_r_inside(double s, double norm4)
+  {
+    return norm4 * (-9.0 / 4.0 + s * (19.0 / 8.0 - 5.0 / 8.0 * s));
+  }
+  // the same for any S >= 0 (0 outside the support)
   inline double kernel_derivative_over_r(double s, double norm4)
   {
-    return (s >= 2.0) ? 0.0 : norm4 * (-9.0 / 4.0 + s * (19.0 / 8.0 - 5.0 / 8.0 * s));
+    return (s >= 2.0) ? 0.0 : kernel_derivative_over_r_inside(s, norm4);
   }
   inline double kernel_norm4(double h)
   {

@@ -54,6 +54,22 @@ TEST(PlantCellSPHKernel, DerivativeMatchesCentralDifference)
   }
 }
 
+// the pair loop's form: (1/r) dW/dr from S = r/h and 15/(7 pi h^4); the unchecked variant
+// (the loop has tested r < 2h) is the checked one inside the support, bit for bit
+TEST(PlantCellSPHKernel, DerivativeOverRInsideTheSupport)
+{
+  const double h = 1.7, norm4 = kernel_norm4(h);
+  for (double r = 0.01; r < 2.0 * h; r += 0.07) {
+    const double s = r / h;
+    EXPECT_EQ(kernel_derivative_over_r_inside(s, norm4), kernel_derivative_over_r(s, norm4));
+    EXPECT_NEAR(kernel_derivative_over_r(s, norm4) * r, kernel_derivative(r, h),
+                1e-12 / (h * h * h))
+        << "r = " << r;
+  }
+  EXPECT_EQ(kernel_derivative_over_r(2.0, norm4), 0.0);
+  EXPECT_EQ(kernel_derivative_over_r(2.5, norm4), 0.0);
+}
+
 TEST(PlantCellSPHKernel, GradientIsAntisymmetric)
 {
   // grad_i W_ij = dW/dr (x_i - x_j)/r = -grad_j W_ji

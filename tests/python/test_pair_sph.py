@@ -178,3 +178,43 @@ fix drying all plantcell/drying states 1.0 steps 40000
 """
     text = pt.assert_fails("run 40000 post no", "swelled to D/D0 =", setup=setup)
     assert "Pair plantcell/sph: cell 1" in text and "past the cutoff's" in text
+
+
+def test_trimmed_neighbours_miss_no_pair(tmp_path):
+    """The pair loop's trimmed copy of the neighbour list (PairPlantCellSPH::trim_list: a fresh
+    cell, cutoff 2 h0 hmax, a fifth of the list outside every kernel) against LAMMPS' whole
+    list at the same positions ('neigh_modify once yes' gives no rebuild guarantee, so the loop
+    reads the whole list). After 3,000 steps, in the middle of a list's life (atoms moved up to
+    half the skin since it was built): the same forces (the run 0 sorts the atoms: round-off).
+    At a rebuild the copy keeps the list's order: the same forces to the bit."""
+    from plantcell.scenes import cell as cs
+    data, _ = cs.make_cell(tmp_path, n_wall=48, rings=0)
+    lmp = pt.new_lammps(["-log", str(tmp_path / "log.lammps")])
+
+    def forces_now():
+        tag = lmp.numpy.extract_atom("id")
+        return lmp.numpy.extract_atom("f")[np.argsort(tag)].copy()
+
+    try:
+        pt.run_commands(lmp, cs.read_tissue_commands(data) + """
+comm_modify vel yes
+neighbor 1e-6 bin
+neigh_modify delay 0 every 1 check yes
+fix fluid all plantcell/fluid wall 1 fluid 2 turgor 200e3 height 1e-4
+fix osmosis all plantcell/osmosis permeability 2.5e-6
+fix drying all plantcell/drying states 1.0 steps 4000 settle 0.25
+fix nve all nve
+fix 2d all enforce2d
+timestep 4e-9
+run 3000 post no
+""")
+        f_run = forces_now()
+        lmp.command("neigh_modify once yes")
+        f_whole, _ = pt.forces_energy(lmp)
+        lmp.command("neigh_modify once no")
+        f_trim, _ = pt.forces_energy(lmp)
+    finally:
+        lmp.close()
+    assert np.abs(f_whole).max() > 0.0
+    np.testing.assert_allclose(f_run, f_whole, rtol=0, atol=1e-10 * np.abs(f_whole).max())
+    np.testing.assert_array_equal(f_trim, f_whole)
