@@ -112,7 +112,9 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
   }
 
   const bool planar = precompute();
-  trim_list();    // the neighbours to visit
+  // the neighbours to visit (plantcell_trimmed_list.h)
+  trimmed = trim.update(list, neighbor, cell_of, atom->x, atom->nlocal, 2.0 * h0[ftype][ftype],
+                        d_ratio, cells.ncell(), cut[ftype][ftype]);
   // one loop per combination of the per-pair switches, so that none is tested per pair; the
   // planar loop leaves out z, whose terms are exact zeros there (see precompute())
   const int corrected = visc_corrected[ftype][ftype];
@@ -203,80 +205,6 @@ bool PairPlantCellSPH::precompute()
 }
 
 /* ----------------------------------------------------------------------
-   the neighbours the pair loop visits: LAMMPS' list, or a copy of it without the pairs that
-   cannot come inside their cell's kernel (r < 2h, h = h0 D/D0) before the copy is made again.
-   LAMMPS' list holds every pair within 2 h0 h_cut_ratio + skin; in a fresh state (cutoff at
-   hmax) a quarter of them stays outside every kernel. The copy keeps, in the list's order, the
-   pairs of one cell within R_c + s, R_c = 2 h0 (D/D0)(1 + TRIM_MARGIN) at the copy, s the
-   distance a pair can have closed since: with LAMMPS rebuilding whenever an atom moved half
-   the skin (every 1, delay 0, check yes) s = skin if copied at a rebuild, 2 skin between
-   rebuilds (each atom within skin/2 of its position at the rebuild, then and later). It is
-   made again at every rebuild and when a cell's 2h grows past its R_c, so every pair the
-   loop would use is in it and the loop sums the same pairs in the same order. Without that
-   rebuild guarantee, or with nothing to leave out, the loop reads LAMMPS' list.
-------------------------------------------------------------------------- */
-
-void PairPlantCellSPH::trim_list()
-{
-  const int ftype = fluid->fluid_type();
-  const PlantCellRegistry &cells = fluid->cells();
-  const double *d_ratio = cells.geometry().d_ratio.data();
-  const int ncell = cells.ncell();
-  const double h0_f = h0[ftype][ftype], cut_f = cut[ftype][ftype];
-  const bool at_build = neighbor->ago == 0;
-  if (!at_build) {    // untrimmed: LAMMPS' list serves until its next build
-    bool valid = true;
-    for (int c = 1; c <= ncell && trimmed; c++)
-      valid = valid && 2.0 * h0_f * d_ratio[c] <= trim_kernel[c];
-    if (!trimmed || valid) return;
-  }
-  trimmed = false;
-  if (neighbor->every != 1 || neighbor->delay != 0 || !neighbor->dist_check || neighbor->build_once)
-    return;
-  const double closing = at_build ? neighbor->skin : 2.0 * neighbor->skin;
-  trim_kernel.assign(ncell + 1, 0.0);
-  std::vector<double> keep_sq(ncell + 1, 0.0);
-  bool any = false;
-  for (int c = 1; c <= ncell; c++) {
-    trim_kernel[c] = MIN(cut_f, 2.0 * h0_f * d_ratio[c] * (1.0 + TRIM_MARGIN));
-    const double keep = (trim_kernel[c] + closing) * (1.0 + 1e-12);    // round-off: keep more
-    keep_sq[c] = keep * keep;
-    any = any || keep < cut_f + neighbor->skin;
-  }
-  if (!any) return;
-
-  double **x = atom->x;
-  const int inum = list->inum;
-  const int *ilist = list->ilist;
-  const int *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  std::vector<int> offset(inum + 1);
-  trim_j.clear();
-  for (int ii = 0; ii < inum; ii++) {
-    offset[ii] = (int) trim_j.size();
-    const int i = ilist[ii];
-    const tagint cell = cell_of[i];
-    if (cell < 0) continue;
-    const int *jlist = firstneigh[i];
-    for (int jj = 0; jj < numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (cell_of[j] != cell) continue;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      if (dx * dx + dy * dy + dz * dz < keep_sq[cell]) trim_j.push_back(jlist[jj]);
-    }
-  }
-  offset[inum] = (int) trim_j.size();
-  // indexed like LAMMPS' list (by atom), so that the loop reads either the same way
-  trim_first.resize(atom->nlocal);
-  trim_num.resize(atom->nlocal);
-  for (int ii = 0; ii < inum; ii++) {
-    trim_first[ilist[ii]] = trim_j.data() + offset[ii];
-    trim_num[ilist[ii]] = offset[ii + 1] - offset[ii];
-  }
-  trimmed = true;
-}
-
-/* ----------------------------------------------------------------------
    the pair loop over the half list: eqns (10), (11), (16) and tr(M) in one pass
 ------------------------------------------------------------------------- */
 
@@ -297,8 +225,8 @@ template <int NEWTON_PAIR, int EVFLAG, int CORRECTED, int PLANAR> void PairPlant
 
   const int inum = list->inum;
   const int *const ilist = list->ilist;
-  const int *const numneigh = trimmed ? trim_num.data() : list->numneigh;
-  int *const *const firstneigh = trimmed ? trim_first.data() : list->firstneigh;
+  const int *const numneigh = trimmed ? trim.numneigh() : list->numneigh;
+  int *const *const firstneigh = trimmed ? trim.firstneigh() : list->firstneigh;
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -509,7 +437,7 @@ void PairPlantCellSPH::init_style()
   if (!atom->molecule_flag)
     error->all(FLERR, "{}: needs molecule IDs (cell = molecule) to keep cells apart", STYLE);
   ensure_masses();
-  trimmed = false;    // a new run: the next force evaluation decides again (trim_list())
+  trim.reset();    // a new run: the next force evaluation decides again
   if (!comm->ghost_velocity)
     error->all(FLERR, "{}: needs 'comm_modify vel yes' (ghost velocities)", STYLE);
   fluid =

@@ -15,8 +15,7 @@ PairStyle(plantcell/sph,PairPlantCellSPH);
 #define LMP_PAIR_PLANTCELL_SPH_H
 
 #include "pair.h"
-
-#include <vector>
+#include "plantcell_trimmed_list.h"
 
 namespace LAMMPS_NS {
 
@@ -72,16 +71,10 @@ class PairPlantCellSPH : public Pair {
   tagint *cell_of;    // per atom: the cell of a fluid atom, -1 for the others
   int nmax;
 
-  // the neighbours of the loop when trimmed (trim_list()): trim_num[i] from trim_first[i] (in
-  // trim_j); per cell the largest 2h they hold
-  bool trimmed;
-  std::vector<int> trim_j, trim_num;
-  std::vector<int *> trim_first;
-  std::vector<double> trim_kernel;
-  static constexpr double TRIM_MARGIN = 0.02;    // room for 2h to grow before the next copy
+  PlantCellTrimmedList trim;    // the neighbours the loop visits, when trimmed
+  bool trimmed;                  // this evaluation reads the trimmed copy
 
   void allocate();
-  void trim_list();
   bool precompute();    // the per-atom values above; returns whether the fluid is planar
   template <int NEWTON_PAIR, int EVFLAG, int CORRECTED, int PLANAR> void eval();
   void ensure_masses();
