@@ -181,7 +181,7 @@ fix drying all plantcell/drying states 1.0 steps 40000
 
 
 def test_trimmed_neighbours_miss_no_pair(tmp_path):
-    """The pair loop's trimmed copy of the neighbour list (PairPlantCellSPH::trim_list: a fresh
+    """The pair loop's trimmed copy of the neighbour list (plantcell_trimmed_list.h: a fresh
     cell, cutoff 2 h0 hmax, a fifth of the list outside every kernel) against LAMMPS' whole
     list at the same positions ('neigh_modify once yes' gives no rebuild guarantee, so the loop
     reads the whole list). After 3,000 steps, in the middle of a list's life (atoms moved up to
