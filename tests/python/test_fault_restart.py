@@ -5,7 +5,6 @@ reordered), and the killed run's output files are complete up to their last row.
 
 import csv
 import os
-import pathlib
 import signal
 import subprocess
 import time

@@ -288,7 +288,6 @@ def _simplify(xy, closed, tolerance):
             return xy
         lost = _shoelace(xy) - _shoelace(out)
         movable = np.ones(len(out), dtype=bool)
-        ring = out
     else:
         out = approximate_polygon(xy, tolerance)
         if len(out) < 3:
@@ -299,7 +298,7 @@ def _simplify(xy, closed, tolerance):
         lost = _shoelace(np.vstack([xy, out[::-1][1:-1]]))
         movable = np.zeros(len(out), dtype=bool)
         movable[1:-1] = True
-        ring = out
+    ring = out
     # unit normals to the left of each edge, averaged at the vertices (ends: their one edge)
     e = np.diff(np.vstack([ring, ring[:1]]) if closed else ring, axis=0)
     ln = np.hypot(e[:, 0], e[:, 1])
@@ -405,8 +404,8 @@ def _soft(wall, labels):
 # ------------------------------------------------------------------ the builder --------------
 
 def check_micrograph(pixel_size, smooth=1.0, tolerance=0.25, expand=0, min_area=0.1,
-                     diameter=None, n_wall=96, clearance=0.95, pectin_gap=8e-6, height=100e-6,
-                     rho0=1000.0, wall_mass_fraction=0.1):
+                     n_wall=96, clearance=0.95, pectin_gap=8e-6, height=100e-6, rho0=1000.0,
+                     wall_mass_fraction=0.1):
     """BuildError naming the first parameter out of range (before the image is read)."""
     _positive_finite("pixel_size", pixel_size)
     for name, value, hi in (("smooth", smooth, MAX_SMOOTH), ("tolerance", tolerance, MAX_TOLERANCE)):
@@ -458,7 +457,7 @@ def build_micrograph(labels, pixel_size, smooth=1.0, tolerance=0.25, expand=0, m
     image's frame: x = column, y = row from the top, the frame of ``skimage.measure``).
     """
     t_start = time.perf_counter()
-    check_micrograph(pixel_size, smooth, tolerance, expand, min_area, None, n_wall, clearance,
+    check_micrograph(pixel_size, smooth, tolerance, expand, min_area, n_wall, clearance,
                      pectin_gap, height, rho0, wall_mass_fraction)
     img = read_labels(labels) if not isinstance(labels, np.ndarray) else check_labels(labels)
     cls, kept, dropped = _prepare(img, expand, keep_border, min_area)
