@@ -95,7 +95,6 @@ void FixPlantCellOsmosis::resize(int ncell)
   p_osmotic.resize(n1, osmotic0);
   area_c.resize(n1, 0.0);
   conductance.resize(n1, -1.0);
-  count_c.resize(n1, 0.0);
   flux_local.resize(n1, 0.0);
   flux_total.resize(n1, 0.0);
   size_array_rows = ncell;
@@ -169,21 +168,20 @@ void FixPlantCellOsmosis::update_cells()
    dm_i depends on atom i's own rho* and mass and on the cell's values only
 ------------------------------------------------------------------------- */
 
-bool FixPlantCellOsmosis::exchange(double dt)
+void FixPlantCellOsmosis::exchange(double dt)
 {
   update_cells();
   const PlantCellRegistry &cells = fluid->cells();
   const auto &g = cells.geometry();
   const auto &s = cells.schedule();
-  // per cell once: A_c L_p where the cell exchanges water (-1 where not) and its count n
+  // per cell once: A_c L_p where the cell exchanges water (-1 where not)
   bool any = false;
   for (int c = 1; c <= cells.ncell(); c++) {
     const bool on = l_p[c] > 0.0 && area_c[c] > 0.0 && g.nfluid[c] > 0;
     conductance[c] = on ? area_c[c] * l_p[c] : -1.0;
-    count_c[c] = g.nfluid[c];
     any = any || on;
   }
-  if (!any) return false;
+  if (!any) return;
 
   const double k_mod = fluid->k_eos(), rho0 = fluid->rho0();
   double *rhostar = fluid->rhostar();
@@ -197,7 +195,7 @@ bool FixPlantCellOsmosis::exchange(double dt)
     if (conductance[c] < 0.0) continue;
     const double rho = rhostar[i] / g.z[c];
     const double p = PlantCellSPH::pressure(rho, rho0, k_mod, s.turgor[c]);
-    const double kflux = conductance[c] * rho / count_c[c];
+    const double kflux = conductance[c] * rho / g.nfluid[c];
     const double dpdm = PlantCellSPH::pressure_slope(rho, rho0, k_mod) * rho / rmass[i];
     const double dm = osmotic_step(dt, kflux, p + p_osmotic[c], dpdm);
     flux_local[c] += dm;
@@ -206,7 +204,6 @@ bool FixPlantCellOsmosis::exchange(double dt)
     rhostar[i] *= mnew / rmass[i];
     rmass[i] = mnew;
   }
-  return true;
 }
 
 /* ----------------------------------------------------------------------

@@ -33,8 +33,8 @@ class FixPlantCellOsmosis : public Fix {
   void restart(char *) override;
 
   // the mass change dm of every local fluid atom over dt, applied in the same pass: m += dm
-  // and rho* with it (eqn 15); false if no cell exchanges at all
-  bool exchange(double dt);
+  // and rho* with it (eqn 15)
+  void exchange(double dt);
   // this step's A_c and Pi of every cell (exchange() calls it; fix plantcell/coarse first)
   void update_cells();
   // the mass change over dt of the coarse cell c (fluid mass m at density rho, pressure p):
@@ -51,8 +51,8 @@ class FixPlantCellOsmosis : public Fix {
   int area_total;
   class FixPlantCellFluid *fluid;
   std::vector<double> l_p, p_osmotic, area_c;
-  // exchange(): per cell A_c L_p (-1: the cell exchanges nothing) and its fluid count n
-  std::vector<double> conductance, count_c;
+  // exchange(): per cell A_c L_p (-1: the cell exchanges nothing)
+  std::vector<double> conductance;
   std::vector<double> flux_local;    // exchanged on this rank since the last reduction
   std::vector<double> flux_total;    // reduced: per cell, since the start
   void resize(int ncell);
