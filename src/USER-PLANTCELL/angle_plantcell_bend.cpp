@@ -68,9 +68,7 @@ AnglePlantCellBend::~AnglePlantCellBend()
 
 double AnglePlantCellBend::turning_angle(const double *x1, const double *x2, const double *x3)
 {
-  const double ax = x2[0] - x1[0], ay = x2[1] - x1[1];
-  const double bx = x3[0] - x2[0], by = x3[1] - x2[1];
-  return atan2(ax * by - ay * bx, ax * bx + ay * by);
+  return turning_angle(x2[0] - x1[0], x2[1] - x1[1], x3[0] - x2[0], x3[1] - x2[1]);
 }
 
 /* ----------------------------------------------------------------------
@@ -141,6 +139,7 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
   double **f = atom->f;
   int **anglelist = neighbor->anglelist;
   const int nanglelist = neighbor->nanglelist;
+  references.start(neighbor, nanglelist);
   const int nlocal = atom->nlocal;
   const int newton_bond = force->newton_bond;
   double f1[3], f3[3];
@@ -151,9 +150,17 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
     const int i3 = anglelist[n][2];
     const int type = anglelist[n][3];
 
-    const double phi = turning_angle(x[i1], x[i2], x[i3]);
+    const double ax = x[i2][0] - x[i1][0], ay = x[i2][1] - x[i1][1];
+    const double bx = x[i3][0] - x[i2][0], by = x[i3][1] - x[i2][1];
+    const double phi = turning_angle(ax, ay, bx, by);
     double phi0;
-    if (!reference(i1, i2, i3, type, phi, phi0) || k_b[type] == 0.0) continue;
+    if (const double *known = references.find(n, anglelist[n])) {
+      phi0 = *known;
+    } else {
+      if (!reference(i1, i2, i3, type, phi, phi0)) continue;
+      references.store(n, anglelist[n], phi0);
+    }
+    if (k_b[type] == 0.0) continue;
 
     double dphi = phi - phi0;    // wrapped to (-pi, pi]
     if (dphi > MY_PI) dphi -= 2.0 * MY_PI;
@@ -168,8 +175,6 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
 
     // eqn (7): dU/dphi = k_b tan(dphi/2); |F| on an end particle = k_b tan(dphi/2) / L
     const double dudphi = k_b[type] * tan(0.5 * dphi);
-    const double ax = x[i2][0] - x[i1][0], ay = x[i2][1] - x[i1][1];
-    const double bx = x[i3][0] - x[i2][0], by = x[i3][1] - x[i2][1];
     const double asq = ax * ax + ay * ay, bsq = bx * bx + by * by;
     f1[0] = dudphi * ay / asq;
     f1[1] = -dudphi * ax / asq;
@@ -270,6 +275,7 @@ void AnglePlantCellBend::coeff(int narg, char **arg)
 
 void AnglePlantCellBend::init_style()
 {
+  references.clear();    // a new run (Verlet's setup restarts Neighbor::ncalls), new coefficients
   if (domain->dimension != 2)
     error->all(FLERR, "{}: needs 'dimension 2' (the wall angle is signed in the x-y plane)", STYLE);
   store->ensure_fix();

@@ -15,7 +15,10 @@ AngleStyle(plantcell/bend,AnglePlantCellBend);
 #define LMP_ANGLE_PLANTCELL_BEND_H
 
 #include "angle.h"
+#include "plantcell_topology_cache.h"
 #include "plantcell_utils.h"
+
+#include <cmath>
 
 namespace LAMMPS_NS {
 
@@ -37,6 +40,11 @@ class AnglePlantCellBend : public Angle {
 
   // signed turning (external) angle of the wall at atom 2, in the x-y plane
   static double turning_angle(const double *x1, const double *x2, const double *x3);
+  // the same from the elements a = x2 - x1 and b = x3 - x2
+  static double turning_angle(double ax, double ay, double bx, double by)
+  {
+    return atan2(ax * by - ay * bx, ax * bx + ay * by);
+  }
 
  protected:
   enum { REF_CAPTURE, REF_FIXED };
@@ -47,6 +55,7 @@ class AnglePlantCellBend : public Angle {
   const class PlantCellRegistry *cells;    // bending off while settling (optional)
   PlantCellUtils::DeferredFailure failure;    // found in compute(): raised on all ranks
   class PlantCellBondStore *store;         // per angle, on the owning atom(s): captured reference
+  PlantCellTopologyCache<3, double> references;    // phi0 per angle list entry (reference())
 
   void allocate();
   bool reference(int i1, int i2, int i3, int type, double phi, double &phi0);

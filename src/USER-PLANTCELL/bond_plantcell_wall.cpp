@@ -69,7 +69,7 @@ BondPlantCellWall::~BondPlantCellWall()
    F^e = G Z0 T0 (lambda - 1 / (alpha^2 lambda^5))
 ------------------------------------------------------------------------- */
 
-double BondPlantCellWall::stiff_force(int type, double lambda) const
+inline double BondPlantCellWall::stiff_force(int type, double lambda) const
 {
   return g_mod[type] * z0[type] * t0[type] *
          PlantCellWallLaw::stiff_force_ratio(lambda, beta[type]);
@@ -91,7 +91,7 @@ double BondPlantCellWall::stiff_energy(int type, double lambda, double l0) const
    eqn (8): contraction target width L'0 [1 - (a/b)(1 - X/X0)]
 ------------------------------------------------------------------------- */
 
-double BondPlantCellWall::contraction_target(int type, double lt0, double x) const
+inline double BondPlantCellWall::contraction_target(int type, double lt0, double x) const
 {
   return lt0 * (1.0 - a_wc[type] / b_wc[type] * (1.0 - x));
 }
@@ -101,7 +101,7 @@ double BondPlantCellWall::contraction_target(int type, double lt0, double x) con
    coefficient
 ------------------------------------------------------------------------- */
 
-double BondPlantCellWall::moisture_of(int i1, int type) const
+inline double BondPlantCellWall::moisture_of(int i1, int type) const
 {
   return cells ? cells->schedule().moisture[atom->molecule[i1]] : moisture[type];
 }
@@ -112,8 +112,8 @@ double BondPlantCellWall::moisture_of(int i1, int type) const
    with X/X0 < 1 (the end of the fresh, fully turgid state). lt0 = 0: not captured yet.
 ------------------------------------------------------------------------- */
 
-void BondPlantCellWall::bond_state(int i1, int i2, double r, int type, double x, double &l0,
-                                   double &lt0)
+inline void BondPlantCellWall::bond_state(int i1, int i2, double r, int type, double x, double &l0,
+                                          double &lt0)
 {
   tagint *tag = atom->tag;
   int owner;

@@ -171,7 +171,43 @@ bool PlantCellHealth::inside_polygon(const double *p, const std::vector<double> 
 }
 
 /* ----------------------------------------------------------------------
-   every rank gets all wall edges once (n_cells x N_w x 5 doubles) and tests its fluid
+   a disc (x, y, r^2) that no edge of a cell's polygon crosses, around the mean of its
+   vertices if that point is inside (r^2 = 0 where it is not): every point of the disc has the
+   parity of its centre, so a fluid atom in it is inside without the edge test. r is the
+   centre's distance to the nearest edge, less 1e-6 of itself: far beyond the rounding of the
+   crossing test, whose answer is exact anywhere but within ~1e-15 of an edge.
+------------------------------------------------------------------------- */
+
+void PlantCellHealth::inner_disc(const std::vector<double> &all, const std::vector<int> &edges,
+                                 double *disc)
+{
+  disc[0] = disc[1] = disc[2] = 0.0;
+  if (edges.empty()) return;
+  double o[2] = {0.0, 0.0};
+  for (int e : edges) {
+    o[0] += all[e + 1];
+    o[1] += all[e + 2];
+  }
+  o[0] /= edges.size();
+  o[1] /= edges.size();
+  if (!inside_polygon(o, all, edges)) return;
+  double r2 = HUGE_VAL;
+  for (int e : edges) {    // distance^2 of o to segment (x1, y1)-(x2, y2)
+    const double x1 = all[e + 1], y1 = all[e + 2], dx = all[e + 3] - x1, dy = all[e + 4] - y1;
+    const double len2 = dx * dx + dy * dy;
+    double t = (len2 > 0.0) ? ((o[0] - x1) * dx + (o[1] - y1) * dy) / len2 : 0.0;
+    t = MAX(0.0, MIN(1.0, t));
+    const double ex = x1 + t * dx - o[0], ey = y1 + t * dy - o[1];
+    r2 = MIN(r2, ex * ex + ey * ey);
+  }
+  disc[0] = o[0];
+  disc[1] = o[1];
+  disc[2] = r2 * (1.0 - 2e-6);    // (r (1 - 1e-6))^2
+}
+
+/* ----------------------------------------------------------------------
+   every rank gets all wall edges once (n_cells x N_w x 5 doubles) and tests its fluid; the
+   atoms in a cell's inner disc need no edge test
 ------------------------------------------------------------------------- */
 
 int PlantCellHealth::count_leaks(int ncell)
@@ -180,6 +216,8 @@ int PlantCellHealth::count_leaks(int ncell)
   geom->gather_edges(all);
   std::vector<std::vector<int>> by_cell(ncell + 1);
   for (size_t e = 0; e < all.size(); e += 5) by_cell[(int) all[e]].push_back((int) e);
+  std::vector<double> disc(3 * (ncell + 1));
+  for (int c = 1; c <= ncell; c++) inner_disc(all, by_cell[c], &disc[3 * c]);
 
   const int ftype = geom->fluid_type();
   int outside = 0;
@@ -191,7 +229,9 @@ int PlantCellHealth::count_leaks(int ncell)
     if (list.empty()) continue;
     double p[3];
     domain->unmap(atom->x[i], atom->image[i], p);
-    if (inside_polygon(p, all, list)) continue;
+    const double *d = &disc[3 * atom->molecule[i]];
+    const double dx = p[0] - d[0], dy = p[1] - d[1];
+    if (dx * dx + dy * dy < d[2] || inside_polygon(p, all, list)) continue;
     outside++;
     keep_lowest(i, p, 0, first, info);
   }

@@ -64,6 +64,8 @@ class PlantCellHealth : protected Pointers {
   void keep_lowest(int i, const double *p, int other, tagint &first, double *info);
   static bool inside_polygon(const double *p, const std::vector<double> &all,
                              const std::vector<int> &edges);
+  static void inner_disc(const std::vector<double> &all, const std::vector<int> &edges,
+                         double *disc);
 };
 
 }    // namespace LAMMPS_NS

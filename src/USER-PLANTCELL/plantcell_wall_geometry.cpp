@@ -41,6 +41,7 @@ PlantCellWallGeometry::PlantCellWallGeometry(LAMMPS *_lmp, const char *_style, i
 void PlantCellWallGeometry::init(int ncell)
 {
   const int n1 = ncell + 1;
+  edges_stamp = -1;    // a new run (Verlet's setup restarts Neighbor::ncalls): edges found again
   tag_min.assign(n1, MAXTAGINT);
   tag_max.assign(n1, 0);
   std::vector<bigint> nwall(n1, 0), nwall_all(n1, 0);
@@ -74,12 +75,13 @@ void PlantCellWallGeometry::init(int ncell)
 
 /* ----------------------------------------------------------------------
    entry n of the bond list as a directed wall edge p -> q of the counter-clockwise polygon
-   of cell c (unwrapped coordinates, anchored at the local atom of the entry); false if it
-   is no wall bond or (newton_bond off) the other rank counts it. Counter-clockwise is
-   increasing atom ID, closing from the last to the first.
+   of cell c, p its first (local) atom or its second (i0_is_p); false if it is no wall bond,
+   (newton_bond off) the other rank counts it, or it joins no consecutive wall particles
+   (bad_edge says which). Counter-clockwise is increasing atom ID, closing from the last to
+   the first.
 ------------------------------------------------------------------------- */
 
-bool PlantCellWallGeometry::wall_edge(int n, tagint &c, double *pq)
+bool PlantCellWallGeometry::wall_edge(int n, tagint &c, bool &i0_is_p)
 {
   int **bondlist = neighbor->bondlist;
   const int i0 = bondlist[n][0], i1 = bondlist[n][1];    // i0 is local
@@ -106,16 +108,55 @@ bool PlantCellWallGeometry::wall_edge(int n, tagint &c, double *pq)
                              style, ta, tb, c);
     return false;
   }
-  double u0[3];
-  domain->unmap(atom->x[i0], atom->image[i0], u0);
-  double **x = atom->x;
-  const double u1x = u0[0] + x[i1][0] - x[i0][0], u1y = u0[1] + x[i1][1] - x[i0][1];
-  const bool i0_is_p = (forward == (i0 == lo));
-  pq[0] = i0_is_p ? u0[0] : u1x;
-  pq[1] = i0_is_p ? u0[1] : u1y;
-  pq[2] = i0_is_p ? u1x : u0[0];
-  pq[3] = i0_is_p ? u1y : u0[1];
+  i0_is_p = (forward == (i0 == lo));
   return true;
+}
+
+/* ----------------------------------------------------------------------
+   the wall edges of the bond list, in its order: found again after every neighbor build
+   (atoms keep their local indices and the list its order in between), or when the list is
+   not the one they were found in (a list rebuilt without a neighbor build)
+------------------------------------------------------------------------- */
+
+const std::vector<PlantCellWallGeometry::Edge> &PlantCellWallGeometry::wall_edges()
+{
+  // Neighbor keeps no bond list (and an undefined count) without a bond style
+  const int nbondlist = force->bond ? neighbor->nbondlist : 0;
+  int **bondlist = neighbor->bondlist;
+  bool same = (edges_stamp == neighbor->ncalls && edges_nbond == nbondlist);
+  for (std::size_t k = 0; same && k < edges.size(); k++) {
+    const Edge &e = edges[k];
+    same = bondlist[e.n][0] == e.i0 && bondlist[e.n][1] == e.i1;
+  }
+  if (same) return edges;
+  edges.clear();
+  for (int n = 0; n < nbondlist; n++) {
+    Edge e;
+    if (!wall_edge(n, e.cell, e.i0_is_p)) continue;
+    e.n = n;
+    e.i0 = bondlist[n][0];
+    e.i1 = bondlist[n][1];
+    edges.push_back(e);
+  }
+  edges_stamp = neighbor->ncalls;
+  edges_nbond = nbondlist;
+  return edges;
+}
+
+/* ----------------------------------------------------------------------
+   edge e as p -> q, unwrapped coordinates anchored at the local atom of its bond list entry
+------------------------------------------------------------------------- */
+
+inline void PlantCellWallGeometry::edge_points(const Edge &e, double *pq) const
+{
+  double u0[3];
+  domain->unmap(atom->x[e.i0], atom->image[e.i0], u0);
+  double **x = atom->x;
+  const double u1x = u0[0] + x[e.i1][0] - x[e.i0][0], u1y = u0[1] + x[e.i1][1] - x[e.i0][1];
+  pq[0] = e.i0_is_p ? u0[0] : u1x;
+  pq[1] = e.i0_is_p ? u0[1] : u1y;
+  pq[2] = e.i0_is_p ? u1x : u0[0];
+  pq[3] = e.i0_is_p ? u1y : u0[1];
 }
 
 /* ----------------------------------------------------------------------
@@ -134,12 +175,10 @@ PlantCellWallGeometry::Deviation PlantCellWallGeometry::update(PlantCellRegistry
   tagint *molecule = atom->molecule;
   int *type = atom->type;
 
-  // Neighbor keeps no bond list (and an undefined count) without a bond style
-  const int nbondlist = force->bond ? neighbor->nbondlist : 0;
   double pq[4];
-  tagint c;
-  for (int n = 0; n < nbondlist; n++) {
-    if (!wall_edge(n, c, pq)) continue;
+  for (const Edge &e : wall_edges()) {
+    const tagint c = e.cell;
+    edge_points(e, pq);
     const double dx = pq[2] - pq[0], dy = pq[3] - pq[1];
     // relative to the cell's reference point (last step's centroid): no cancellation
     Poly::add_edge(pq[0] - g.ref_x[c], pq[1] - g.ref_y[c], pq[2] - g.ref_x[c], pq[3] - g.ref_y[c],
@@ -209,18 +248,18 @@ PlantCellWallGeometry::Deviation PlantCellWallGeometry::update(PlantCellRegistry
 
 void PlantCellWallGeometry::gather_edges(std::vector<double> &all)
 {
-  std::vector<double> edges;
-  const int nbondlist = force->bond ? neighbor->nbondlist : 0;
+  std::vector<double> mine;
   double pq[4];
-  tagint c;
-  for (int n = 0; n < nbondlist; n++)
-    if (wall_edge(n, c, pq)) edges.insert(edges.end(), {(double) c, pq[0], pq[1], pq[2], pq[3]});
-  int nmine = (int) edges.size(), nprocs = comm->nprocs;
+  for (const Edge &e : wall_edges()) {
+    edge_points(e, pq);
+    mine.insert(mine.end(), {(double) e.cell, pq[0], pq[1], pq[2], pq[3]});
+  }
+  int nmine = (int) mine.size(), nprocs = comm->nprocs;
   std::vector<int> counts(nprocs), displs(nprocs, 0);
   MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
   for (int p = 1; p < nprocs; p++) displs[p] = displs[p - 1] + counts[p - 1];
   all.assign(displs[nprocs - 1] + counts[nprocs - 1], 0.0);
-  MPI_Allgatherv(edges.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+  MPI_Allgatherv(mine.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
                  MPI_DOUBLE, world);
   PlantCellUtils::error_if_any(FLERR, lmp, bad_edge);
 }

@@ -57,7 +57,19 @@ class PlantCellWallGeometry : protected Pointers {
   double beta;
   std::vector<tagint> tag_min, tag_max;    // wall atom ID range per cell
   std::vector<double> sums;
-  bool wall_edge(int n, tagint &c, double *pq);
+  // a wall edge of the bond list: entry n (atoms i0, i1) of cell `cell`, directed from i0
+  // (i0_is_p) or from i1
+  struct Edge {
+    int n, i0, i1;
+    tagint cell;
+    bool i0_is_p;
+  };
+  std::vector<Edge> edges;    // the bond list's wall edges (wall_edges())
+  bigint edges_stamp = -1;    // Neighbor::ncalls when they were found
+  int edges_nbond = -1;       // the bond list's length then
+  bool wall_edge(int n, tagint &c, bool &i0_is_p);
+  const std::vector<Edge> &wall_edges();
+  void edge_points(const Edge &e, double *pq) const;
   std::string bad_edge;    // a wall bond that does not join consecutive particles
 };
 

@@ -142,6 +142,41 @@ def test_fluid_outside_its_wall(tmp_path, nprocs):
 
 
 @pytest.mark.parametrize("nprocs", NPROCS)
+def test_leak_count_near_the_wall(tmp_path, nprocs):
+    # the leak count against skimage's points_in_poly on the wall polygon, for fluid atoms put
+    # just inside the wall's corners (inside, but beyond the disc the check takes as inside
+    # without testing the edges) and just outside its edges' midpoints (outside, though inside
+    # the circle through the corners), plus some deep inside and far out. No integrator: the
+    # atoms stay where they are put, and the check runs at the setup of 'run 1' (check 1).
+    measure = pytest.importorskip("skimage.measure")
+    np = pytest.importorskip("numpy")
+    data, t = cs.make_cell(tmp_path, n_wall=48, rings=0)
+    types = np.asarray(t.types)
+    pos = np.asarray(t.positions)[:, :2]
+    wall = pos[types == 1]                      # counter-clockwise, in ID order
+    fluid_ids = np.flatnonzero(types == 2) + 1
+    centre = wall.mean(axis=0)
+    mids = 0.5 * (wall + np.roll(wall, -1, axis=0))
+    points = np.vstack([centre + 0.999 * (wall[::3] - centre),      # inside, near corners
+                        centre + 1.001 * (mids[1::3] - centre),     # outside, near edges
+                        centre + 0.3 * (wall[::8] - centre),        # deep inside
+                        centre + 1.5 * (wall[::12] - centre)])      # far out
+    expected = int((~measure.points_in_poly(points, wall)).sum())
+    assert 0 < expected < len(points)
+    moves = "".join(f"set atom {i} x {x!r} y {y!r}\n"
+                    for i, (x, y) in zip(fluid_ids[:len(points)], points))
+    deck = (cs.read_tissue_commands(data) + moves + """
+comm_modify vel yes
+neighbor 1e-6 bin
+fix fluid all plantcell/fluid wall 1 fluid 2 turgor 200e3 height 1e-4 check 1
+timestep 1e-9
+run 1
+""")
+    log, _ = run_failing(tmp_path, nprocs, deck=deck)
+    assert_stopped(log, "Fix plantcell/fluid:", f"leak: {expected} fluid particle(s) outside")
+
+
+@pytest.mark.parametrize("nprocs", NPROCS)
 def test_walls_alone_failure_reaches_the_log(tmp_path, nprocs):
     # walls without fix plantcell/fluid (no registry to defer to): the wall bond across two
     # cells is found by the rank that owns it, and still stops all ranks with it in log.lammps
