@@ -35,6 +35,21 @@ for n in "${names[@]}"; do
     echo "$n: $((SECONDS - t0)) s, log in $out"
     continue
   fi
+  if [ -f "$here/$n/in.$n" ]; then
+    # a deck of its own that builds its scene (pectin-strips): run as it is; only a log
+    rm -rf "$scratch/$n" && mkdir -p "$scratch/$n"
+    cp "$here/$n/in.$n" "$scratch/$n/"
+    t0=$SECONDS
+    if ! (cd "$scratch/$n" && mpirun -np "$ranks" stdbuf -oL lmp -in "in.$n" -log log.lammps -nocite > screen.txt); then
+      echo "$n: FAILED after $((SECONDS - t0)) s: $(grep -m1 ERROR "$scratch/$n/screen.txt")"
+      continue
+    fi
+    out=$here/$n/results-${ranks}ranks
+    rm -rf "$out" && mkdir -p "$out"
+    cp "$scratch/$n/log.lammps" "$out/"
+    echo "$n: $((SECONDS - t0)) s, log in $out"
+    continue
+  fi
   v=("${vars[@]}")
   rm -rf "$scratch/$n" && mkdir -p "$scratch/$n" "$scratch/common"
   cp "$here/common/drying.in" "$scratch/common/"
