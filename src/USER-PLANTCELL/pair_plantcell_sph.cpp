@@ -6,7 +6,9 @@
 
    Cell fluid: quartic-kernel SPH with a turgor equation of state and Morris-type viscosity,
    per-cell smoothing length and cell height. Karunasena et al., Soft Matter 2014,
-   eqns (10)-(14), (16). Fluid particles of different cells never interact.
+   eqns (10)-(14), (16). Fluid particles of different cells never interact. The coefficients,
+   their restart and data-file records and the cutoff here; the force evaluation (the pair
+   loop) in plantcell_sph_loop.cpp.
 ------------------------------------------------------------------------- */
 
 #include "pair_plantcell_sph.h"
@@ -16,12 +18,8 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_plantcell_fluid.h"
-#include "force.h"
 #include "memory.h"
 #include "modify.h"
-#include "neigh_list.h"
-#include "neighbor.h"
-#include "plantcell_compat.h"
 #include "plantcell_registry.h"
 #include "plantcell_sph_kernel.h"
 #include "plantcell_stability.h"
@@ -35,19 +33,12 @@ using namespace LAMMPS_NS;
 
 static const char STYLE[] = "Pair plantcell/sph";
 
-namespace {
-// a row of atom->x, v or f (each a contiguous n x 3 block): one base pointer for the pair loop
-struct XYZ {
-  double x, y, z;
-};
-}    // namespace
-
 /* ---------------------------------------------------------------------- */
 
 PairPlantCellSPH::PairPlantCellSPH(LAMMPS *_lmp) :
     Pair(_lmp), rho0(nullptr), k_mod(nullptr), mu(nullptr), h0(nullptr), hmax(nullptr),
     h_cut_ratio(1.0), cut_follow(1), visc_corrected(nullptr), cut(nullptr), fluid(nullptr),
-    fatom(nullptr), rate(nullptr), cell_of(nullptr), nmax(0), trimmed(false)
+    loop(_lmp)
 {
   writedata = 1;
   single_enable = 1;
@@ -60,9 +51,6 @@ PairPlantCellSPH::PairPlantCellSPH(LAMMPS *_lmp) :
 
 PairPlantCellSPH::~PairPlantCellSPH()
 {
-  memory->destroy(fatom);
-  memory->destroy(rate);
-  memory->destroy(cell_of);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -82,12 +70,6 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
-  if (atom->nmax > nmax) {
-    nmax = atom->nmax;
-    memory->grow(fatom, nmax, "pair:fatom");
-    memory->grow(rate, nmax, "pair:rate");
-    memory->grow(cell_of, nmax, "pair:cell_of");
-  }
   const int ftype = fluid->fluid_type();
   const PlantCellRegistry &cells = fluid->cells();
   const double *d_ratio = cells.geometry().d_ratio.data();    // D/D0, eqn (13)
@@ -111,196 +93,9 @@ void PairPlantCellSPH::compute(int eflag, int vflag)
     break;
   }
 
-  const bool planar = precompute();
-  // the neighbours to visit (plantcell_trimmed_list.h)
-  trimmed = trim.update(list, neighbor, cell_of, atom->x, atom->nlocal, 2.0 * h0[ftype][ftype],
-                        d_ratio, cells.ncell(), cut[ftype][ftype]);
-  // one loop per combination of the per-pair switches, so that none is tested per pair; the
-  // planar loop leaves out z, whose terms are exact zeros there (see precompute())
-  const int corrected = visc_corrected[ftype][ftype];
-  const int key =
-      (force->newton_pair ? 8 : 0) + (evflag ? 4 : 0) + (corrected ? 2 : 0) + (planar ? 1 : 0);
-  // clang-format off
-  switch (key) {
-    case 0: eval<0, 0, 0, 0>(); break;
-    case 1: eval<0, 0, 0, 1>(); break;
-    case 2: eval<0, 0, 1, 0>(); break;
-    case 3: eval<0, 0, 1, 1>(); break;
-    case 4: eval<0, 1, 0, 0>(); break;
-    case 5: eval<0, 1, 0, 1>(); break;
-    case 6: eval<0, 1, 1, 0>(); break;
-    case 7: eval<0, 1, 1, 1>(); break;
-    case 8: eval<1, 0, 0, 0>(); break;
-    case 9: eval<1, 0, 0, 1>(); break;
-    case 10: eval<1, 0, 1, 0>(); break;
-    case 11: eval<1, 0, 1, 1>(); break;
-    case 12: eval<1, 1, 0, 0>(); break;
-    case 13: eval<1, 1, 0, 1>(); break;
-    case 14: eval<1, 1, 1, 0>(); break;
-    default: eval<1, 1, 1, 1>(); break;
-  }
-  // clang-format on
-  if (force->newton_pair) PlantCellCompat::reverse_comm(comm, this);
-
-  // the rates to the fix, and the correction for the next step (forward-communicated by the
-  // fix), bounded to [0.5, 2]
-  double *drho = fluid->drhostar();
-  double *c = fluid->visc_corr();
-  const int *type = atom->type;
-  const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++) drho[i] = rate[i].drho;
-  for (int i = 0; i < atom->nlocal; i++) {
-    const double trm = rate[i].trace_m;
-    if (type[i] == ftype) c[i] = (trm < 0.0) ? MAX(0.5, MIN(2.0, -2.0 / trm)) : 1.0;
-  }
-}
-
-/* ----------------------------------------------------------------------
-   per atom once (local and ghost), what the pair loop reads of atom j next to each other:
-   P/rho^2 with P from eqn (14) at rho = rho* / Z (eqn 15), the 2-d volume m/rho*, the
-   correction and the mass; the cell of a fluid atom (-1 for others: molecule IDs are >= 0, so
-   one comparison per neighbour selects the fluid pairs of one cell); the rates zeroed.
-   Returns whether the fluid is planar on this rank: every fluid atom at one z with v_z = 0
-   (2-d LAMMPS: created in the plane, fix enforce2d zeroes v_z and f_z every step). Then every
-   delz and dvz of a pair is an exact 0 and every z term of the loop adds an exact (signed)
-   zero, so leaving them out changes no value (no FMA contraction: these sums keep their order)
-------------------------------------------------------------------------- */
-
-bool PairPlantCellSPH::precompute()
-{
-  double **x = atom->x;
-  double **v = atom->v;
-  const double *rmass = atom->rmass;
-  const int *type = atom->type;
-  const tagint *molecule = atom->molecule;
-  const int nall = atom->nlocal + atom->nghost;
-  const int ftype = fluid->fluid_type();
-  const PlantCellRegistry &cells = fluid->cells();
-  const double *zc = cells.geometry().z.data();
-  const double *pt = cells.schedule().turgor.data();
-  const double *rhostar = fluid->rhostar();
-  const double *corr = fluid->visc_corr();
-  const double rho_ref = rho0[ftype][ftype], kk = k_mod[ftype][ftype];
-
-  int first = 0;
-  while (first < nall && type[first] != ftype) first++;
-  const double z_plane = (first < nall) ? x[first][2] : 0.0;
-  bool planar = true;
-  for (int i = 0; i < nall; i++) {
-    rate[i].drho = rate[i].trace_m = 0.0;
-    if (type[i] != ftype) {
-      cell_of[i] = -1;
-      continue;
-    }
-    cell_of[i] = molecule[i];
-    planar = planar && x[i][2] == z_plane && v[i][2] == 0.0;
-    const double rho = rhostar[i] / zc[molecule[i]];
-    FluidAtom &a = fatom[i];
-    a.pfac = PlantCellSPH::pressure(rho, rho_ref, kk, pt[molecule[i]]) / (rho * rho);
-    a.vol = rmass[i] / rhostar[i];
-    a.corr = corr[i];
-    a.mass = rmass[i];
-  }
-  return planar;
-}
-
-/* ----------------------------------------------------------------------
-   the pair loop over the half list: eqns (10), (11), (16) and tr(M) in one pass
-------------------------------------------------------------------------- */
-
-template <int NEWTON_PAIR, int EVFLAG, int CORRECTED, int PLANAR> void PairPlantCellSPH::eval()
-{
-  const XYZ *_noalias const x = (const XYZ *) atom->x[0];
-  const XYZ *_noalias const v = (const XYZ *) atom->v[0];
-  XYZ *_noalias const f = (XYZ *) atom->f[0];
-  const tagint *_noalias const cell_j = cell_of;
-  const FluidAtom *_noalias const a = fatom;
-  Rate *_noalias const r = rate;
-  const int nlocal = atom->nlocal;
-  const int ftype = fluid->fluid_type();
-  const PlantCellRegistry &cells = fluid->cells();
-  const double *zc = cells.geometry().z.data();
-  const double *d_ratio = cells.geometry().d_ratio.data();
-  const double h0_f = h0[ftype][ftype], two_mu = 2.0 * mu[ftype][ftype];
-
-  const int inum = list->inum;
-  const int *const ilist = list->ilist;
-  const int *const numneigh = trimmed ? trim.numneigh() : list->numneigh;
-  int *const *const firstneigh = trimmed ? trim.firstneigh() : list->firstneigh;
-
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const tagint cell = cell_j[i];
-    if (cell < 0) continue;    // not fluid
-    const double h = h0_f * d_ratio[cell];
-    const double inv_h = 1.0 / h;
-    const double norm4 = PlantCellSPH::kernel_norm4(h);
-    const double cutsq_cell = 4.0 * h * h;
-    const double zinv = 1.0 / zc[cell];
-    // m_i m_j / (rho_i rho_j Z) = Z V_i V_j with V = m / rho* (rho* = Z rho)
-    const double visc_i = two_mu * zc[cell] * a[i].vol;
-    const double xi = x[i].x, yi = x[i].y, zi = x[i].z;
-    const double vxi = v[i].x, vyi = v[i].y, vzi = v[i].z;
-    const double mi = a[i].mass, pfi = a[i].pfac, voli = a[i].vol, corri = a[i].corr;
-    double fxi = 0.0, fyi = 0.0, fzi = 0.0, drhoi = 0.0, trmi = 0.0;
-    const int *const jlist = firstneigh[i];
-    const int jnum = numneigh[i];
-
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      // only fluid pairs of one cell, decided before any arithmetic
-      if (cell_j[j] != cell) continue;
-      const double delx = xi - x[j].x;
-      const double dely = yi - x[j].y;
-      const double delz = zi - x[j].z;
-      double rsq = delx * delx + dely * dely;
-      if (!PLANAR) rsq += delz * delz;
-      if (rsq >= cutsq_cell) continue;
-      const double wr = PlantCellSPH::kernel_derivative_over_r_inside(sqrt(rsq) * inv_h, norm4);
-      const double mj = a[j].mass;
-      const double dvx = vxi - v[j].x;
-      const double dvy = vyi - v[j].y;
-      const double dvz = vzi - v[j].z;
-
-      // eqn (10): F_i = -m_i m_j (P_i/rho_i^2 + P_j/rho_j^2) (1/Z) grad_i W
-      const double fp = -mi * mj * (pfi + a[j].pfac) * zinv * wr;
-      // eqn (11): F_i = m_i m_j (mu_i + mu_j) v_ij / (rho_i rho_j) (1/Z) (1/r) dW/dr,
-      // optionally renormalized by c_ij = (c_i + c_j)/2 with c = -2/tr(M) (see doc)
-      double fv = visc_i * a[j].vol * wr;
-      if (CORRECTED) fv *= 0.5 * (corri + a[j].corr);
-      const double fx = fp * delx + fv * dvx;
-      const double fy = fp * dely + fv * dvy;
-      const double fz = PLANAR ? 0.0 : fp * delz + fv * dvz;
-      fxi += fx;
-      fyi += fy;
-      if (!PLANAR) fzi += fz;
-
-      // eqn (16) with the neighbour's mass (doc/errata.rst, E8): d rho*_i/dt = sum m_j v_ij.grad_i
-      // W
-      double vdotr = dvx * delx + dvy * dely;
-      if (!PLANAR) vdotr += dvz * delz;
-      const double vdotgrad = vdotr * wr;
-      drhoi += mj * vdotgrad;
-      // tr(M_i) = sum_j V_j r dW/dr: -2 for an exact Laplacian in 2-d
-      const double rw = rsq * wr;
-      trmi += a[j].vol * rw;
-      if (NEWTON_PAIR || j < nlocal) {
-        f[j].x -= fx;
-        f[j].y -= fy;
-        if (!PLANAR) f[j].z -= fz;
-        r[j].drho += mi * vdotgrad;
-        r[j].trace_m += voli * rw;
-      }
-      if (EVFLAG)
-        ev_tally_xyz(i, j, nlocal, NEWTON_PAIR, 0.0, 0.0, fx, fy, fz, delx, dely,
-                     PLANAR ? 0.0 : delz);
-    }
-    f[i].x += fxi;
-    f[i].y += fyi;
-    if (!PLANAR) f[i].z += fzi;
-    r[i].drho += drhoi;
-    r[i].trace_m += trmi;
-  }
+  loop.compute(this, fluid,
+               {rho0[ftype][ftype], k_mod[ftype][ftype], mu[ftype][ftype], h0[ftype][ftype],
+                visc_corrected[ftype][ftype], cut[ftype][ftype]});
 }
 
 /* ---------------------------------------------------------------------- */
@@ -437,7 +232,7 @@ void PairPlantCellSPH::init_style()
   if (!atom->molecule_flag)
     error->all(FLERR, "{}: needs molecule IDs (cell = molecule) to keep cells apart", STYLE);
   ensure_masses();
-  trim.reset();    // a new run: the next force evaluation decides again
+  loop.reset();    // a new run: the next force evaluation decides again
   if (!comm->ghost_velocity)
     error->all(FLERR, "{}: needs 'comm_modify vel yes' (ghost velocities)", STYLE);
   fluid =
@@ -614,28 +409,19 @@ void *PairPlantCellSPH::extract(const char *str, int &dim)
 
 int PairPlantCellSPH::pack_reverse_comm(int n, int first, double *buf)
 {
-  int m = 0;
-  for (int k = first; k < first + n; k++) {
-    buf[m++] = rate[k].drho;
-    buf[m++] = rate[k].trace_m;
-  }
-  return m;
+  return loop.pack_reverse(n, first, buf);
 }
 
 void PairPlantCellSPH::unpack_reverse_comm(int n, int *list, double *buf)
 {
-  int m = 0;
-  for (int k = 0; k < n; k++) {
-    rate[list[k]].drho += buf[m++];
-    rate[list[k]].trace_m += buf[m++];
-  }
+  loop.unpack_reverse(n, list, buf);
 }
 
 /* ---------------------------------------------------------------------- */
 
 double PairPlantCellSPH::memory_usage()
 {
-  return Pair::memory_usage() + (double) nmax * (sizeof(FluidAtom) + sizeof(Rate) + sizeof(tagint));
+  return Pair::memory_usage() + loop.memory_usage();
 }
 
 /* ----------------------------------------------------------------------

@@ -15,7 +15,7 @@ PairStyle(plantcell/sph,PairPlantCellSPH);
 #define LMP_PAIR_PLANTCELL_SPH_H
 
 #include "pair.h"
-#include "plantcell_trimmed_list.h"
+#include "plantcell_sph_loop.h"
 
 namespace LAMMPS_NS {
 
@@ -54,29 +54,10 @@ class PairPlantCellSPH : public Pair {
   int **visc_corrected;    // Laplacian renormalization on/off
   double **cut;
   class FixPlantCellFluid *fluid;    // the integrator: per-atom rho*, the per-cell registry
-  // per atom (local and ghost), what the pair loop reads of a neighbour, in one place
-  struct FluidAtom {
-    double pfac;    // P / rho^2
-    double vol;     // 2-d volume m / rho*
-    double corr;    // the viscosity correction of the previous step
-    double mass;
-  };
-  // per atom, what it sums: the density rate (to the fix's d_pc_drhostar) and tr(M) of the
-  // viscous Laplacian correction
-  struct Rate {
-    double drho, trace_m;
-  };
-  FluidAtom *fatom;
-  Rate *rate;
-  tagint *cell_of;    // per atom: the cell of a fluid atom, -1 for the others
-  int nmax;
-
-  PlantCellTrimmedList trim;    // the neighbours the loop visits, when trimmed
-  bool trimmed;                  // this evaluation reads the trimmed copy
+  PlantCellSPHLoop loop;             // the force evaluation (plantcell_sph_loop.h)
+  friend class PlantCellSPHLoop;     // it tallies its pairs' energy and virial (ev_tally_xyz)
 
   void allocate();
-  bool precompute();    // the per-atom values above; returns whether the fluid is planar
-  template <int NEWTON_PAIR, int EVFLAG, int CORRECTED, int PLANAR> void eval();
   void ensure_masses();
 };
 
