@@ -5,10 +5,12 @@
    Contributing authors: the PLANTCELL developers
 
    fix plantcell/fluid: the cell fluid's integrator. Per step: half steps of the 2-d density
-   rho* (eqns 15-16, velocity Verlet), forward communication of rho*, masses and the viscosity
-   correction, the per-cell reduction (plantcell_wall_geometry.h) into the registry
-   (plantcell_registry.h), the health checks (plantcell_health.h), and the mass exchange of
-   fix plantcell/osmosis. Karunasena et al., Soft Matter 2014, section 2.
+   rho* (eqns 15-16, velocity Verlet) and forward communication of rho*, masses and the
+   viscosity correction (plantcell_fluid_columns.h), the per-cell reduction
+   (plantcell_wall_geometry.h) into the registry (plantcell_registry.h), the health checks
+   (plantcell_health.h), and the mass exchange of fix plantcell/osmosis; when an output asks,
+   the fluid's statistics (plantcell_fluid_statistics.h). Karunasena et al., Soft Matter 2014,
+   section 2.
 ------------------------------------------------------------------------- */
 
 #include "fix_plantcell_fluid.h"
@@ -44,7 +46,6 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 static const char STYLE[] = "Fix plantcell/fluid";
-static const char *const ATOM_COLUMNS[] = {"pc_rhostar", "pc_drhostar", "pc_visc"};
 
 /* ----------------------------------------------------------------------
    fix ID group plantcell/fluid fluid Tf height Z0 [wall Tw] [turgor P_T] [beta B]
@@ -53,10 +54,8 @@ static const char *const ATOM_COLUMNS[] = {"pc_rhostar", "pc_drhostar", "pc_visc
 
 FixPlantCellFluid::FixPlantCellFluid(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), rho_ref(0.0), k_mod(0.0), dtf(0.0), leaks_last(0), nfluid_all(0),
-    max_deviation(0.0),
-    rms_density(0.0), stats_step(-1), irho(-1), idrho(-1), ivisc(-1), registry(nullptr),
-    geometry(nullptr), checks(nullptr), osmosis(nullptr), time_step(nullptr), elapsed(0.0),
-    restored_dt(0.0)
+    max_deviation(0.0), columns(_lmp), stats(_lmp), registry(nullptr), geometry(nullptr),
+    checks(nullptr), osmosis(nullptr), time_step(nullptr), elapsed(0.0), restored_dt(0.0)
 {
   parse(error, STYLE, atom->ntypes, narg, arg, 3);
   if (!atom->molecule_flag)
@@ -88,7 +87,7 @@ FixPlantCellFluid::FixPlantCellFluid(LAMMPS *_lmp, int narg, char **arg) :
   ncell_grow();
 
   restart_global = 1;
-  comm_forward = 3;
+  comm_forward = PlantCellFluidColumns::NCOMM;
   scalar_flag = 1;
   extscalar = 0;
   vector_flag = 1;
@@ -133,32 +132,6 @@ void FixPlantCellFluid::ensure_atom_state(LAMMPS *lmp)
   PlantCellAtomStore::ensure(lmp, true);
 }
 
-void FixPlantCellFluid::fetch_atom_state()
-{
-  int *idx[3] = {&irho, &idrho, &ivisc};
-  for (int k = 0; k < 3; k++) {
-    int flag, cols;
-    *idx[k] = atom->find_custom(ATOM_COLUMNS[k], flag, cols);
-    if (*idx[k] < 0 || flag != 1 || cols != 0)
-      error->all(FLERR, "{}: per-atom value d_{} is missing (fix {}: do not unfix it)", STYLE,
-                 ATOM_COLUMNS[k], PlantCellAtomStore::FIX_ID);
-  }
-  force_state->fetch(STYLE);
-}
-
-double *FixPlantCellFluid::rhostar() const
-{
-  return atom->dvector[irho];
-}
-double *FixPlantCellFluid::drhostar() const
-{
-  return atom->dvector[idrho];
-}
-double *FixPlantCellFluid::visc_corr() const
-{
-  return atom->dvector[ivisc];
-}
-
 /* ----------------------------------------------------------------------
    number of cells = largest molecule ID; every atom of the group needs one >= 1
 ------------------------------------------------------------------------- */
@@ -181,7 +154,7 @@ int FixPlantCellFluid::ncell_grow()
   if (mmax_all > 10000000)
     error->all(FLERR, "{}: molecule IDs up to {} are too many cells", STYLE, mmax_all);
   registry->resize((int) mmax_all);
-  p_mean.resize(mmax_all + 1, 0.0);
+  stats.resize((int) mmax_all);
   size_array_rows = (int) mmax_all;
   return (int) mmax_all;
 }
@@ -204,7 +177,8 @@ void FixPlantCellFluid::init()
     if (strcmp(modify->fix[i]->style, style) == 0) count++;
   if (count > 1) error->all(FLERR, "{}: only one instance is allowed, found {}", STYLE, count);
   ensure_atom_state(lmp);
-  fetch_atom_state();
+  columns.fetch(STYLE);
+  force_state->fetch(STYLE);
   osmosis = dynamic_cast<FixPlantCellOsmosis *>(
       PlantCellUtils::find_fix_style(modify, "plantcell/osmosis"));
 
@@ -298,12 +272,7 @@ void FixPlantCellFluid::setup_pre_force(int vflag)
   // last correction), so that it takes the same steps; setup() swaps the end-of-step state back
   if (force_state->saved_at_this_step()) force_state->swap_in(rhostar(), visc_corr());
   PlantCellAtomStore::fill_masses(lmp, STYLE, true);
-  double *rs = rhostar(), *vc = visc_corr();
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (atom->type[i] != ftype) continue;
-    if (rs[i] <= 0.0) rs[i] = registry->z0() * rho_ref;
-    if (vc[i] <= 0.0) vc[i] = 1.0;
-  }
+  columns.fill_unset(ftype, registry->z0() * rho_ref);
   pre_force(vflag);
 }
 
@@ -311,11 +280,7 @@ void FixPlantCellFluid::setup_pre_force(int vflag)
 
 void FixPlantCellFluid::initial_integrate(int /*vflag*/)
 {
-  // eqn (16) half step; velocity Verlet: rho*(t+dt) = rho*(t) + dt/2 [D(t) + D(t+dt)]
-  double *rs = rhostar(), *drs = drhostar();
-  int *type = atom->type;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (type[i] == ftype) rs[i] += dtf * drs[i];
+  columns.half_step(ftype, dtf);    // eqn (16), velocity Verlet
 }
 
 /* ---------------------------------------------------------------------- */
@@ -356,11 +321,7 @@ void FixPlantCellFluid::post_run()
 void FixPlantCellFluid::final_integrate()
 {
   elapsed += update->dt;
-  double *rs = rhostar(), *drs = drhostar();
-  int *type = atom->type;
-  const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; i++)
-    if (type[i] == ftype) rs[i] += dtf * drs[i];
+  columns.half_step(ftype, dtf);
   if (osmosis) osmosis->exchange(update->dt);
 }
 
@@ -402,32 +363,12 @@ double FixPlantCellFluid::pressure_of(int i) const
 }
 
 /* ----------------------------------------------------------------------
-   per-cell mean pressure and the rms density deviation of the fluid: only when an output
-   asks (thermo, fix ave/time, Python all call this on every rank), once per step
+   per-cell mean pressure and the rms density deviation (plantcell_fluid_statistics.h)
 ------------------------------------------------------------------------- */
 
 void FixPlantCellFluid::fluid_statistics()
 {
-  if (stats_step == update->ntimestep) return;
-  stats_step = update->ntimestep;
-  const int ncell = registry->ncell(), n1 = ncell + 1;
-  const auto &g = registry->geometry();
-  std::vector<double> sums(n1 + 1, 0.0);
-  const double *rs = rhostar();
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (atom->type[i] != ftype) continue;
-    const tagint c = atom->molecule[i];
-    const double rho = rs[i] / g.z[c];
-    sums[c] += PlantCellSPH::pressure(rho, rho_ref, k_mod, registry->schedule().turgor[c]);
-    sums[n1] += (rho / rho_ref - 1.0) * (rho / rho_ref - 1.0);
-  }
-  MPI_Allreduce(MPI_IN_PLACE, sums.data(), n1 + 1, MPI_DOUBLE, MPI_SUM, world);
-  double nf_all = 0.0;
-  for (int c = 1; c <= ncell; c++) nf_all += g.nfluid[c];
-  rms_density = nf_all > 0 ? sqrt(sums[n1] / nf_all) : 0.0;
-  for (int c = 1; c <= ncell; c++)
-    p_mean[c] = registry->is_coarse(c) ? registry->coarse().pressure[c]
-                                       : sums[c] / MAX(1, g.nfluid[c]);
+  stats.compute(*registry, rhostar(), ftype, rho_ref, k_mod);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -447,15 +388,8 @@ double FixPlantCellFluid::compute_vector(int n)
   if (n == VEC_DEVIATION) return max_deviation;
   if (n == VEC_LEAKS) return leaks_last;
   fluid_statistics();
-  const auto &g = registry->geometry();
-  double psum = 0.0, msum = 0.0, nf = 0.0;
-  for (int c = 1; c <= registry->ncell(); c++) {
-    psum += p_mean[c] * g.nfluid[c];
-    nf += g.nfluid[c];
-    msum += g.mfluid[c];
-  }
-  if (n == VEC_PRESSURE) return nf > 0 ? psum / nf : 0.0;
-  return msum;    // VEC_MASS
+  if (n == VEC_PRESSURE) return stats.fluid_pressure(*registry);
+  return stats.fluid_mass(*registry);    // VEC_MASS
 }
 
 /* ---------------------------------------------------------------------- */
@@ -481,7 +415,7 @@ double FixPlantCellFluid::compute_array(int i, int j)
       return g.mfluid[c];
     default:
       fluid_statistics();
-      return p_mean[c];
+      return stats.mean_pressure(c);
   }
 }
 
@@ -525,25 +459,12 @@ void FixPlantCellFluid::restart(char *buf)
 int FixPlantCellFluid::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
                                          int * /*pbc*/)
 {
-  const double *rs = rhostar(), *vc = visc_corr();
-  int m = 0;
-  for (int k = 0; k < n; k++) {
-    buf[m++] = rs[list[k]];
-    buf[m++] = atom->rmass[list[k]];
-    buf[m++] = vc[list[k]];
-  }
-  return m;
+  return columns.pack_forward(n, list, buf);
 }
 
 void FixPlantCellFluid::unpack_forward_comm(int n, int first, double *buf)
 {
-  double *rs = rhostar(), *vc = visc_corr();
-  int m = 0;
-  for (int i = first; i < first + n; i++) {
-    rs[i] = buf[m++];
-    atom->rmass[i] = buf[m++];
-    vc[i] = buf[m++];
-  }
+  columns.unpack_forward(n, first, buf);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -15,7 +15,9 @@ FixStyle(plantcell/fluid,FixPlantCellFluid);
 #define LMP_FIX_PLANTCELL_FLUID_H
 
 #include "fix.h"
+#include "plantcell_fluid_columns.h"
 #include "plantcell_fluid_settings.h"
+#include "plantcell_fluid_statistics.h"
 #include "plantcell_stability.h"
 
 #include <vector>
@@ -56,9 +58,11 @@ class FixPlantCellFluid : public Fix, protected PlantCellFluidSettings {
   // per-atom state: a fix property/atom with these columns (created by whichever of the pair
   // style and this fix comes first, so that read_data can fill it)
   static void ensure_atom_state(class LAMMPS *);
-  double *rhostar() const;      // 2-d density rho* = Z rho (eqn 15)
-  double *drhostar() const;     // its rate, eqn (16) (written by pair plantcell/sph)
-  double *visc_corr() const;    // viscous Laplacian correction (written by pair plantcell/sph)
+  // the 2-d density rho* = Z rho (eqn 15), its rate (eqn 16) and the viscous Laplacian
+  // correction (both written by pair plantcell/sph)
+  double *rhostar() const { return columns.rhostar(); }
+  double *drhostar() const { return columns.drhostar(); }
+  double *visc_corr() const { return columns.visc_corr(); }
 
   const PlantCellRegistry &cells() const { return *registry; }
   PlantCellRegistry &cells_rw() { return *registry; }    // fix plantcell/drying: its block
@@ -72,8 +76,8 @@ class FixPlantCellFluid : public Fix, protected PlantCellFluidSettings {
   bigint fluid_atoms() const { return nfluid_all; }    // at the last init
   double pressure_of(int i) const;    // P of eqn (14) of fluid atom i
   void fluid_statistics();            // per-cell mean pressure, rms density (once per step)
-  double mean_pressure(int c) const { return p_mean[c]; }
-  double density_rms() const { return rms_density; }
+  double mean_pressure(int c) const { return stats.mean_pressure(c); }
+  double density_rms() const { return stats.density_rms(); }
   double density_deviation() const { return max_deviation; }
   int ncell_grow();    // grow the registry to the largest molecule ID; returns the count
   struct PlantCellStability::Bounds bounds();    // time-step bounds now (collective)
@@ -101,20 +105,17 @@ class FixPlantCellFluid : public Fix, protected PlantCellFluidSettings {
   double rho_ref, k_mod, dtf;
   int leaks_last;
   bigint nfluid_all;    // fluid atoms at init
-  double max_deviation, rms_density;
-  bigint stats_step;
-  int irho, idrho, ivisc;    // indices of the per-atom columns in atom->dvector
+  double max_deviation;
+  PlantCellFluidColumns columns;     // the per-atom rho*, its rate, the correction
+  PlantCellFluidStatistics stats;    // per-cell mean pressure, rms density
   PlantCellRegistry *registry;
   PlantCellWallGeometry *geometry;
   PlantCellHealth *checks;
   class FixPlantCellOsmosis *osmosis;
-  std::vector<double> p_mean;
   class PlantCellForceState *force_state;
   class PlantCellTimeStep *time_step;    // 'dt auto F', else null
   double elapsed;                        // see elapsed_time()
   double restored_dt;                    // 'dt auto': the restart file's dt, until setup
-
-  void fetch_atom_state();
 };
 
 }    // namespace LAMMPS_NS
