@@ -15,9 +15,9 @@
    state': at the end of every state).
 
    Every value the forces of step n use is a function of n and of the steps at which the
-   states started (apply(), called before the forces); those steps and the window references
-   are in the restart file, so a run continued from a restart, or split into several 'run'
-   commands, takes the same steps as one uninterrupted run.
+   states started (PlantCellDryingProgress::apply(), called before the forces); those steps
+   and the window references are in the restart file, so a run continued from a restart, or
+   split into several 'run' commands, takes the same steps as one uninterrupted run.
 
    Quasi-static states: each 'minimize' is one state, with the schedule of its end (settling
    done, contraction fully in); its end (converged or not) is recorded as the dynamic state's,
@@ -58,9 +58,8 @@ static const char STYLE[] = "Fix plantcell/drying";
 ------------------------------------------------------------------------- */
 
 FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :
-    Fix(_lmp, narg, arg), fluid(nullptr), internal_group(-1), state(-1), state_start(0),
-    prev_start(0), last_step(-1), area_at_90(0.0), halted(0), last_end(-1), halt_step(-1),
-    output_opened(0)
+    Fix(_lmp, narg, arg), fluid(nullptr), internal_group(-1), halted(0), last_end(-1),
+    halt_step(-1), output_opened(0)
 {
   parse(error, STYLE, narg, arg, 3);
   if (!internal_name.empty()) {
@@ -156,75 +155,6 @@ void FixPlantCellDrying::init()
 }
 
 /* ----------------------------------------------------------------------
-   X/X0 of cell c in state i (PlantCellSchedule::moisture at the cell's radial position)
-------------------------------------------------------------------------- */
-
-double FixPlantCellDrying::cell_moisture(int i, int c) const
-{
-  return moisture(i, radial[c]);
-}
-
-/* ----------------------------------------------------------------------
-   the schedule's values for the forces of step n: the state in effect (a state started at
-   the end of step S acts from step S + 1 on), and k = steps of that state already done
-------------------------------------------------------------------------- */
-
-void FixPlantCellDrying::apply(bigint n)
-{
-  if (state < 0 || (state == 0 && n <= state_start)) return;    // before: the defaults
-  const int last = (int) states.size() - 1;
-  int i = MIN(state, last);
-  bigint start = state_start;
-  if (state <= last && state > 0 && n <= state_start) {
-    i = state - 1;
-    start = prev_start;
-  }
-  const bigint kprev = MIN(n - 1 - start, steps_per_state);
-  Registry &cells = fluid->cells_rw();
-  Registry::Schedule &s = cells.schedule_rw();
-  const bigint settle = settle_steps(i);
-  if (settle > 0) {
-    s.bending_on = s.contraction_on = (kprev >= settle) ? 1 : 0;
-    s.contraction_scale = (kprev >= settle) ? MIN(1.0, (double) (kprev - settle) / settle) : 0.0;
-  } else {
-    s.bending_on = s.contraction_on = 1;
-    s.contraction_scale = 1.0;
-  }
-  set_cells(i, water_mass && i >= 1 && !s.fresh.empty(), MIN(n - start, steps_per_state));
-}
-
-/* ----------------------------------------------------------------------
-   per cell in state i: X_c, P_T = X_c P_T0 and, when the cells drain ('water mass'), the
-   target mass after k steps of the state (0 otherwise)
-------------------------------------------------------------------------- */
-
-void FixPlantCellDrying::set_cells(int i, bool drain, bigint k)
-{
-  Registry &cells = fluid->cells_rw();
-  Registry::Schedule &s = cells.schedule_rw();
-  for (int c = 1; c <= cells.ncell(); c++) {
-    const double xc = cell_moisture(i, c);
-    s.moisture[c] = xc;
-    s.turgor[c] = xc * cells.turgor0();
-    s.target_mass[c] = drain ? target_mass_ratio(i, radial[c], k) * cells.fresh_fluid_mass(c) : 0.0;
-  }
-}
-
-/* ----------------------------------------------------------------------
-   a quasi-static state (minimize): the schedule of state i at its end, settled and with the
-   contraction fully in
-------------------------------------------------------------------------- */
-
-void FixPlantCellDrying::apply_settled()
-{
-  if (state < 0) return;
-  Registry::Schedule &s = fluid->cells_rw().schedule_rw();
-  s.bending_on = s.contraction_on = 1;
-  s.contraction_scale = 1.0;
-  set_cells(MIN(state, (int) states.size() - 1), false, 0);    // 'water mass' is refused
-}
-
-/* ----------------------------------------------------------------------
    the setup of a minimize (a quasi-static state), before its first forces
 ------------------------------------------------------------------------- */
 
@@ -246,12 +176,16 @@ void FixPlantCellDrying::start_minimize()
   else if (!output_opened)
     open_output(true);
   minimized.clear();
-  apply_settled();
+  apply_settled(*this, fluid->cells_rw());
 }
+
+/* ----------------------------------------------------------------------
+   the schedule's values before the forces (plantcell_drying_progress.h)
+------------------------------------------------------------------------- */
 
 void FixPlantCellDrying::min_pre_force(int /*vflag*/)
 {
-  apply_settled();
+  apply_settled(*this, fluid->cells_rw());
 }
 
 void FixPlantCellDrying::setup_pre_force(int /*vflag*/)
@@ -259,12 +193,12 @@ void FixPlantCellDrying::setup_pre_force(int /*vflag*/)
   if (update->whichflag == 2)
     start_minimize();
   else
-    apply(update->ntimestep);
+    apply(*this, fluid->cells_rw(), update->ntimestep);
 }
 
 void FixPlantCellDrying::pre_force(int /*vflag*/)
 {
-  apply(update->ntimestep);
+  apply(*this, fluid->cells_rw(), update->ntimestep);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -319,7 +253,7 @@ void FixPlantCellDrying::start_state(int i)
   if (scale_wall_mass && atom->rmass_flag && atom->mass && atom->mass_setflag[wtype]) {
     for (int k = 0; k < atom->nlocal; k++)
       if (atom->type[k] == wtype)
-        atom->rmass[k] = atom->mass[wtype] * cell_moisture(i, atom->molecule[k]);
+        atom->rmass[k] = atom->mass[wtype] * cell_moisture(*this, i, atom->molecule[k]);
     fluid->wall_mass_changed();    // 'dt auto': the step follows the lighter wall at once
   }
   area_at_90 = 0.0;    // set at step round(0.9 N) of this state, if it gets there
@@ -517,57 +451,22 @@ double FixPlantCellDrying::compute_vector(int n)
 
 /* ----------------------------------------------------------------------
    global restart: where the schedule is, per cell the radial position and the fresh reference,
-   and the last window check of the steady-state criterion
+   and the last window check of the steady-state criterion (plantcell_drying_progress.h)
 ------------------------------------------------------------------------- */
 
 void FixPlantCellDrying::write_restart(FILE *fp)
 {
-  if (comm->me != 0) return;
-  const Registry &cells = fluid->cells();
-  const auto &fresh = cells.schedule().fresh;
-  const int ncell = cells.ncell();
-  std::vector<double> buf(REC_HEADER);
-  buf[REC_NCELL] = ncell;
-  buf[REC_STATE] = state;
-  buf[REC_STATE_START] = (double) state_start;
-  buf[REC_PREV_START] = (double) prev_start;
-  buf[REC_LAST_STEP] = (double) last_step;
-  buf[REC_AREA_90] = area_at_90;
-  buf[REC_HAVE_FRESH] = fresh.empty() ? 0.0 : 1.0;
-  for (int c = 1; c <= ncell; c++) {
-    buf.push_back(c < (int) radial.size() ? radial[c] : 0.0);
-    for (int k = 0; k < Registry::NQ; k++)
-      buf.push_back(fresh.empty() ? 0.0 : fresh[Registry::NQ * c + k]);
-  }
-  window.pack(buf, ncell);    // 'steady': the window's state
-  PlantCellUtils::write_restart_record(fp, buf);
+  if (comm->me == 0) PlantCellUtils::write_restart_record(fp, pack_record(fluid->cells(), window));
 }
 
 void FixPlantCellDrying::restart(char *buf)
 {
   auto *list = reinterpret_cast<double *>(buf);
   Registry &cells = fluid->cells_rw();
-  const int ncell = (int) list[REC_NCELL];
+  const int ncell = record_ncell(list);
   if (ncell != cells.ncell())
     error->all(FLERR, "{}: restart file has {} cells, this system {}", STYLE, ncell, cells.ncell());
-  state = (int) list[REC_STATE];
-  state_start = (bigint) list[REC_STATE_START];
-  prev_start = (bigint) list[REC_PREV_START];
-  last_step = (bigint) list[REC_LAST_STEP];
-  area_at_90 = list[REC_AREA_90];
-  const bool have_fresh = list[REC_HAVE_FRESH] > 0.0;
-  auto &fresh = cells.schedule_rw().fresh;
-  if (have_fresh) fresh.assign(Registry::NQ * (ncell + 1), 0.0);
-  radial.assign(ncell + 1, 0.0);
-  int m = REC_HEADER;
-  for (int c = 1; c <= ncell; c++) {
-    radial[c] = list[m++];
-    for (int k = 0; k < Registry::NQ; k++) {
-      const double v = list[m++];
-      if (have_fresh) fresh[Registry::NQ * c + k] = v;
-    }
-  }
-  m = window.unpack(list, m, ncell);
+  unpack_record(list, cells, window);
   if (state > (int) states.size())
     error->all(FLERR, "{}: restart file is at state {}, this schedule has {} states", STYLE,
                state + 1, states.size());
