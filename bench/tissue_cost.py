@@ -255,13 +255,33 @@ def per_step_cost(deck_of, steps, warmup, workdir, tag, **kw):
 # wall time
 
 
+SECTIONS = ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other")
+
+
+def sections(log):
+    """The last run's MPI task timing breakdown: average seconds per section (LAMMPS' timers;
+    with 2 ranks a section's average includes its waits for the other rank)."""
+    table = log[log.rindex("MPI task timing breakdown"):]
+    out = {}
+    for name in SECTIONS:    # min | avg | max ...; Other has its average only
+        pat = (r"^Other\s*\|\s*\|\s*(\S+)" if name == "Other"
+               else rf"^{name}\s*\|\s*\S+\s*\|\s*(\S+)\s*\|")
+        m = re.search(pat, table, re.M)
+        if m:
+            out[name] = float(m.group(1))
+    return out
+
+
 def timed(deck, nprocs, workdir):
+    """ns per particle-step of the deck's last run, and its sections in ns per particle-step"""
     workdir.mkdir(parents=True, exist_ok=True)
     (workdir / "in.time").write_text(deck)
     subprocess.run(["mpirun", "-np", str(nprocs), "lmp", "-in", "in.time", "-log", "log.time",
                     "-nocite", "-screen", "none"], cwd=workdir, env=lmp_env(), check=True)
-    sec, steps, atoms = last_loop((workdir / "log.time").read_text())
-    return 1e9 * sec / (steps * atoms)
+    log = (workdir / "log.time").read_text()
+    sec, steps, atoms = last_loop(log)
+    norm = 1e9 / (steps * atoms)
+    return sec * norm, {k: v * norm for k, v in sections(log).items()}
 
 
 # ---------------------------------------------------------------------------------------------
@@ -307,7 +327,7 @@ def main():
                 if abs(v) >= 0.05:
                     brows.append(dict(case=name, kind="plantcell call", group=caller,
                                       name=callee, value=round(v, 2)))
-        times = {}
+        times, parts = {}, {}
         # the tissue's first state is 4 x warm-up steps long (tissue_deck): a third of the timed
         # steps as warm-up keeps the timed steps in the same part of the state as under callgrind
         warm = {name: -(-args.time_steps // 3) if name.startswith("tissue19") else args.warmup
@@ -316,10 +336,11 @@ def main():
             for nprocs in (1, 2):
                 for rep in range(args.repeats):  # interleaved: the machine's load varies
                     for name, deck_of in cases:
-                        ns = timed(deck_of(warm[name], args.time_steps), nprocs,
-                                   tmp / f"time_{name.replace(' ', '_')}_{nprocs}_{rep}")
+                        ns, sec = timed(deck_of(warm[name], args.time_steps), nprocs,
+                                        tmp / f"time_{name.replace(' ', '_')}_{nprocs}_{rep}")
                         key = (name, nprocs)
-                        times[key] = min(times.get(key, ns), ns)
+                        if ns < times.get(key, float("inf")):
+                            times[key], parts[key] = ns, sec
             for (name, nprocs), ns in times.items():
                 rows.append(dict(case=name, build=build, atoms=cost[name]["atoms"], ranks=nprocs,
                                  method=f"loop time, best of {args.repeats}",
@@ -327,6 +348,10 @@ def main():
                                  unit="ns per particle-step",
                                  load_average=round(os.getloadavg()[0], 1)))
                 print(rows[-1], flush=True)
+                for sec_name, v in parts[(name, nprocs)].items():
+                    brows.append(dict(case=name, kind=f"time section, {nprocs} ranks",
+                                      group=sec_name, name="ns per particle-step",
+                                      value=round(v, 2)))
 
     args.out.parent.mkdir(parents=True, exist_ok=True)
     with args.out.open("w", newline="") as fh:
@@ -357,6 +382,21 @@ def main():
         print(f"| {g} | " + " | ".join(f"{v:,.1f}" for v in vals) + " |")
     print("| **total** | " + " | ".join(f"**{cost[name]['per_particle_step']:,.0f}**"
                                        for name, _ in cases) + " |")
+    if not args.no_timing:
+        # 2-rank efficiency by section: where a 2-rank run loses against half the 1-rank time
+        print("\n| LAMMPS timer section (best run), ns per particle-step | "
+              + " | ".join(f"{name}, 1 rank | 2 ranks | speed-up" for name, _ in cases) + " |")
+        print("|---|" + "---|---|---|" * len(cases))
+        for sec_name in SECTIONS:
+            cells = []
+            for name, _ in cases:
+                a = parts[(name, 1)].get(sec_name, 0.0)
+                b = parts[(name, 2)].get(sec_name, 0.0)
+                cells.append(f"{a:.1f} | {b:.1f} | " + (f"{a / b:.2f}" if b > 0 else ""))
+            print(f"| {sec_name} | " + " | ".join(cells) + " |")
+        print("| **loop** | " + " | ".join(
+            f"**{times[(name, 1)]:.1f}** | **{times[(name, 2)]:.1f}** | "
+            f"**{times[(name, 1)] / times[(name, 2)]:.2f}**" for name, _ in cases) + " |")
     print(f"\nwrote {args.out} and {bout}")
     return 0
 

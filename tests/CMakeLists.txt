@@ -2,7 +2,8 @@
 find_package(GTest REQUIRED)
 
 add_executable(test_plantcell_cpp cpp/test_pectin.cpp cpp/test_sph_kernel.cpp cpp/test_polygon.cpp
-               cpp/test_wall_law.cpp cpp/test_registry.cpp cpp/test_schedule.cpp)
+               cpp/test_wall_law.cpp cpp/test_registry.cpp cpp/test_schedule.cpp
+               cpp/test_drying_progress.cpp)
 add_dependencies(test_plantcell_cpp lammps)
 target_include_directories(test_plantcell_cpp PRIVATE "${CMAKE_BINARY_DIR}/lammps-tree/src")
 target_compile_definitions(test_plantcell_cpp PRIVATE LAMMPS_SMALLBIG LAMMPS_EXCEPTIONS LAMMPS_CXX11
