@@ -25,6 +25,10 @@ set(PLANTCELL_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python used for LAMMPS a
 # Sanitizer build (tools/sanitize.sh): e.g. -DPLANTCELL_SANITIZE=address,undefined compiles and
 # links LAMMPS, the plugin and the tests with -fsanitize=<list>; empty (default): no change.
 set(PLANTCELL_SANITIZE "" CACHE STRING "Sanitizers for LAMMPS, plugin and tests (-fsanitize=)")
+# Further LAMMPS packages for the compiled-in LAMMPS, a ;-list of package names, e.g.
+# -DPLANTCELL_EXTRA_PACKAGES="RHEO;BPM" (tools/check-lammps-api.sh: the RHEO reference of
+# bench/rheo_reference.py); empty (default): only the packages PLANTCELL needs.
+set(PLANTCELL_EXTRA_PACKAGES "" CACHE STRING "Further LAMMPS packages to build (;-list, -DPKG_<name>=on)")
 if(PLANTCELL_SANITIZE)
   set(plantcell_san_flags
       "-fsanitize=${PLANTCELL_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=undefined")
@@ -55,13 +59,46 @@ if(PLANTCELL_BUILD_LAMMPS)
   set(overlay "${CMAKE_BINARY_DIR}/lammps-tree")
   plantcell_overlay("${PLANTCELL_LAMMPS_TREE}" "${overlay}" "${PLANTCELL_PACKAGE_DIR}"
                     ${PLANTCELL_LAMMPS_VERSION})
+  set(plantcell_packages MOLECULE PLUGIN PYTHON SPH EXTRA-FIX)
+  set(plantcell_extra_packages "")
+  foreach(pkg IN LISTS PLANTCELL_EXTRA_PACKAGES)
+    string(TOUPPER "${pkg}" pkg)
+    if(NOT IS_DIRECTORY "${PLANTCELL_LAMMPS_TREE}/src/${pkg}")
+      message(FATAL_ERROR "PLANTCELL: PLANTCELL_EXTRA_PACKAGES: no package ${pkg} in "
+                          "${PLANTCELL_LAMMPS_TREE}/src")
+    endif()
+    list(APPEND plantcell_extra_packages ${pkg})
+  endforeach()
+  set(plantcell_package_options "")
+  foreach(pkg IN LISTS plantcell_packages plantcell_extra_packages)
+    list(APPEND plantcell_package_options -DPKG_${pkg}=on)
+  endforeach()
+  # a package dropped from the list since the last configure: off again (LAMMPS caches PKG_*)
+  foreach(pkg IN LISTS PLANTCELL_EXTRA_PACKAGES_CONFIGURED)
+    if(NOT pkg IN_LIST plantcell_extra_packages AND NOT pkg IN_LIST plantcell_packages)
+      list(APPEND plantcell_package_options -DPKG_${pkg}=off)
+    endif()
+  endforeach()
   set(PLANTCELL_LAMMPS_OPTIONS
       -DCMAKE_BUILD_TYPE=Release -DBUILD_MPI=on -DBUILD_OMP=off -DBUILD_SHARED_LIBS=on
       -DLAMMPS_EXCEPTIONS=on -DLAMMPS_SIZES=smallbig
-      -DPKG_MOLECULE=on -DPKG_PLUGIN=on -DPKG_PYTHON=on -DPKG_SPH=on -DPKG_EXTRA-FIX=on
+      ${plantcell_package_options}
       -DPython_EXECUTABLE=${PLANTCELL_PYTHON} -DPYTHON_EXECUTABLE=${PLANTCELL_PYTHON}
       -DWITH_PNG=on -DWITH_JPEG=off -DWITH_FFMPEG=off -DWITH_GZIP=on
       -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER} -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER})
+  # RHEO calls LAPACK (dpotrf, dpotri), but LAMMPS 4Feb2025's CMake links the LAPACK it finds only
+  # for other packages, and Debian's source tree has no bundled lib/linalg to fall back on: link
+  # the system's LAPACK into every LAMMPS target (reset when RHEO leaves the list).
+  if("RHEO" IN_LIST plantcell_extra_packages)
+    find_package(LAPACK)
+    if(NOT LAPACK_FOUND)
+      message(FATAL_ERROR "PLANTCELL: the RHEO package needs LAPACK and BLAS (Debian: liblapack-dev)")
+    endif()
+    string(REPLACE ";" " " plantcell_lapack "${LAPACK_LIBRARIES}")
+    list(APPEND PLANTCELL_LAMMPS_OPTIONS "-DCMAKE_CXX_STANDARD_LIBRARIES=${plantcell_lapack}")
+  elseif("RHEO" IN_LIST PLANTCELL_EXTRA_PACKAGES_CONFIGURED)
+    list(APPEND PLANTCELL_LAMMPS_OPTIONS "-DCMAKE_CXX_STANDARD_LIBRARIES=")
+  endif()
   if(PLANTCELL_SANITIZE)    # same flags and build type as ours (later -D wins)
     list(APPEND PLANTCELL_LAMMPS_OPTIONS -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
          "-DCMAKE_C_FLAGS=${CMAKE_C_FLAGS}" "-DCMAKE_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
@@ -78,6 +115,8 @@ if(PLANTCELL_BUILD_LAMMPS)
     message(FATAL_ERROR "PLANTCELL: LAMMPS configure failed, see "
                         "${CMAKE_BINARY_DIR}/lammps-configure.log")
   endif()
+  set(PLANTCELL_EXTRA_PACKAGES_CONFIGURED "${plantcell_extra_packages}" CACHE INTERNAL
+      "PLANTCELL_EXTRA_PACKAGES of the last LAMMPS configure")
   add_custom_target(lammps ALL
     COMMAND ${CMAKE_COMMAND} --build "${PLANTCELL_LAMMPS_BINARY_DIR}" --parallel ${PLANTCELL_NPROC}
     COMMENT "Building LAMMPS with PLANTCELL compiled in"

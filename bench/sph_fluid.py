@@ -104,27 +104,39 @@ def instructions(deck, workdir):
     return int(m.group(1))
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--n", type=int, default=120)
+def best_times(styles, n, steps, repeats, nprocs, tmp):
+    """Each (name, deck) of styles run `repeats` times at nprocs ranks, interleaved (the
+    machine's background load varies): the fastest run of each, by name."""
+    res = {}
+    for rep in range(repeats):
+        for name, deck in styles:
+            wd = pathlib.Path(tmp) / f"{name.replace('/', '_')}_{nprocs}_{rep}"
+            wd.mkdir()
+            r = run(deck.format(n=n, steps=steps), nprocs, wd)
+            if name not in res or r["seconds"] < res[name]["seconds"]:
+                res[name] = r
+    return res
+
+
+def box_arguments(ap, callgrind_steps, out):
+    """The options of a fluid-box benchmark: box size, steps, repeats, callgrind, output"""
+    ap.add_argument("--n", type=int, default=120, help="particles per side")
     ap.add_argument("--steps", type=int, default=2000)
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--callgrind-steps", type=int, default=0,
-                    help="also count instructions of this many steps under callgrind (1 rank)")
-    ap.add_argument("--out", type=pathlib.Path, default=HERE / "results" / "sph_fluid.csv")
-    args = ap.parse_args()
+    ap.add_argument("--callgrind-steps", type=int, default=callgrind_steps,
+                    help="instructions of this many steps under callgrind, 1 rank (0: skip)")
+    ap.add_argument("--out", type=pathlib.Path, default=out)
+    return ap
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    args = box_arguments(ap, 0, HERE / "results" / "sph_fluid.csv").parse_args()
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for nprocs in (1, 2):
-            res = {}
-            # interleaved repeats, best of each: the machine's background load varies
-            for rep in range(args.repeats):
-                for name, deck in (("plantcell/sph", OURS), ("sph/taitwater/morris", STOCK)):
-                    wd = pathlib.Path(tmp) / f"{name.replace('/', '_')}_{nprocs}_{rep}"
-                    wd.mkdir()
-                    r = run(deck.format(n=args.n, steps=args.steps), nprocs, wd)
-                    if name not in res or r["seconds"] < res[name]["seconds"]:
-                        res[name] = r
+            res = best_times((("plantcell/sph", OURS), ("sph/taitwater/morris", STOCK)),
+                             args.n, args.steps, args.repeats, nprocs, tmp)
             for name in res:
                 rows.append(dict(style=name, ranks=nprocs, repeats=args.repeats, **res[name]))
                 print(rows[-1], flush=True)

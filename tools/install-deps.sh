@@ -10,6 +10,7 @@ PKGS=(
   python3-scipy python3-skimage
   libeigen3-dev googletest libgtest-dev libyaml-dev
   libpng-dev zlib1g-dev
+  liblapack-dev  # LAMMPS' RHEO package (tools/check-lammps-api.sh, bench/rheo_reference.py)
 )
 
 missing=()
