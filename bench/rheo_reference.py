@@ -83,8 +83,8 @@ def use_build(build):
     lmpdir = build / "lammps"
     if not (lmpdir / "lmp").exists():
         raise SystemExit(f"no {lmpdir}/lmp: build it with tools/check-lammps-api.sh")
-    os.environ["PATH"] = f"{lmpdir}:{os.environ.get('PATH', '')}"
-    os.environ["LD_LIBRARY_PATH"] = f"{lmpdir}:{os.environ.get('LD_LIBRARY_PATH', '')}"
+    for var in ("PATH", "LD_LIBRARY_PATH"):    # no empty entry (it would mean the working folder)
+        os.environ[var] = ":".join(p for p in (str(lmpdir), os.environ.get(var, "")) if p)
     info = subprocess.run(["lmp", "-h"], capture_output=True, text=True, check=True).stdout
     version = re.search(r"Large-scale Atomic/Molecular Massively Parallel Simulator - (.+)", info)
     packages = info.split("Installed packages:", 1)[-1].split("List of individual", 1)[0].split()
@@ -146,7 +146,7 @@ def main():
                                  ratio_to_stock=round(ns / stock, 3)))
                 print(rows[-1], flush=True)
         if args.callgrind_steps:
-            counts = {}
+            counts, parts = {}, {}
             norm = args.callgrind_steps * args.n * args.n
             for name, deck in STYLES:
                 wd = {k: pathlib.Path(tmp) / f"cg_{name.replace('/', '_')}_{k}" for k in ("full", "base")}

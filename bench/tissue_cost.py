@@ -261,8 +261,10 @@ SECTIONS = ("Pair", "Bond", "Neigh", "Comm", "Output", "Modify", "Other")
 def sections(log):
     """The last run's MPI task timing breakdown: average seconds per section (LAMMPS' timers;
     with 2 ranks a section's average includes its waits for the other rank)."""
-    table = log[log.rindex("MPI task timing breakdown"):]
     out = {}
+    if "MPI task timing breakdown" not in log:    # e.g. 'timer off'
+        return out
+    table = log[log.rindex("MPI task timing breakdown"):]
     for name in SECTIONS:    # min | avg | max ...; Other has its average only
         pat = (r"^Other\s*\|\s*\|\s*(\S+)" if name == "Other"
                else rf"^{name}\s*\|\s*\S+\s*\|\s*(\S+)\s*\|")

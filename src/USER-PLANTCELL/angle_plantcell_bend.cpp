@@ -137,6 +137,7 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
 
   double **x = atom->x;
   double **f = atom->f;
+  const tagint *tag = atom->tag;
   int **anglelist = neighbor->anglelist;
   const int nanglelist = neighbor->nanglelist;
   references.start(neighbor, nanglelist);
@@ -154,11 +155,12 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
     const double bx = x[i3][0] - x[i2][0], by = x[i3][1] - x[i2][1];
     const double phi = turning_angle(ax, ay, bx, by);
     double phi0;
-    if (const double *known = references.find(n, anglelist[n])) {
+    const tagint ids[3] = {tag[i1], tag[i2], tag[i3]};
+    if (const double *known = references.find(n, ids)) {
       phi0 = *known;
     } else {
       if (!reference(i1, i2, i3, type, phi, phi0)) continue;
-      references.store(n, anglelist[n], phi0);
+      references.store(n, ids, phi0);
     }
     if (k_b[type] == 0.0) continue;
 

@@ -64,17 +64,6 @@ BondPlantCellWall::~BondPlantCellWall()
 }
 
 /* ----------------------------------------------------------------------
-   eqn (2): stiff force magnitude along the bond, tension > 0
-   F^e = G Z0 T0 (lambda - 1 / (alpha^2 lambda^5))
-------------------------------------------------------------------------- */
-
-inline double BondPlantCellWall::stiff_force(int type, double lambda) const
-{
-  return g_mod[type] * z0[type] * t0[type] *
-         PlantCellWallLaw::stiff_force_ratio(lambda, beta[type]);
-}
-
-/* ----------------------------------------------------------------------
    U^e(L) = integral of F^e dL from L0 to L = L0 G Z0 T0 [ (lambda^2 - 1)/2 - I(lambda) ],
    I(lambda) = integral_1^lambda ds / (alpha(s)^2 s^5), by composite 8-point Gauss-Legendre
    (panels of at most 0.05 in ln s: relative error below 1e-14 for 0.2 < lambda < 5)

@@ -15,6 +15,7 @@ BondStyle(plantcell/wall,BondPlantCellWall);
 #define LMP_BOND_PLANTCELL_WALL_H
 
 #include "bond.h"
+#include "plantcell_wall_law.h"
 #include "plantcell_utils.h"
 
 #include <array>
@@ -39,7 +40,13 @@ class BondPlantCellWall : public Bond {
   void *extract(const char *, int &) override;
 
   // the pieces of eqns (2)-(3) and (8), also used by the tests through single()
-  double stiff_force(int type, double lambda) const;
+  // eqn (2): stiff force magnitude along the bond, tension > 0,
+  // F^e = G Z0 T0 (lambda - 1 / (alpha^2 lambda^5))
+  double stiff_force(int type, double lambda) const
+  {
+    return g_mod[type] * z0[type] * t0[type] *
+        PlantCellWallLaw::stiff_force_ratio(lambda, beta[type]);
+  }
   double stiff_energy(int type, double lambda, double l0) const;
   // the wall's time-step bound sqrt(m/k) over all wall elements at their current masses,
   // k = 4 G Z0 T0 / L0 + k_wc (collective; HUGE_VAL without elements)
@@ -74,6 +81,7 @@ class BondPlantCellWall : public Bond {
 
   void allocate();
   int parse_damping(const char *value);
+  // inline in bond_plantcell_wall.cpp, for its loop only
   void bond_state(int i1, int i2, double r, int type, double x, double &l0, double &lt0);
   double moisture_of(int i1, int type) const;
   double contraction_target(int type, double lt0, double x) const;

@@ -171,9 +171,9 @@ bool PlantCellHealth::inside_polygon(const double *p, const std::vector<double> 
 }
 
 /* ----------------------------------------------------------------------
-   a disc (x, y, r^2) that no edge of a cell's polygon crosses, around the mean of its
-   vertices if that point is inside (r^2 = 0 where it is not): every point of the disc has the
-   parity of its centre, so a fluid atom in it is inside without the edge test. r is the
+   a disc (x, y, r^2) that no edge of a cell's closed ring of edges crosses, around the mean
+   of its vertices if that point is inside (r^2 = 0 where it is not): every point of the disc
+   has the parity of its centre, so a fluid atom in it is inside without the edge test. r is the
    centre's distance to the nearest edge, less 1e-6 of itself: far beyond the rounding of the
    crossing test, whose answer is exact anywhere but within ~1e-15 of an edge.
 ------------------------------------------------------------------------- */
@@ -216,8 +216,12 @@ int PlantCellHealth::count_leaks(int ncell)
   geom->gather_edges(all);
   std::vector<std::vector<int>> by_cell(ncell + 1);
   for (size_t e = 0; e < all.size(); e += 5) by_cell[(int) all[e]].push_back((int) e);
-  std::vector<double> disc(3 * (ncell + 1));
-  for (int c = 1; c <= ncell; c++) inner_disc(all, by_cell[c], &disc[3 * c]);
+  // the disc only where the edges close the ring (one per wall particle): an open ring (a bond
+  // lost) has no inside of constant parity
+  std::vector<double> disc(3 * (ncell + 1), 0.0);
+  for (int c = 1; c <= ncell; c++)
+    if ((tagint) by_cell[c].size() == geom->last_wall(c) - geom->first_wall(c) + 1)
+      inner_disc(all, by_cell[c], &disc[3 * c]);
 
   const int ftype = geom->fluid_type();
   int outside = 0;

@@ -4,13 +4,12 @@
 
    Contributing authors: the PLANTCELL developers
 
-   What a style looks up for an entry of a topology list (bond or angle list) once per
-   neighbor build instead of at every step: a bond's slot in the per-bond store, an angle's
-   captured reference, a wall edge's cell and direction. An entry is reused only while
-   (1) no neighbor build happened since it was stored (Neighbor::ncalls unchanged: atoms keep
-       their local indices and the lists their order between builds),
-   (2) the list row still holds the same local atoms (a list rebuilt without a neighbor build,
-       e.g. by a fix that creates bonds, is caught here), and
+   What a style looks up for an entry of a topology list once per neighbor build instead of
+   at every step (angle plantcell/bend: an angle's captured reference). An entry is reused
+   only while
+   (1) no neighbor build happened since it was stored (Neighbor::ncalls unchanged), and
+   (2) the list row still holds the same atoms, by atom ID (so that a list rebuilt or atoms
+       renumbered without a build, e.g. by rerun's per-snapshot setup, is caught), and
    (3) the run is the same (clear() from the style's init: Verlet's setup resets ncalls).
    Anything else takes the style's full look-up again, which stores the entry anew.
 ------------------------------------------------------------------------- */
@@ -43,29 +42,29 @@ template <int NATOM, class Value> class PlantCellTopologyCache {
     }
   }
 
-  // the value stored for entry n if it holds the same atoms (row: the list's row), else null
-  const Value *find(int n, const int *row) const
+  // the value stored for entry n if it holds the same atoms (ids: their atom IDs), else null
+  const Value *find(int n, const tagint *ids) const
   {
     const Entry &e = entries[n];
     for (int k = 0; k < NATOM; k++)
-      if (e.atoms[k] != row[k]) return nullptr;
+      if (e.ids[k] != ids[k]) return nullptr;
     return &e.value;
   }
 
-  void store(int n, const int *row, const Value &value)
+  void store(int n, const tagint *ids, const Value &value)
   {
     Entry &e = entries[n];
-    for (int k = 0; k < NATOM; k++) e.atoms[k] = row[k];
+    for (int k = 0; k < NATOM; k++) e.ids[k] = ids[k];
     e.value = value;
   }
 
  private:
   struct Entry {
-    int atoms[NATOM];
+    tagint ids[NATOM];
     Value value;
     Entry() : value()
     {
-      for (int k = 0; k < NATOM; k++) atoms[k] = -1;
+      for (int k = 0; k < NATOM; k++) ids[k] = -1;    // no atom has ID -1
     }
   };
   std::vector<Entry> entries;

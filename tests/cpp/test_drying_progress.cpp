@@ -104,6 +104,15 @@ TEST(PlantCellDryingProgress, RestartRecordReadBack)
   PlantCellSteadyWindow window;
   const std::vector<double> record = p.pack_record(cells, window);
   ASSERT_EQ(PlantCellDryingProgress::record_ncell(record.data()), 2);
+  // the layout restart files have: ncell, state, its start, the one before, the last step,
+  // the area at 90 %, fresh values kept; then per cell r_c and its NQ fresh values
+  const int nq = PlantCellRegistry::NQ;
+  ASSERT_GE(record.size(), (std::size_t) (7 + 2 * (1 + nq)));
+  const std::vector<double> header = {2.0, 1.0, 1000.0, 0.0, 1000.0, 3.5e-9, 1.0};
+  for (int k = 0; k < 7; k++) EXPECT_DOUBLE_EQ(record[k], header[k]) << "entry " << k;
+  EXPECT_DOUBLE_EQ(record[7], 0.125);
+  EXPECT_DOUBLE_EQ(record[8], fresh[nq * 1]);
+  EXPECT_DOUBLE_EQ(record[7 + 1 + nq], 0.875);
 
   PlantCellRegistry back(1e-4, 2e5);
   back.resize(2);
