@@ -157,14 +157,16 @@ def test_leak_count_near_the_wall(tmp_path, nprocs):
     fluid_ids = np.flatnonzero(types == 2) + 1
     centre = wall.mean(axis=0)
     mids = 0.5 * (wall + np.roll(wall, -1, axis=0))
-    # the point of each edge nearest the centre, and 1e-7 of its distance beyond: outside, but
-    # inside a disc whose margin had the wrong sign (1 + 1e-6)
+    # the point of the wall nearest the centre (on the edges that set the disc's radius), and
+    # 1e-7 of its distance beyond: outside, but inside a disc whose margin had the wrong sign
     d = np.roll(wall, -1, axis=0) - wall
     t = np.clip(((centre - wall) * d).sum(axis=1) / (d * d).sum(axis=1), 0.0, 1.0)
     foot = wall + t[:, None] * d
+    dist = np.hypot(*(foot - centre).T)
+    nearest = foot[dist < dist.min() * (1 + 1e-9)]
     points = np.vstack([centre + 0.999 * (wall[::3] - centre),      # inside, near corners
                         centre + 1.001 * (mids[1::3] - centre),     # outside, near edges
-                        centre + (1 + 1e-7) * (foot[2::4] - centre),  # outside, just beyond
+                        centre + (1 + 1e-7) * (nearest - centre),   # outside, just beyond
                         centre + 0.3 * (wall[::8] - centre),        # deep inside
                         centre + 1.5 * (wall[::12] - centre)])      # far out
     expected = int((~measure.points_in_poly(points, wall)).sum())
