@@ -27,6 +27,7 @@
 #include "neigh_list.h"
 #include "pair_plantcell_lj.h"
 #include "plantcell_registry.h"
+#include "plantcell_polygon.h"
 #include "plantcell_utils.h"
 #include "update.h"
 
@@ -237,8 +238,7 @@ void PairPlantCellSegment::contact(int p, int a, int ti, int tj, bool first, dou
                      update->ntimestep, lseg[ti][tj]));
     return;
   }
-  double t = (l2 > 0.0) ? (dpx * abx + dpy * aby + dpz * abz) / l2 : 0.0;
-  t = MAX(0.0, MIN(1.0, t));
+  const double t = PlantCellPolygon::nearest_on_segment(dpx, dpy, dpz, abx, aby, abz, l2);
   const double delx = dpx - t * abx, dely = dpy - t * aby, delz = dpz - t * abz;
   const double dsq = delx * delx + dely * dely + delz * delz;
   if (dsq >= rc * rc || dsq <= 0.0) return;

@@ -15,6 +15,7 @@
 #include "force.h"
 #include "lmptype.h"
 #include "neighbor.h"
+#include "plantcell_polygon.h"
 #include "plantcell_registry.h"
 #include "plantcell_utils.h"
 #include "update.h"
@@ -194,9 +195,8 @@ void PlantCellHealth::inner_disc(const std::vector<double> &all, const std::vect
   double r2 = HUGE_VAL;
   for (int e : edges) {    // distance^2 of o to segment (x1, y1)-(x2, y2)
     const double x1 = all[e + 1], y1 = all[e + 2], dx = all[e + 3] - x1, dy = all[e + 4] - y1;
-    const double len2 = dx * dx + dy * dy;
-    double t = (len2 > 0.0) ? ((o[0] - x1) * dx + (o[1] - y1) * dy) / len2 : 0.0;
-    t = MAX(0.0, MIN(1.0, t));
+    const double t = PlantCellPolygon::nearest_on_segment(o[0] - x1, o[1] - y1, 0.0, dx, dy, 0.0,
+                                                          dx * dx + dy * dy);
     const double ex = x1 + t * dx - o[0], ey = y1 + t * dy - o[1];
     r2 = MIN(r2, ex * ex + ey * ey);
   }

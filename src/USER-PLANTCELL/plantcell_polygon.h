@@ -59,6 +59,16 @@ namespace PlantCellPolygon {
     minor = 4.0 * std::sqrt(std::fmax(0.0, tr - disc));
   }
 
+  // the point of segment a -> a + ab nearest p (ap = p - a): its parameter t in [0, 1], l2 =
+  // |ab|^2 (pair plantcell/segment's contact, the leak check's inner disc)
+  inline double nearest_on_segment(double apx, double apy, double apz, double abx, double aby,
+                                   double abz, double l2)
+  {
+    const double t = (l2 > 0.0) ? (apx * abx + apy * aby + apz * abz) / l2 : 0.0;
+    const double upper = (1.0 < t) ? 1.0 : t;
+    return (0.0 > upper) ? 0.0 : upper;
+  }
+
   // shape descriptors; each 0 where undefined (no area, no perimeter, degenerate ellipse)
   inline double diameter(double area)
   {
