@@ -35,6 +35,7 @@ using MathConst::MY_PI;
 static const char STYLE[] = "Angle plantcell/bend";
 
 static constexpr double FOLD_LIMIT = 0.999;    // |dphi| / pi beyond which the wall has folded
+static const double FOLD_TAN = tan(0.5 * FOLD_LIMIT * MY_PI);    // |tan(dphi/2)| there
 // per-angle store: key = centre atom; values: reference, tags of end atoms 1 and 3 (exact as
 // doubles below 2^53), so that angles sharing a centre atom keep references of their own
 enum { PHI0 = 0, TAG1 = 1, TAG3 = 2 };
@@ -153,21 +154,25 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
 
     const double ax = x[i2][0] - x[i1][0], ay = x[i2][1] - x[i1][1];
     const double bx = x[i3][0] - x[i2][0], by = x[i3][1] - x[i2][1];
-    const double phi = turning_angle(ax, ay, bx, by);
-    double phi0;
     const tagint ids[3] = {tag[i1], tag[i2], tag[i3]};
-    if (const double *known = references.find(n, ids)) {
-      phi0 = *known;
-    } else {
-      if (!reference(i1, i2, i3, type, phi, phi0)) continue;
-      references.store(n, ids, phi0);
+    const HalfAngle *ref = references.find(n, ids);
+    if (!ref) {    // once per neighbor build: the reference phi0, looked up or captured
+      double phi0;
+      if (!reference(i1, i2, i3, type, turning_angle(ax, ay, bx, by), phi0)) continue;
+      references.store(n, ids, HalfAngle(phi0));
+      ref = references.find(n, ids);
     }
     if (k_b[type] == 0.0) continue;
 
-    double dphi = phi - phi0;    // wrapped to (-pi, pi]
-    if (dphi > MY_PI) dphi -= 2.0 * MY_PI;
-    if (dphi <= -MY_PI) dphi += 2.0 * MY_PI;
-    if (fabs(dphi) > FOLD_LIMIT * MY_PI) {
+    const double asq = ax * ax + ay * ay, bsq = bx * bx + by * by;
+    double num, den;    // tan(dphi/2) = num / den
+    half_angle_change(ax, ay, bx, by, *ref, num, den);
+    // folded: |dphi| > FOLD_LIMIT pi, i.e. |tan(dphi/2)| > tan(FOLD_LIMIT pi/2); 0/0 (a
+    // reversed or zero-length element) and NaN count as folded
+    if (!(fabs(num) <= FOLD_TAN * fabs(den)) || den == 0.0) {
+      double dphi = 2.0 * atan2(num, den);
+      if (dphi > MY_PI) dphi -= 2.0 * MY_PI;
+      if (dphi <= -MY_PI) dphi += 2.0 * MY_PI;
       const std::string why = fmt::format(
           "{}: wall folded at atom {} (cell {}) step {} (angle change {:.4g} deg)", STYLE,
           atom->tag[i2], atom->molecule[i2], update->ntimestep, dphi * 180.0 / MY_PI);
@@ -176,8 +181,8 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
     }
 
     // eqn (7): dU/dphi = k_b tan(dphi/2); |F| on an end particle = k_b tan(dphi/2) / L
-    const double dudphi = k_b[type] * tan(0.5 * dphi);
-    const double asq = ax * ax + ay * ay, bsq = bx * bx + by * by;
+    const double tan_half = num / den;
+    const double dudphi = k_b[type] * tan_half;
     f1[0] = dudphi * ay / asq;
     f1[1] = -dudphi * ax / asq;
     f1[2] = 0.0;
@@ -199,7 +204,7 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
     }
 
     if (evflag) {
-      const double eangle = eflag ? -2.0 * k_b[type] * log(cos(0.5 * dphi)) : 0.0;
+      const double eangle = eflag ? energy(k_b[type], tan_half) : 0.0;
       ev_tally(i1, i2, i3, nlocal, newton_bond, eangle, f1, f3, x[i1][0] - x[i2][0],
                x[i1][1] - x[i2][1], 0.0, x[i3][0] - x[i2][0], x[i3][1] - x[i2][1], 0.0);
     }
@@ -366,10 +371,10 @@ double AnglePlantCellBend::single(int type, int i1, int i2, int i3)
         }
       }
   }
-  double dphi = phi - phi0;
-  if (dphi > MY_PI) dphi -= 2.0 * MY_PI;
-  if (dphi <= -MY_PI) dphi += 2.0 * MY_PI;
-  return -2.0 * k_b[type] * log(cos(0.5 * dphi));
+  double num, den;
+  half_angle_change(x[i2][0] - x[i1][0], x[i2][1] - x[i1][1], x[i3][0] - x[i2][0],
+                    x[i3][1] - x[i2][1], HalfAngle(phi0), num, den);
+  return energy(k_b[type], num / den);
 }
 
 /* ---------------------------------------------------------------------- */

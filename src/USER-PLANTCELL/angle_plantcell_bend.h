@@ -45,6 +45,26 @@ class AnglePlantCellBend : public Angle {
   {
     return atan2(ax * by - ay * bx, ax * bx + ay * by);
   }
+  // an angle's reference as the direction of its half angle: (sin(phi0/2), cos(phi0/2))
+  struct HalfAngle {
+    double s0 = 0.0, c0 = 1.0;
+    HalfAngle() = default;
+    explicit HalfAngle(double phi0) : s0(sin(0.5 * phi0)), c0(cos(0.5 * phi0)) {}
+  };
+  // tan(dphi/2) = num / den, dphi = phi - phi0 wrapped to (-pi, pi], without an angle: the
+  // elements a, b give (s, c) = (a x b, |a||b| + a.b) = 2|a||b| cos(phi/2) (sin(phi/2),
+  // cos(phi/2)), and sin(dphi/2) ~ s c0 - c s0, cos(dphi/2) ~ c c0 + s s0 share that factor,
+  // positive for |phi| < pi (at phi = pi: 0 / 0)
+  static void half_angle_change(double ax, double ay, double bx, double by, const HalfAngle &ref,
+                                double &num, double &den)
+  {
+    const double s = ax * by - ay * bx;
+    const double c = sqrt((ax * ax + ay * ay) * (bx * bx + by * by)) + ax * bx + ay * by;
+    num = s * ref.c0 - c * ref.s0;
+    den = c * ref.c0 + s * ref.s0;
+  }
+  // eqn (7)'s energy U = -2 k_b ln cos(dphi/2) = k_b ln(1 + tan^2(dphi/2))
+  static double energy(double k_b, double tan_half) { return k_b * log1p(tan_half * tan_half); }
 
  protected:
   enum { REF_CAPTURE, REF_FIXED };
@@ -55,7 +75,7 @@ class AnglePlantCellBend : public Angle {
   const class PlantCellRegistry *cells;    // bending off while settling (optional)
   PlantCellUtils::DeferredFailure failure;    // found in compute(): raised on all ranks
   class PlantCellBondStore *store;         // per angle, on the owning atom(s): captured reference
-  PlantCellTopologyCache<3, double> references;    // phi0 per angle list entry (reference())
+  PlantCellTopologyCache<3, HalfAngle> references;    // per angle list entry (reference())
 
   void allocate();
   bool reference(int i1, int i2, int i3, int type, double phi, double &phi0);

@@ -91,7 +91,8 @@ def test_capture_skips_settling_with_kb_zero(lmp):
     x[i3, :2] = [L * math.cos(math.radians(15)), L * math.sin(math.radians(15))]
     lmp.command(f"angle_coeff 1 {KB!r}")            # bending on: captures phi0 = 15 deg
     f, e = pt.forces_energy(lmp)
-    assert np.abs(f).max() < 1e-25 and abs(e) < 1e-30
+    # zero to round-off: the reference is kept as (sin, cos) of phi0/2 (one rounding)
+    assert np.abs(f).max() < 1e-14 * KB / L and abs(e) < 1e-26 * KB
     x = lmp.numpy.extract_atom("x")
     x[i3, :2] = [L * math.cos(math.radians(40)), L * math.sin(math.radians(40))]
     f, e = pt.forces_energy(lmp)
