@@ -32,6 +32,7 @@
 #include "fix_plantcell_osmosis.h"
 #include "force.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "pair.h"
 #include "plantcell_registry.h"
 #include "plantcell_sph_kernel.h"
@@ -117,6 +118,7 @@ void FixPlantCellCoarse::init()
   if (!fluid) error->all(FLERR, "{}: fix plantcell/fluid is gone", STYLE);
   if (PlantCellUtils::find_fix_style(modify, style) != this)
     error->all(FLERR, "{}: only one instance is allowed", STYLE);
+  ring_stamp = -1;    // a new run: Verlet's setup restarts Neighbor::ncalls
   for (int i = 0; i < modify->nfix; i++) {
     if (modify->fix[i] == fluid) break;
     if (modify->fix[i] == this)
@@ -159,6 +161,7 @@ void FixPlantCellCoarse::claim_cells()
   for (int c = 1; c <= cells.ncell(); c++)
     if (mass[c] == 0.0 && g.nfluid[c] == 0 && g.area[c] > 0.0 && g.perimeter[c] > 0.0)
       mass[c] = fluid->rho0() * g.area[c] * g.z[c];
+  ring_stamp = -1;    // list_ring() again: which cells are coarse may have changed
 }
 
 /* ---------------------------------------------------------------------- */
@@ -237,15 +240,13 @@ void FixPlantCellCoarse::cell_pressures()
 
 void FixPlantCellCoarse::cell_velocities()
 {
-  const PlantCellRegistry &cells = fluid->cells();
-  const int n1 = cells.ncell() + 1, wtype = fluid->wall_type();
+  const int n1 = fluid->cells().ncell() + 1;
+  double **v = atom->v;
   vsum.assign(3 * n1, 0.0);
-  for (int i = 0; i < atom->nlocal; i++) {
-    const tagint c = atom->molecule[i];
-    if (atom->type[i] != wtype || c < 1 || c >= n1 || !cells.is_coarse(c)) continue;
-    vsum[3 * c] += atom->v[i][0];
-    vsum[3 * c + 1] += atom->v[i][1];
-    vsum[3 * c + 2] += 1.0;
+  for (const RingAtom &e : ring) {
+    vsum[3 * e.c] += v[e.i][0];
+    vsum[3 * e.c + 1] += v[e.i][1];
+    vsum[3 * e.c + 2] += 1.0;
   }
   MPI_Allreduce(MPI_IN_PLACE, vsum.data(), 3 * n1, MPI_DOUBLE, MPI_SUM, world);
   for (int c = 1; c < n1; c++)
@@ -256,40 +257,72 @@ void FixPlantCellCoarse::cell_velocities()
 }
 
 /* ----------------------------------------------------------------------
+   the owned wall atoms of coarse cells, in the order of the atoms, with their ring neighbours
+   (counter-clockwise ring: next = ID + 1, prev = ID - 1, closing last <-> first) as local
+   indices of their closest images. Listed once per neighbor build, since local indices change
+   only there (exchange, sort, borders); a list whose atom IDs no longer match (atoms
+   renumbered without a build) is listed again
+------------------------------------------------------------------------- */
+
+void FixPlantCellCoarse::list_ring()
+{
+  const tagint *tag = atom->tag;
+  if (ring_stamp == neighbor->ncalls && ring_nlocal == atom->nlocal) {
+    bool same = true;
+    for (const RingAtom &e : ring)
+      same = same && tag[e.i] == e.tag_i && (e.prev < 0 || tag[e.prev] == e.tag_prev) &&
+          (e.next < 0 || tag[e.next] == e.tag_next);
+    if (same) return;
+  }
+  const PlantCellRegistry &cells = fluid->cells();
+  const PlantCellWallGeometry &walls = fluid->wall_geometry();
+  const tagint *molecule = atom->molecule;
+  const int *type = atom->type;
+  const int wtype = fluid->wall_type();
+  ring.clear();
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (type[i] != wtype) continue;
+    const tagint c = molecule[i];
+    if (c < 1 || c > cells.ncell() || !cells.is_coarse(c)) continue;
+    const tagint first = walls.first_wall(c), last = walls.last_wall(c);
+    RingAtom e;
+    e.i = i;
+    e.c = (int) c;
+    e.tag_i = tag[i];
+    e.tag_prev = (tag[i] == first) ? last : tag[i] - 1;
+    e.tag_next = (tag[i] == last) ? first : tag[i] + 1;
+    const int jp = atom->map(e.tag_prev), jn = atom->map(e.tag_next);
+    e.prev = (jp < 0) ? -1 : domain->closest_image(i, jp);
+    e.next = (jn < 0) ? -1 : domain->closest_image(i, jn);
+    ring.push_back(e);
+  }
+  ring_stamp = neighbor->ncalls;
+  ring_nlocal = atom->nlocal;
+}
+
+/* ----------------------------------------------------------------------
    F_i = (P Z / 2) (y_next - y_prev, x_prev - x_next) on every owned wall atom of a coarse cell
-   (counter-clockwise ring: next = ID + 1, prev = ID - 1, closing last <-> first)
 ------------------------------------------------------------------------- */
 
 void FixPlantCellCoarse::post_force(int /*vflag*/)
 {
   cell_pressures();
+  list_ring();
   const bool damping = damp > 0.0 && update->whichflag == 1;    // not in minimize
   if (damping) cell_velocities();
   const PlantCellRegistry &cells = fluid->cells();
   const auto &g = cells.geometry();
   const auto &co = cells.coarse();
-  const PlantCellWallGeometry &ring = fluid->wall_geometry();
-  double **x = atom->x, **f = atom->f;
-  const tagint *tag = atom->tag, *molecule = atom->molecule;
-  const int *type = atom->type;
-  const int wtype = fluid->wall_type();
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (type[i] != wtype) continue;
-    const tagint c = molecule[i];
-    if (c < 1 || c > cells.ncell() || !cells.is_coarse(c)) continue;
-    const tagint first = ring.first_wall(c), last = ring.last_wall(c);
-    const tagint prev = (tag[i] == first) ? last : tag[i] - 1;
-    const tagint next = (tag[i] == last) ? first : tag[i] + 1;
-    int jp = atom->map(prev), jn = atom->map(next);
+  double **x = atom->x, **f = atom->f, **v = atom->v;
+  for (const RingAtom &e : ring) {
+    const int i = e.i, jp = e.prev, jn = e.next, c = e.c;
     if (jp < 0 || jn < 0) {
       cells.report_failure(fmt::format("{}: wall atom {}'s ring neighbour {} of cell {} is not "
                                        "on this rank or its ghosts",
-                                       STYLE, tag[i], jp < 0 ? prev : next, c),
+                                       STYLE, e.tag_i, jp < 0 ? e.tag_prev : e.tag_next, c),
                            true);
       continue;
     }
-    jp = domain->closest_image(i, jp);
-    jn = domain->closest_image(i, jn);
     const double half = 0.5 * co.pressure[c] * g.z[c];
     f[i][0] += half * (x[jn][1] - x[jp][1]);
     f[i][1] += half * (x[jp][0] - x[jn][0]);
@@ -298,9 +331,9 @@ void FixPlantCellCoarse::post_force(int /*vflag*/)
                              (x[i][1] - x[jp][1]) * (x[i][1] - x[jp][1]));
       const double ln = sqrt((x[jn][0] - x[i][0]) * (x[jn][0] - x[i][0]) +
                              (x[jn][1] - x[i][1]) * (x[jn][1] - x[i][1]));
-      const double g = damp * 0.5 * (lp + ln);
-      f[i][0] -= g * (atom->v[i][0] - vsum[3 * c]);
-      f[i][1] -= g * (atom->v[i][1] - vsum[3 * c + 1]);
+      const double gam = damp * 0.5 * (lp + ln);
+      f[i][0] -= gam * (v[i][0] - vsum[3 * c]);
+      f[i][1] -= gam * (v[i][1] - vsum[3 * c + 1]);
     }
   }
 }

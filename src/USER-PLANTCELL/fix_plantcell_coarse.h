@@ -56,6 +56,15 @@ class FixPlantCellCoarse : public Fix {
   class FixPlantCellFluid *fluid;
   class FixPlantCellOsmosis *osmosis;
   std::vector<double> density, vsum;
+  // an owned wall atom of a coarse cell and its ring neighbours (list_ring())
+  struct RingAtom {
+    int i, prev, next, c;    // local indices (prev, next: -1 if missing), cell
+    tagint tag_i, tag_prev, tag_next;
+  };
+  std::vector<RingAtom> ring;
+  bigint ring_stamp = -1;    // Neighbor::ncalls when listed
+  int ring_nlocal = -1;
+  void list_ring();
   void claim_cells();
   void cell_pressures();
   void cell_velocities();

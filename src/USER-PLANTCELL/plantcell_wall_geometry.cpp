@@ -150,8 +150,14 @@ const std::vector<PlantCellWallGeometry::Edge> &PlantCellWallGeometry::wall_edge
 inline void PlantCellWallGeometry::edge_points(const Edge &e, double *pq) const
 {
   double u0[3];
-  domain->unmap(atom->x[e.i0], atom->image[e.i0], u0);
   double **x = atom->x;
+  if (domain->triclinic) {
+    domain->unmap(x[e.i0], atom->image[e.i0], u0);
+  } else {    // Domain::unmap's orthogonal case, inline: x + (image count) x (box length)
+    const imageint im = atom->image[e.i0];
+    u0[0] = x[e.i0][0] + (int) ((im & IMGMASK) - IMGMAX) * domain->xprd;
+    u0[1] = x[e.i0][1] + (int) ((im >> IMGBITS & IMGMASK) - IMGMAX) * domain->yprd;
+  }
   const double u1x = u0[0] + x[e.i1][0] - x[e.i0][0], u1y = u0[1] + x[e.i1][1] - x[e.i0][1];
   pq[0] = e.i0_is_p ? u0[0] : u1x;
   pq[1] = e.i0_is_p ? u0[1] : u1y;
