@@ -98,6 +98,13 @@ def build_id():
         return "unknown"
 
 
+def mpi_transport():
+    """Open MPI's shared-memory settings the timed runs inherit (build/env.sh sets them)"""
+    keys = ("OMPI_MCA_btl_vader_single_copy_mechanism", "OMPI_MCA_btl_vader_eager_limit")
+    return " ".join(f"{k[len('OMPI_MCA_btl_vader_'):]}={os.environ[k]}" for k in keys
+                    if k in os.environ) or "Open MPI defaults"
+
+
 def last_loop(log):
     loop = re.findall(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms",
                       log)[-1]
@@ -307,7 +314,7 @@ def main():
     cases = (("tissue19", tissue_deck), ("fluid box", box_deck))
     rows, brows, cost = [], [], {}
     build = build_id()
-    print(f"build: {build}", flush=True)
+    print(f"build: {build}; MPI transport: {mpi_transport()}", flush=True)
     with tempfile.TemporaryDirectory() as tmp:
         tmp = pathlib.Path(tmp)
         for name, deck_of in cases:
@@ -348,7 +355,8 @@ def main():
                                  method=f"loop time, best of {args.repeats}",
                                  steps=args.time_steps, warmup=warm[name], value=round(ns, 1),
                                  unit="ns per particle-step",
-                                 load_average=round(os.getloadavg()[0], 1)))
+                                 load_average=round(os.getloadavg()[0], 1),
+                                 mpi_transport=mpi_transport()))
                 print(rows[-1], flush=True)
                 for sec_name, v in parts[(name, nprocs)].items():
                     brows.append(dict(case=name, kind=f"time section, {nprocs} ranks",
