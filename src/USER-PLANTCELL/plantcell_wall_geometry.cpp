@@ -27,35 +27,11 @@ enum { SUM_NFLUID = Poly::NSUM, SUM_MFLUID, NSUM };
 
 /* ---------------------------------------------------------------------- */
 
-/* ----------------------------------------------------------------------
-   the reduction of update(): MPI_SUM on all values but the last two, which are a (value,
-   index) pair reduced as MPI_MAXLOC does (the larger value; of equal values the smaller
-   index). For two ranks the sums are those of MPI_SUM (a + b = b + a)
-------------------------------------------------------------------------- */
-
-static void sum_then_maxloc_op(void *in, void *inout, int *len, MPI_Datatype *)
-{
-  const double *a = static_cast<const double *>(in);
-  double *b = static_cast<double *>(inout);
-  const int n = *len - 2;
-  for (int k = 0; k < n; k++) b[k] = a[k] + b[k];
-  if (a[n] > b[n] || (a[n] == b[n] && a[n + 1] < b[n + 1])) {
-    b[n] = a[n];
-    b[n + 1] = a[n + 1];
-  }
-}
-
 PlantCellWallGeometry::PlantCellWallGeometry(LAMMPS *_lmp, const char *_style, int _wall,
                                              int _fluid, double _beta) :
     Pointers(_lmp),
     style(_style), wtype(_wall), ftype(_fluid), beta(_beta)
 {
-  MPI_Op_create(&sum_then_maxloc_op, 1, &sum_then_maxloc);
-}
-
-PlantCellWallGeometry::~PlantCellWallGeometry()
-{
-  MPI_Op_free(&sum_then_maxloc);
 }
 
 /* ----------------------------------------------------------------------
@@ -236,12 +212,14 @@ PlantCellWallGeometry::Deviation PlantCellWallGeometry::update(PlantCellRegistry
     dev.value = FAILURE;
     dev.tag = comm->me;
   }
-  // one reduction: the sums, and the largest deviation with its atom (the last two values)
-  sums.push_back(dev.value);
-  sums.push_back((double) dev.tag);    // exact: atom IDs and ranks are below 2^53
-  MPI_Allreduce(MPI_IN_PLACE, sums.data(), NSUM * n1 + 2, MPI_DOUBLE, sum_then_maxloc, world);
-  dev.value = sums[NSUM * n1];
-  dev.tag = (tagint) sums[NSUM * n1 + 1];
+  MPI_Allreduce(MPI_IN_PLACE, sums.data(), NSUM * n1, MPI_DOUBLE, MPI_SUM, world);
+  struct {
+    double value;
+    int tag;
+  } in = {dev.value, (int) dev.tag}, out;
+  MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  dev.value = out.value;
+  dev.tag = out.tag;
 
   for (int k = 1; k <= ncell; k++) {
     const double *s = &sums[k];

@@ -29,9 +29,6 @@ class PlantCellWallGeometry : protected Pointers {
  public:
   PlantCellWallGeometry(class LAMMPS *, const char *style, int wall_type, int fluid_type,
                         double beta);
-  ~PlantCellWallGeometry() override;
-  PlantCellWallGeometry(const PlantCellWallGeometry &) = delete;
-  PlantCellWallGeometry &operator=(const PlantCellWallGeometry &) = delete;
 
   // the largest |rho/rho0 - 1| over the fluid and its atom; NONFINITE: a non-finite value
   // at that atom; FAILURE: a style reported a failure on rank `tag` (registry failure())
@@ -60,7 +57,6 @@ class PlantCellWallGeometry : protected Pointers {
   double beta;
   std::vector<tagint> tag_min, tag_max;    // wall atom ID range per cell
   std::vector<double> sums;
-  MPI_Op sum_then_maxloc;    // update()'s one reduction (plantcell_wall_geometry.cpp)
   // a wall edge of the bond list: entry n (atoms i0, i1) of cell `cell`, directed from i0
   // (i0_is_p) or from i1
   struct Edge {
