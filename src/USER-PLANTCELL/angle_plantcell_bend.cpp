@@ -167,16 +167,12 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
     const double asq = ax * ax + ay * ay, bsq = bx * bx + by * by;
     double num, den;    // tan(dphi/2) = num / den
     half_angle_change(ax, ay, bx, by, *ref, num, den);
-    // folded: |dphi| > FOLD_LIMIT pi, i.e. |tan(dphi/2)| > tan(FOLD_LIMIT pi/2); 0/0 (a
-    // reversed or zero-length element) and NaN count as folded
-    if (!(fabs(num) <= FOLD_TAN * fabs(den)) || den == 0.0) {
-      double dphi = 2.0 * atan2(num, den);
-      if (dphi > MY_PI) dphi -= 2.0 * MY_PI;
-      if (dphi <= -MY_PI) dphi += 2.0 * MY_PI;
-      const std::string why = fmt::format(
-          "{}: wall folded at atom {} (cell {}) step {} (angle change {:.4g} deg)", STYLE,
-          atom->tag[i2], atom->molecule[i2], update->ntimestep, dphi * 180.0 / MY_PI);
-      failure.report(why);
+    if (folded(num, den)) {
+      const std::string change = (num == 0.0 && den == 0.0)
+          ? std::string("a zero-length or reversed element")
+          : fmt::format("angle change {:.4g} deg", wrapped_change(num, den) * 180.0 / MY_PI);
+      failure.report(fmt::format("{}: wall folded at atom {} (cell {}) step {} ({})", STYLE,
+                                 atom->tag[i2], atom->molecule[i2], update->ntimestep, change));
       continue;    // no force from a nearly singular angle meanwhile
     }
 
@@ -374,7 +370,29 @@ double AnglePlantCellBend::single(int type, int i1, int i2, int i3)
   double num, den;
   half_angle_change(x[i2][0] - x[i1][0], x[i2][1] - x[i1][1], x[i3][0] - x[i2][0],
                     x[i3][1] - x[i2][1], HalfAngle(phi0), num, den);
+  if (k_b[type] == 0.0) return 0.0;
+  // a folded angle gets no force in compute(); its energy from the angle itself (inf at pi)
+  if (folded(num, den)) return -2.0 * k_b[type] * log(cos(0.5 * wrapped_change(num, den)));
   return energy(k_b[type], num / den);
+}
+
+/* ----------------------------------------------------------------------
+   folded: |dphi| > FOLD_LIMIT pi, i.e. |tan(dphi/2)| > tan(FOLD_LIMIT pi/2); 0 / 0 (a
+   zero-length or reversed element) and NaN count as folded
+------------------------------------------------------------------------- */
+
+bool AnglePlantCellBend::folded(double num, double den)
+{
+  return !(fabs(num) <= FOLD_TAN * fabs(den)) || den == 0.0;
+}
+
+// dphi in (-pi, pi] from tan(dphi/2) = num / den (0 for 0 / 0)
+double AnglePlantCellBend::wrapped_change(double num, double den)
+{
+  double dphi = 2.0 * atan2(num, den);
+  if (dphi > MY_PI) dphi -= 2.0 * MY_PI;
+  if (dphi <= -MY_PI) dphi += 2.0 * MY_PI;
+  return dphi;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -78,6 +78,8 @@ class AnglePlantCellBend : public Angle {
   PlantCellTopologyCache<3, HalfAngle> references;    // per angle list entry (reference())
 
   void allocate();
+  static bool folded(double num, double den);
+  static double wrapped_change(double num, double den);
   bool reference(int i1, int i2, int i3, int type, double phi, double &phi0);
   int find_angle(int i, tagint t1, tagint t2, tagint t3);
 };

@@ -161,7 +161,9 @@ void FixPlantCellCoarse::claim_cells()
   for (int c = 1; c <= cells.ncell(); c++)
     if (mass[c] == 0.0 && g.nfluid[c] == 0 && g.area[c] > 0.0 && g.perimeter[c] > 0.0)
       mass[c] = fluid->rho0() * g.area[c] * g.z[c];
-  ring_stamp = -1;    // list_ring() again: which cells are coarse may have changed
+  // list_ring() again: which cells are coarse may have changed, and claim_cells() runs in every
+  // setup (run, minimize, setup_minimal), whose neighbor build resets Neighbor::ncalls to 0
+  ring_stamp = -1;
 }
 
 /* ---------------------------------------------------------------------- */
