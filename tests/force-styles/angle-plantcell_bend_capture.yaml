@@ -4,7 +4,10 @@
 lammps_version: 29 Sep 2021
 date_generated: 2026-12-14
 epsilon: 2e-13
-skip_tests: 
+# numdiff skipped: at the captured shape every force is zero to round-off (1e-16 of k_b/L: the
+# reference is kept as (sin, cos) of phi0/2), and numdiff's relative comparison of two such
+# values measures nothing; the same check runs on plantcell_bend.yaml, whose forces are not zero
+skip_tests: numdiff
 prerequisites: ! |
   atom angle
   angle plantcell/bend
