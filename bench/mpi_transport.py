@@ -9,7 +9,6 @@ all in one script run (bench/README.md, "Third pass").
 
 import argparse
 import csv
-import os
 import pathlib
 import subprocess
 import sys
@@ -27,22 +26,10 @@ SETTINGS = {
 
 
 def environment(setting):
-    """the caller's environment without the two settings, then the setting's values"""
-    env = {k: v for k, v in os.environ.items() if k not in KEYS}
-    env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    """tissue_cost's run environment without the two settings, then the setting's values"""
+    env = {k: v for k, v in tissue_cost.lmp_env().items() if k not in KEYS}
     env.update(SETTINGS[setting])
     return env
-
-
-def timed(deck, nprocs, setting, workdir):
-    """ns per particle-step of the deck's last run (as tissue_cost.timed, in this setting)"""
-    workdir.mkdir(parents=True, exist_ok=True)
-    (workdir / "in.time").write_text(deck)
-    subprocess.run(["mpirun", "-np", str(nprocs), "lmp", "-in", "in.time", "-log", "log.time",
-                    "-nocite", "-screen", "none"], cwd=workdir, env=environment(setting),
-                   check=True)
-    sec, steps, atoms = tissue_cost.last_loop((workdir / "log.time").read_text())
-    return sec * 1e9 / (steps * atoms)
 
 
 def pingpong(exe, setting):
@@ -75,7 +62,8 @@ def main():
             for nprocs in (1, 2):
                 for setting in SETTINGS:
                     for name, deck in decks.items():
-                        ns = timed(deck(), nprocs, setting, tmp / f"{name[:6]}_{nprocs}_{rep}")
+                        ns, _ = tissue_cost.timed(deck(), nprocs, tmp / f"{name[:6]}_{nprocs}_{rep}",
+                                                  env=environment(setting))
                         key = (setting, name, nprocs)
                         best[key] = min(ns, best.get(key, float("inf")))
         for (setting, name, nprocs), ns in best.items():
@@ -87,7 +75,7 @@ def main():
         w = csv.DictWriter(fh, fieldnames=list(dict.fromkeys(k for r in rows for k in r)))
         w.writeheader()
         w.writerows(rows)
-    print(f"\n| ns per particle-step | " + " | ".join(
+    print("\n| ns per particle-step | " + " | ".join(
         f"{name}, {r} rank{'s' if r > 1 else ''}" for name in decks for r in (1, 2)) + " |")
     print("|---|" + "---|" * 4)
     for setting in SETTINGS:

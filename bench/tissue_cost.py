@@ -281,12 +281,14 @@ def sections(log):
     return out
 
 
-def timed(deck, nprocs, workdir):
-    """ns per particle-step of the deck's last run, and its sections in ns per particle-step"""
+def timed(deck, nprocs, workdir, env=None):
+    """ns per particle-step of the deck's last run, and its sections in ns per particle-step
+    (env: the runs' environment, lmp_env() by default)"""
     workdir.mkdir(parents=True, exist_ok=True)
     (workdir / "in.time").write_text(deck)
     subprocess.run(["mpirun", "-np", str(nprocs), "lmp", "-in", "in.time", "-log", "log.time",
-                    "-nocite", "-screen", "none"], cwd=workdir, env=lmp_env(), check=True)
+                    "-nocite", "-screen", "none"], cwd=workdir,
+                   env=lmp_env() if env is None else env, check=True)
     log = (workdir / "log.time").read_text()
     sec, steps, atoms = last_loop(log)
     norm = 1e9 / (steps * atoms)

@@ -159,8 +159,7 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
     if (!ref) {    // once per neighbor build: the reference phi0, looked up or captured
       double phi0;
       if (!reference(i1, i2, i3, type, turning_angle(ax, ay, bx, by), phi0)) continue;
-      references.store(n, ids, HalfAngle(phi0));
-      ref = references.find(n, ids);
+      ref = references.store(n, ids, HalfAngle(phi0));
     }
     if (k_b[type] == 0.0) continue;
 

@@ -51,11 +51,13 @@ template <int NATOM, class Value> class PlantCellTopologyCache {
     return &e.value;
   }
 
-  void store(int n, const tagint *ids, const Value &value)
+  // store the value of entry n; returns the stored copy
+  const Value *store(int n, const tagint *ids, const Value &value)
   {
     Entry &e = entries[n];
     for (int k = 0; k < NATOM; k++) e.ids[k] = ids[k];
     e.value = value;
+    return &e.value;
   }
 
  private:
