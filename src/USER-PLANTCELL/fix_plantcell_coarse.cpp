@@ -15,7 +15,9 @@
    The energy -integral P dV of the fluid is the fix's scalar (fix_modify energy yes puts it in
    pe for minimize). 'damp' stands in for the fluid's viscosity in the transient: a drag per
    unit wall length on each wall particle's velocity relative to its cell's mean wall velocity
-   (no force at rest: steady states do not change). Under minimize, with osmosis, a cell is
+   (no force at rest: steady states do not change). 'drag' is a drag per unit wall length on
+   each wall particle's own velocity: it damps what 'damp' leaves alone, the cells' collective
+   motion (a large tissue's slow shrinking and swaying), and is also zero at rest. Under minimize, with osmosis, a cell is
    at its osmotic equilibrium P_c = -Pi_c (the steady state of eqn 19) and its mass follows,
    m_c = rho(P_c) A_c Z_c; its energy is then -P_c V_c.
    Karunasena et al., Soft Matter 2014, section 2; doc/errata.rst, E17;
@@ -49,12 +51,12 @@ using namespace FixConst;
 static const char STYLE[] = "Fix plantcell/coarse";
 
 /* ----------------------------------------------------------------------
-   fix ID all plantcell/coarse [eos rho0 K] [damp gamma_L]
+   fix ID all plantcell/coarse [eos rho0 K] [damp gamma_L] [drag gamma_D]
 ------------------------------------------------------------------------- */
 
 FixPlantCellCoarse::FixPlantCellCoarse(LAMMPS *_lmp, int narg, char **arg) :
-    Fix(_lmp, narg, arg), rho0_eos(0.0), k_eos(0.0), damp(0.0), energy(0.0), fluid(nullptr),
-    osmosis(nullptr)
+    Fix(_lmp, narg, arg), rho0_eos(0.0), k_eos(0.0), damp(0.0), drag(0.0), energy(0.0),
+    fluid(nullptr), osmosis(nullptr)
 {
   using namespace PlantCellUtils;
   int iarg = 3;
@@ -73,6 +75,13 @@ FixPlantCellCoarse::FixPlantCellCoarse(LAMMPS *_lmp, int narg, char **arg) :
                    STYLE);
       damp = numeric(FLERR, error, STYLE, "damp", arg[iarg + 1]);
       require_non_negative(FLERR, error, STYLE, "damp gamma_L", damp);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "drag") == 0) {
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "{}: keyword 'drag' needs a value: gamma_D (force time / length^2)",
+                   STYLE);
+      drag = numeric(FLERR, error, STYLE, "drag", arg[iarg + 1]);
+      require_non_negative(FLERR, error, STYLE, "drag gamma_D", drag);
       iarg += 2;
     } else
       error->all(FLERR, "{}: unknown keyword '{}' (see doc/fix_plantcell_coarse.rst)", STYLE,
@@ -310,7 +319,9 @@ void FixPlantCellCoarse::post_force(int /*vflag*/)
 {
   cell_pressures();
   list_ring();
-  const bool damping = damp > 0.0 && update->whichflag == 1;    // not in minimize
+  const bool transient = update->whichflag == 1;    // no drag in minimize
+  const bool damping = damp > 0.0 && transient;
+  const bool dragging = drag > 0.0 && transient;
   if (damping) cell_velocities();
   const PlantCellRegistry &cells = fluid->cells();
   const auto &g = cells.geometry();
@@ -328,14 +339,21 @@ void FixPlantCellCoarse::post_force(int /*vflag*/)
     const double half = 0.5 * co.pressure[c] * g.z[c];
     f[i][0] += half * (x[jn][1] - x[jp][1]);
     f[i][1] += half * (x[jp][0] - x[jn][0]);
-    if (damping) {    // the particle's share of wall length: half its two elements
+    if (damping || dragging) {    // the particle's share of wall length: half its two elements
       const double lp = sqrt((x[i][0] - x[jp][0]) * (x[i][0] - x[jp][0]) +
                              (x[i][1] - x[jp][1]) * (x[i][1] - x[jp][1]));
       const double ln = sqrt((x[jn][0] - x[i][0]) * (x[jn][0] - x[i][0]) +
                              (x[jn][1] - x[i][1]) * (x[jn][1] - x[i][1]));
-      const double gam = damp * 0.5 * (lp + ln);
-      f[i][0] -= gam * (v[i][0] - vsum[3 * c]);
-      f[i][1] -= gam * (v[i][1] - vsum[3 * c + 1]);
+      if (damping) {    // relative to the cell's mean wall velocity
+        const double gam = damp * 0.5 * (lp + ln);
+        f[i][0] -= gam * (v[i][0] - vsum[3 * c]);
+        f[i][1] -= gam * (v[i][1] - vsum[3 * c + 1]);
+      }
+      if (dragging) {    // on the particle's own velocity
+        const double gam = drag * 0.5 * (lp + ln);
+        f[i][0] -= gam * v[i][0];
+        f[i][1] -= gam * v[i][1];
+      }
     }
   }
 }

@@ -52,6 +52,7 @@ class FixPlantCellCoarse : public Fix {
  protected:
   double rho0_eos, k_eos;    // the 'eos' keyword's rho0 and K (0: from pair plantcell/sph)
   double damp;               // 'damp': drag per unit wall length on the wall's deformation
+  double drag;               // 'drag': drag per unit wall length on the wall's velocity
   double energy;             // the fluid's energy, sum over the coarse cells
   class FixPlantCellFluid *fluid;
   class FixPlantCellOsmosis *osmosis;

@@ -10,6 +10,7 @@ minimize (FIRE) reaches the same state in tens of iterations. Restart keeps the 
 """
 
 import csv
+import math
 
 import pytest
 
@@ -17,6 +18,7 @@ from plantcell import params, predict, tissue
 from plantcell import testing as pt
 from plantcell.scenes import cell as cs
 from plantcell.scenes import coarse as cc
+from plantcell.scenes import wall as w
 
 
 @pytest.mark.parametrize("n", [24, 48])
@@ -92,11 +94,47 @@ def test_one_and_two_ranks_agree(tmp_path):
     assert got[1] == pytest.approx(got[0], rel=1e-12)
 
 
+def _translating_ring(lmp, keyword, v0=1e-3, steps=10000, dt=2e-9):
+    """The steady ring (fixed mass) set moving rigidly at v0 along x, with only the coarse fix's
+    own drag left; returns (vcm_x after ``steps`` / v0, perimeter, time)."""
+    text = cc.ring(24).replace("fix coarse all plantcell/coarse",
+                               f"fix coarse all plantcell/coarse {keyword}")
+    pt.run_commands(lmp, text + cc.dynamics(dt))
+    cc.run_to_steady(lmp)
+    pt.run_commands(lmp, f"unfix damp\nvelocity all set {v0!r} 0.0 0.0\n"
+                         "variable vx equal vcm(all,x)\n"
+                         f"run {steps} post no\n")
+    area = cc.closed_form(24)[0]
+    lam = math.sqrt(area / cc.area0(24))              # the steady regular 24-gon
+    perimeter = 2.0 * 24 * lam * cc.R0 * math.sin(math.pi / 24)
+    return lmp.extract_variable("vx") / v0, perimeter, steps * dt
+
+
+def test_drag_slows_a_rigid_translation_at_its_rate(lmp):
+    """'drag gamma_D' on each wall particle's velocity, per unit wall length: the wall's
+    momentum M V decays as dV/dt = -gamma_D P V / M (P the perimeter; the wall's own forces and
+    the fluid's sum to zero on a closed ring), V = V0 exp(-gamma_D P t / M)."""
+    gamma = 0.02
+    ratio, perimeter, time = _translating_ring(lmp, f"drag {gamma!r}")
+    expected = -gamma * perimeter * time / w.M_WALL      # about -1.1
+    assert math.log(ratio) == pytest.approx(expected, rel=2e-4)   # Verlet: 5e-5
+
+
+def test_damp_leaves_a_rigid_translation_alone(lmp):
+    """'damp' acts on the velocity relative to the cell's mean: a rigid translation keeps its
+    momentum (no other force acts on it)."""
+    ratio, _, _ = _translating_ring(lmp, "damp 0.1")
+    assert ratio == pytest.approx(1.0, abs=1e-9)
+
+
 @pytest.mark.parametrize("keywords, message", [
     ("eos 1000.0 20e6 bogus 1", "Fix plantcell/coarse: unknown keyword 'bogus'"),
     ("eos -1 20e6", "Fix plantcell/coarse: eos rho0"),
     ("eos 1000.0 0", "Fix plantcell/coarse: eos K"),
     ("eos 1000.0", "Fix plantcell/coarse: keyword 'eos' needs two values"),
+    ("eos 1000.0 20e6 drag -0.1", "Fix plantcell/coarse: drag gamma_D"),
+    ("eos 1000.0 20e6 drag", "Fix plantcell/coarse: keyword 'drag' needs a value"),
+    ("eos 1000.0 20e6 damp -1", "Fix plantcell/coarse: damp gamma_L"),
 ])
 def test_bad_keywords_are_refused(keywords, message):
     text = cc.ring(24, eos_keyword=False)
