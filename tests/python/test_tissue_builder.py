@@ -143,3 +143,18 @@ def test_builder_cli_help():
     proc = subprocess.run([sys.executable, "-m", "plantcell.tissue", "--help"],
                           capture_output=True, text=True, cwd=ROOT / "tools")
     assert proc.returncode == 0 and "--pectin-gap" in proc.stdout
+
+
+def test_parameter_file_contraction_factors_reach_the_wall(tmp_path, lmp):
+    """The coefficients file passes the parameter file's beta (eqn 3) and a, b (eqn 8) to bond
+    plantcell/wall: changing pc_beta, pc_a_wc, pc_b_wc changes the model (the bond's own
+    defaults are the same numbers, so this is what a user editing the file relies on)."""
+    data, _ = cs.make_cell(tmp_path, n_wall=48, rings=0)
+    log = tmp_path / "log.lammps"
+    text = cs.read_tissue_commands(data).replace(
+        "include ${pot}/apple.plantcell\n",
+        "include ${pot}/apple.plantcell\nvariable pc_beta equal 0.4\n"
+        "variable pc_a_wc equal 0.35\nvariable pc_b_wc equal 0.7\n")
+    pt.run_commands(lmp, f"log {log}\n" + text + cs.TISSUE_FLUID + "fix nve all nve\nrun 0\n")
+    lines = [s for s in log.read_text().splitlines() if s.startswith("Bond plantcell/wall: bond type 1")]
+    assert lines and "beta = 0.4, a = 0.35, b = 0.7," in lines[0]

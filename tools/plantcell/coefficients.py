@@ -144,7 +144,8 @@ variable pc_r0_w    equal 0.8*v_pc_spacing
 pair_coeff 2 2 plantcell/sph ${{pc_rho0}} ${{pc_K}} ${{pc_mu}} ${{pc_h0}}
 {cell_cell}
 pair_coeff 1 2 plantcell/lj {wall_fluid}
-bond_coeff 1 plantcell/wall ${{pc_G}} ${{pc_Z0}} ${{pc_T0}} ${{pc_gamma_e}} ${{pc_k_wc_e}}
+bond_coeff 1 plantcell/wall ${{pc_G}} ${{pc_Z0}} ${{pc_T0}} ${{pc_gamma_e}} ${{pc_k_wc_e}} &
+  beta ${{pc_beta}} a ${{pc_a_wc}} b ${{pc_b_wc}}
 bond_coeff 2 plantcell/pectin ${{pc_k_pectin_e}} ${{pc_T_p}}
 angle_coeff 1 ${{pc_k_b_e}}
 special_bonds lj 1.0 1.0 1.0
