@@ -31,6 +31,8 @@ def level(variables):
     name = "coarse" if cells in ("none", "") else f"mixed (SPH cells {cells})"
     extra = [f"N = {variables['nwall']}"] if variables.get("nwall") != "48" else []
     extra += [f"{variables['contact']} contact"] if variables.get("contact") == "segment" else []
+    if float(variables.get("coarse_drag", 0)) > 0:
+        extra += [f"drag {variables['coarse_drag']}"]
     if variables.get("method") == "quasistatic":
         extra += [f"quasi-static, ftol {float(variables.get('min_ftol', 1e-8)):.0e}"]
     return name + (f", {', '.join(extra)}" if extra else "")
