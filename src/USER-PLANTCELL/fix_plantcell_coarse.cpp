@@ -17,9 +17,9 @@
    unit wall length on each wall particle's velocity relative to its cell's mean wall velocity
    (no force at rest: steady states do not change). 'drag' is a drag per unit wall length on
    each wall particle's own velocity: it damps what 'damp' leaves alone, the cells' collective
-   motion (a large tissue's slow shrinking and swaying), and is also zero at rest. Under minimize, with osmosis, a cell is
-   at its osmotic equilibrium P_c = -Pi_c (the steady state of eqn 19) and its mass follows,
-   m_c = rho(P_c) A_c Z_c; its energy is then -P_c V_c.
+   motion (a large tissue's slow shrinking and swaying), and is also zero at rest. Under
+   minimize, with osmosis, a cell is at its osmotic equilibrium P_c = -Pi_c (the steady state
+   of eqn 19) and its mass follows, m_c = rho(P_c) A_c Z_c; its energy is then -P_c V_c.
    Karunasena et al., Soft Matter 2014, section 2; doc/errata.rst, E17;
    doc/fix_plantcell_coarse.rst.
 ------------------------------------------------------------------------- */

@@ -156,5 +156,6 @@ def test_parameter_file_contraction_factors_reach_the_wall(tmp_path, lmp):
         "include ${pot}/apple.plantcell\nvariable pc_beta equal 0.4\n"
         "variable pc_a_wc equal 0.35\nvariable pc_b_wc equal 0.7\n")
     pt.run_commands(lmp, f"log {log}\n" + text + cs.TISSUE_FLUID + "fix nve all nve\nrun 0\n")
-    lines = [s for s in log.read_text().splitlines() if s.startswith("Bond plantcell/wall: bond type 1")]
+    lines = [s for s in log.read_text().splitlines()
+             if s.startswith("Bond plantcell/wall: bond type 1")]
     assert lines and "beta = 0.4, a = 0.35, b = 0.7," in lines[0]

@@ -11,8 +11,8 @@ experiments' slope s = 0.30 / 0.9. For every case, stopped or not, its states up
 stopped give the model's slope (least squares through (1, 1), against the moisture each state
 reached) and the rms residual of that line; for each k_wc_scale, the a at which the model's
 slope is the experiments' (a line through the two bracketing a). The sweep file's last two
-cases run those a: their slopes less the experiments' are the fit's residual. Writes ``<sweep>-table.csv``
-beside the results file and prints markdown tables.
+cases run those a: their slopes less the experiments' are the fit's residual. Writes
+``<sweep>-table.csv`` beside the results file and prints markdown tables.
 """
 
 import sys
@@ -39,7 +39,8 @@ def main(argv=None):
         rows.append({"k_wc_scale": float(v.get("k_wc_scale", 1)),
                      "a": round(A0 * float(v.get("a_scale", 1)), 6),
                      "outcome": c["outcome"], "states": len(c["states"]),
-                     "last_X": float(last["X_nominal"]), "last_moisture": round(float(last["moisture"]), 4),
+                     "last_X": float(last["X_nominal"]),
+                     "last_moisture": round(float(last["moisture"]), 4),
                      "last_P": round(float(last["P"]), 4), "last_A": round(float(last["A"]), 4),
                      "slope": round(slope, 4),
                      "rms": round(float(np.sqrt(np.mean((y - slope * x) ** 2))), 4),
@@ -48,7 +49,8 @@ def main(argv=None):
         sys.exit(f"fit.py: {db} holds no case with a finished state")
     rows.sort(key=lambda r: (r["k_wc_scale"], r["a"]))
     out = tables.write_csv(db.with_name(db.stem + "-table.csv"), rows)
-    print("| k_wc x | a | outcome | last state (X/X0, moisture) | P/P0, A/A0 there | slope s | rms |")
+    print("| k_wc x | a | outcome | last state (X/X0, moisture) | P/P0, A/A0 there | slope s "
+          "| rms |")
     print("|---|---|---|---|---|---|---|")
     for r in rows:
         print(f"| {r['k_wc_scale']:g} | {r['a']:.3g} | {r['outcome']} | {r['last_X']:g}, "
