@@ -349,6 +349,7 @@ void AnglePlantCellBend::write_data(FILE *fp)
 
 double AnglePlantCellBend::single(int type, int i1, int i2, int i3)
 {
+  if (k_b[type] == 0.0) return 0.0;
   store->fetch();
   double **x = atom->x;
   const double phi = turning_angle(x[i1], x[i2], x[i3]);
@@ -369,7 +370,6 @@ double AnglePlantCellBend::single(int type, int i1, int i2, int i3)
   double num, den;
   half_angle_change(x[i2][0] - x[i1][0], x[i2][1] - x[i1][1], x[i3][0] - x[i2][0],
                     x[i3][1] - x[i2][1], HalfAngle(phi0), num, den);
-  if (k_b[type] == 0.0) return 0.0;
   // a folded angle gets no force in compute(); its energy from the angle itself (inf at pi)
   if (folded(num, den)) return -2.0 * k_b[type] * log(cos(0.5 * wrapped_change(num, den)));
   return energy(k_b[type], num / den);

@@ -44,6 +44,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -69,19 +70,16 @@ FixPlantCellCoarse::FixPlantCellCoarse(LAMMPS *_lmp, int narg, char **arg) :
       k_eos = numeric(FLERR, error, STYLE, "eos K", arg[iarg + 2]);
       require_positive(FLERR, error, STYLE, "eos K", k_eos);
       iarg += 3;
-    } else if (strcmp(arg[iarg], "damp") == 0) {
+    } else if (strcmp(arg[iarg], "damp") == 0 || strcmp(arg[iarg], "drag") == 0) {
+      // a drag per unit wall length, >= 0: 'damp' gamma_L, 'drag' gamma_D
+      const std::string key = arg[iarg];
+      const std::string symbol = key == "damp" ? "gamma_L" : "gamma_D";
       if (iarg + 1 >= narg)
-        error->all(FLERR, "{}: keyword 'damp' needs a value: gamma_L (force time / length^2)",
-                   STYLE);
-      damp = numeric(FLERR, error, STYLE, "damp", arg[iarg + 1]);
-      require_non_negative(FLERR, error, STYLE, "damp gamma_L", damp);
-      iarg += 2;
-    } else if (strcmp(arg[iarg], "drag") == 0) {
-      if (iarg + 1 >= narg)
-        error->all(FLERR, "{}: keyword 'drag' needs a value: gamma_D (force time / length^2)",
-                   STYLE);
-      drag = numeric(FLERR, error, STYLE, "drag", arg[iarg + 1]);
-      require_non_negative(FLERR, error, STYLE, "drag gamma_D", drag);
+        error->all(FLERR, "{}: keyword '{}' needs a value: {} (force time / length^2)", STYLE,
+                   key, symbol);
+      double &value = key == "damp" ? damp : drag;
+      value = numeric(FLERR, error, STYLE, key, arg[iarg + 1]);
+      require_non_negative(FLERR, error, STYLE, key + " " + symbol, value);
       iarg += 2;
     } else
       error->all(FLERR, "{}: unknown keyword '{}' (see doc/fix_plantcell_coarse.rst)", STYLE,

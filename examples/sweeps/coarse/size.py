@@ -13,11 +13,8 @@ P, R; and EL, C). Writes
 
 import sys
 
+from plantcell import tissue
 from plantcell.sweep import tables
-
-
-def ncells(rings):
-    return 1 + 3 * rings * (rings + 1)      # a hexagonal patch of that many rings
 
 
 def main(argv=None):
@@ -31,7 +28,7 @@ def main(argv=None):
     rows = []
     for (rings, drag), c in sorted(found.items()):
         steps = [int(s["steps"]) for s in c["states"]]
-        n = ncells(rings)
+        n = tissue.cell_count(rings)
         row = {"rings": rings, "cells": n, "coarse_drag": drag,
                "steps_per_state": " ".join(str(s) for s in steps), "steps": sum(steps),
                "every_state_steady": all(int(s["steady"]) for s in c["states"]),
