@@ -23,6 +23,7 @@
 #include "plantcell_atom_store.h"
 #include "plantcell_bond_store.h"
 #include "plantcell_registry.h"
+#include "plantcell_stability.h"
 #include "plantcell_utils.h"
 #include "update.h"
 
@@ -373,6 +374,34 @@ double AnglePlantCellBend::single(int type, int i1, int i2, int i3)
   // a folded angle gets no force in compute(); its energy from the angle itself (inf at pi)
   if (folded(num, den)) return -2.0 * k_b[type] * log(cos(0.5 * wrapped_change(num, den)));
   return energy(k_b[type], num / den);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double AnglePlantCellBend::stable_dt()
+{
+  double dt = HUGE_VAL;
+  double **x = atom->x;
+  int **anglelist = neighbor->anglelist;
+  const int nanglelist = (allocated && force->angle) ? neighbor->nanglelist : 0;
+  for (int n = 0; n < nanglelist; n++) {
+    const int type = anglelist[n][3];
+    if (type < 1 || type > atom->nangletypes || !(k_b[type] > 0.0)) continue;
+    const int i[3] = {anglelist[n][0], anglelist[n][1], anglelist[n][2]};
+    double lsq = HUGE_VAL, m = HUGE_VAL;
+    for (int k = 0; k < 3; k++) {
+      m = MIN(m, atom->rmass ? atom->rmass[i[k]] : atom->mass[atom->type[i[k]]]);
+      if (k == 0) continue;
+      const double dx = x[i[k]][0] - x[i[k - 1]][0], dy = x[i[k]][1] - x[i[k - 1]][1];
+      lsq = MIN(lsq, dx * dx + dy * dy);
+    }
+    if (lsq > 0.0)
+      dt = MIN(dt, PlantCellStability::spring(
+                       m, PlantCellStability::bending_stiffness(k_b[type], sqrt(lsq))));
+  }
+  double all = HUGE_VAL;
+  MPI_Allreduce(&dt, &all, 1, MPI_DOUBLE, MPI_MIN, world);
+  return all;
 }
 
 /* ----------------------------------------------------------------------

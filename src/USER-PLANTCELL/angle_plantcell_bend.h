@@ -35,6 +35,9 @@ class AnglePlantCellBend : public Angle {
   void read_restart(FILE *) override;
   void write_data(FILE *) override;
   double single(int, int, int, int) override;
+  // the bending's time-step bound sqrt(m/k), k = 2 k_b / L^2 (plantcell_stability.h) over
+  // all angles with k_b > 0, at their shorter element and lightest atom (collective)
+  double stable_dt();
   // virtual in Angle only from 2022 on (fix adapt angle): no 'override', so both versions build
   void *extract(const char *, int &);
 

@@ -15,6 +15,7 @@
 
 #include "fix_plantcell_fluid.h"
 
+#include "angle_plantcell_bend.h"
 #include "atom.h"
 #include "bond_plantcell_wall.h"
 #include "comm.h"
@@ -76,7 +77,7 @@ FixPlantCellFluid::FixPlantCellFluid(LAMMPS *_lmp, int narg, char **arg) :
 
   registry = new PlantCellRegistry(z0, turgor);
   force_state = new PlantCellForceState(lmp);
-  geometry = new PlantCellWallGeometry(lmp, STYLE, wtype, ftype, beta);
+  geometry = new PlantCellWallGeometry(lmp, STYLE, wtype, ftype);
   checks = new PlantCellHealth(
       lmp, STYLE, geometry, density_tol, [this]() { return bounds(); },
       [this](double r0) {
@@ -213,9 +214,7 @@ void FixPlantCellFluid::init()
     if (coarse->eos(rho0, k)) rho_ref = rho0, k_mod = k;    // cells without fluid particles
   }
   dtf = 0.5 * update->dt;
-  geometry->init(ncell);
-
-  checks->check_height_law(registry->z0(), beta);
+  geometry->init(ncell, checks->height_law_beta(registry->z0(), beta));
 }
 
 /* ---------------------------------------------------------------------- */
@@ -234,6 +233,8 @@ PlantCellStability::Bounds FixPlantCellFluid::bounds()
   if (sph && nfluid_all > 0) sph->stable_dt(b.fluid, b.viscous);    // no bound without fluid
   auto wall = dynamic_cast<BondPlantCellWall *>(force->bond_match("plantcell/wall"));
   if (wall) b.wall = wall->stable_dt();
+  auto bend = dynamic_cast<AnglePlantCellBend *>(force->angle_match("plantcell/bend"));
+  if (bend) b.wall = std::fmin(b.wall, bend->stable_dt());    // across the wall: its bending
   return b;
 }
 

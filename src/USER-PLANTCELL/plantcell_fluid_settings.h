@@ -20,7 +20,7 @@ class Error;
 class PlantCellFluidSettings {
  public:
   int ftype = 0, wtype = 0;    // fluid and wall atom types (0: no wall type)
-  double beta = 0.5;           // eqn (3)
+  double beta = -1.0;    // eqn (3); < 0: not given (bond plantcell/wall's, resolved at init)
   int check_every = 100;       // steps between leak counts (0: never)
   double turgor = 0.0, z0 = 0.0, density_tol = 0.05;
   double dt_safety = 0.0;    // 'dt auto F': F; 0: 'dt fixed'

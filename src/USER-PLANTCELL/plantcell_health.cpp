@@ -93,7 +93,7 @@ std::string PlantCellHealth::likely_cause(const PlantCellRegistry &cells)
 void PlantCellHealth::check_step(const PlantCellWallGeometry::Deviation &dev,
                                  const PlantCellRegistry &cells)
 {
-  if (dev.value >= PlantCellWallGeometry::FAILURE) {    // a style's failure, on rank dev.tag
+  if (dev.value >= PlantCellWallGeometry::FAILURE) {    // a style's failure, on rank dev.rank
     int blowup = cells.failure_is_blowup() ? 1 : 0;
     MPI_Allreduce(MPI_IN_PLACE, &blowup, 1, MPI_INT, MPI_MAX, world);
     const std::string cause = blowup ? likely_cause(cells) : std::string();    // collective
@@ -101,17 +101,21 @@ void PlantCellHealth::check_step(const PlantCellWallGeometry::Deviation &dev,
     const bool add_cause = !mine.empty() && cells.failure_is_blowup();
     PlantCellUtils::error_if_any(FLERR, lmp, add_cause ? mine + ": " + cause : mine);
   }
-  if (dev.value >= PlantCellWallGeometry::NONFINITE)
+  if (dev.value >= PlantCellWallGeometry::NONFINITE) {
+    const tagint at = geom->atom_tag(dev);    // collective, as likely_cause()
     PlantCellUtils::stop(FLERR, lmp,
                          fmt::format("{}: non-finite position, velocity or density at atom {} "
                                      "step {}: {}",
-                                     style, dev.tag, update->ntimestep, likely_cause(cells)));
-  if (dev.value > density_tol)
+                                     style, at, update->ntimestep, likely_cause(cells)));
+  }
+  if (dev.value > density_tol) {
+    const tagint at = geom->atom_tag(dev);
     PlantCellUtils::stop(FLERR, lmp,
                          fmt::format("{}: density off by {:.3g} % at atom {} step {} (limit "
                                      "{:.3g} %): {}",
-                                     style, 100.0 * dev.value, dev.tag, update->ntimestep,
+                                     style, 100.0 * dev.value, at, update->ntimestep,
                                      100.0 * density_tol, likely_cause(cells)));
+  }
   const auto &g = cells.geometry();
   for (int c = 1; c <= cells.ncell(); c++)
     if (g.perimeter[c] > 0.0 && g.area[c] <= 0.0)
@@ -376,20 +380,26 @@ void PlantCellHealth::check_topology(bigint nf_all, int ncell)
    plantcell/wall per element): they must agree, or eqns (3) and (18) describe different cells
 ------------------------------------------------------------------------- */
 
-void PlantCellHealth::check_height_law(double z0, double beta)
+double PlantCellHealth::height_law_beta(double z0, double beta)
 {
   auto wall = force->bond_match("plantcell/wall");
-  if (wall) {
-    int dim = 0;
-    auto z0_wall = static_cast<double *>(wall->extract("Z0", dim));
-    auto beta_wall = static_cast<double *>(wall->extract("beta", dim));
-    for (int t = 1; z0_wall && beta_wall && t <= atom->nbondtypes; t++) {
-      if (!wall->setflag || !wall->setflag[t]) continue;    // not a plantcell/wall type
-      if (fabs(z0_wall[t] - z0) > 1e-12 * z0 || fabs(beta_wall[t] - beta) > 1e-12)
-        error->all(FLERR,
-                   "{}: height {} and beta {} differ from bond plantcell/wall type {}'s "
-                   "Z0 {} and beta {}: give the same cell",
-                   style, z0, beta, t, z0_wall[t], beta_wall[t]);
-    }
+  int dim = 0;
+  auto z0_wall = wall ? static_cast<double *>(wall->extract("Z0", dim)) : nullptr;
+  auto beta_wall = wall ? static_cast<double *>(wall->extract("beta", dim)) : nullptr;
+  const bool given = beta >= 0.0;
+  int first = 0;    // the first plantcell/wall type: its beta is taken when none is given
+  for (int t = 1; z0_wall && beta_wall && t <= atom->nbondtypes; t++) {
+    if (!wall->setflag || !wall->setflag[t]) continue;    // not a plantcell/wall type
+    if (!given && !first) beta = beta_wall[t], first = t;
+    if (fabs(z0_wall[t] - z0) > 1e-12 * z0)
+      error->all(FLERR, "{}: height {} differs from bond plantcell/wall type {}'s Z0 {}: give the "
+                 "same cell", style, z0, t, z0_wall[t]);
+    if (fabs(beta_wall[t] - beta) > 1e-12 && given)
+      error->all(FLERR, "{}: beta {} differs from bond plantcell/wall type {}'s {}: give the same "
+                 "(or leave the fix's out: it takes the bond's)", style, beta, t, beta_wall[t]);
+    if (fabs(beta_wall[t] - beta) > 1e-12)
+      error->all(FLERR, "{}: bond plantcell/wall types {} and {} have beta {} and {}: the cell "
+                 "height of eqn 18 takes one beta", style, first, t, beta, beta_wall[t]);
   }
+  return beta >= 0.0 ? beta : 0.5;
 }

@@ -49,8 +49,10 @@ class PlantCellHealth : protected Pointers {
   double tolerance() const { return density_tol; }
   // at init: the fluid type has atoms if others do, every cell with fluid has a wall
   void check_topology(bigint nf_all, int ncell);
-  // at init: fix plantcell/fluid's Z0 and beta equal bond plantcell/wall's
-  void check_height_law(double z0, double beta);
+  // at init: the beta of eqn (3) for the cell height (eqn 18): fix plantcell/fluid's Z0 and
+  // beta (if given: beta >= 0) must equal bond plantcell/wall's; beta not given: the wall
+  // bond's (every plantcell/wall type the same), 0.5 without a wall bond
+  double height_law_beta(double z0, double beta);
 
  private:
   const char *style;

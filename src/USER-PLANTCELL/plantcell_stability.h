@@ -10,6 +10,9 @@
      viscous       dt <= 0.125 h^2 / nu,  nu = mu / rho0
      wall spring   dt <= sqrt(m / k)               (chain of masses m joined by springs k;
                    k = 4 G Z0 T0 / L0 + k_wc for the wall element, the slope of eqns 2 and 8)
+     wall bending  dt <= sqrt(m / k), k = 2 k_b / L^2   (eqn 7: U ~ k_b dphi^2 / 4 a joint; the
+                   zig-zag mode across the wall, dphi = 4 delta / L, has omega^2 = 8 k_b /
+                   (m L^2)); the wall's bound is the smaller of the two
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PLANTCELL_STABILITY_H
@@ -35,6 +38,10 @@ namespace PlantCellStability {
   inline double spring(double m, double k)
   {
     return k > 0.0 ? std::sqrt(m / k) : HUGE_VAL;
+  }
+  inline double bending_stiffness(double k_b, double l)
+  {
+    return 2.0 * k_b / (l * l);
   }
 
   // the bounds of a run, HUGE_VAL where a term is absent

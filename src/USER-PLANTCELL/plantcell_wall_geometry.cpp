@@ -28,9 +28,9 @@ enum { SUM_NFLUID = Poly::NSUM, SUM_MFLUID, NSUM };
 /* ---------------------------------------------------------------------- */
 
 PlantCellWallGeometry::PlantCellWallGeometry(LAMMPS *_lmp, const char *_style, int _wall,
-                                             int _fluid, double _beta) :
+                                             int _fluid) :
     Pointers(_lmp),
-    style(_style), wtype(_wall), ftype(_fluid), beta(_beta)
+    style(_style), wtype(_wall), ftype(_fluid)
 {
 }
 
@@ -38,8 +38,9 @@ PlantCellWallGeometry::PlantCellWallGeometry(LAMMPS *_lmp, const char *_style, i
    wall particles of a cell must be numbered consecutively: tag range per cell
 ------------------------------------------------------------------------- */
 
-void PlantCellWallGeometry::init(int ncell)
+void PlantCellWallGeometry::init(int ncell, double _beta)
 {
+  beta = _beta;
   const int n1 = ncell + 1;
   edges_stamp = -1;    // a new run (Verlet's setup restarts Neighbor::ncalls): edges found again
   tag_min.assign(n1, MAXTAGINT);
@@ -165,6 +166,15 @@ inline void PlantCellWallGeometry::edge_points(const Edge &e, double *pq) const
   pq[3] = e.i0_is_p ? u1y : u0[1];
 }
 
+/* ---------------------------------------------------------------------- */
+
+tagint PlantCellWallGeometry::atom_tag(const Deviation &dev)
+{
+  tagint t = dev.tag;
+  MPI_Bcast(&t, 1, MPI_LMP_TAGINT, dev.rank, world);
+  return t;
+}
+
 /* ----------------------------------------------------------------------
    one reduction per step: wall polygon sums over the wall bonds, fluid counts and mass;
    then centroid and ellipse, Z (eqn 18) with lambda = P/P0 (doc/errata.rst, E10), D/D0 (eqn 13)
@@ -191,7 +201,7 @@ PlantCellWallGeometry::Deviation PlantCellWallGeometry::update(PlantCellRegistry
                    sqrt(dx * dx + dy * dy), &sums[c], n1);
   }
 
-  Deviation dev = {0.0, 0};
+  Deviation dev = {0.0, comm->me, 0};
   std::vector<double> inv_zrho0(n1);
   for (int k = 1; k <= ncell; k++) inv_zrho0[k] = 1.0 / (g.z[k] * rho0);
   for (int i = 0; i < atom->nlocal; i++) {
@@ -208,18 +218,15 @@ PlantCellWallGeometry::Deviation PlantCellWallGeometry::update(PlantCellRegistry
     }
   }
   if (!bad_edge.empty()) cells.report_failure(bad_edge);
-  if (!cells.failure().empty()) {    // a style's failure on this rank: tell every rank
-    dev.value = FAILURE;
-    dev.tag = comm->me;
-  }
+  if (!cells.failure().empty()) dev.value = FAILURE;    // a style's failure on this rank
   MPI_Allreduce(MPI_IN_PLACE, sums.data(), NSUM * n1, MPI_DOUBLE, MPI_SUM, world);
   struct {
     double value;
-    int tag;
-  } in = {dev.value, (int) dev.tag}, out;
+    int rank;
+  } in = {dev.value, comm->me}, out;    // the rank, not the atom ID: a tagint may not fit an int
   MPI_Allreduce(&in, &out, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
   dev.value = out.value;
-  dev.tag = out.tag;
+  dev.rank = out.rank;
 
   for (int k = 1; k <= ncell; k++) {
     const double *s = &sums[k];

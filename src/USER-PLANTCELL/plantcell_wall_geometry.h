@@ -27,19 +27,23 @@ class PlantCellRegistry;
 
 class PlantCellWallGeometry : protected Pointers {
  public:
-  PlantCellWallGeometry(class LAMMPS *, const char *style, int wall_type, int fluid_type,
-                        double beta);
+  PlantCellWallGeometry(class LAMMPS *, const char *style, int wall_type, int fluid_type);
 
-  // the largest |rho/rho0 - 1| over the fluid and its atom; NONFINITE: a non-finite value
-  // at that atom; FAILURE: a style reported a failure on rank `tag` (registry failure())
+  // the largest |rho/rho0 - 1| over the fluid (every rank), found on rank `rank` at its atom
+  // `tag` (that rank's value: atom_tag() gives it to all); NONFINITE: a non-finite value at
+  // that atom; FAILURE: a style reported a failure on rank `rank` (registry failure())
   static constexpr double NONFINITE = 1e300, FAILURE = 2e300;
   struct Deviation {
     double value;
+    int rank;
     tagint tag;
   };
+  // the atom of the largest deviation, on every rank (collective: only on the way to a stop)
+  tagint atom_tag(const Deviation &dev);
 
-  // at init: every cell's wall particles have consecutive IDs (error otherwise)
-  void init(int ncell);
+  // at init: every cell's wall particles have consecutive IDs (error otherwise); beta: eqn
+  // (3)'s, for the cell height Z of eqn (18)
+  void init(int ncell, double beta);
   // the step's reduction; rhostar: per-atom Z rho (read before Z is updated, as the fluid
   // used it); returns the density deviation for the health checks
   Deviation update(PlantCellRegistry &cells, const double *rhostar, double rho0);
@@ -54,7 +58,7 @@ class PlantCellWallGeometry : protected Pointers {
  private:
   const char *style;
   int wtype, ftype;
-  double beta;
+  double beta = 0.5;    // eqn (3), set by init
   std::vector<tagint> tag_min, tag_max;    // wall atom ID range per cell
   std::vector<double> sums;
   // a wall edge of the bond list: entry n (atoms i0, i1) of cell `cell`, directed from i0

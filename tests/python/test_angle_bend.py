@@ -110,6 +110,64 @@ def test_folded_wall_stops_with_message(lmp):
         lmp.command("run 0 post no")
 
 
+def bend_ring(lmp, n, radius, mass, kb):
+    """A ring of n wall particles with bending only (bond_style zero), reference captured."""
+    pt.run_commands(lmp, scenes.box_commands(SI, 2 * radius, ntypes=2)
+                    + scenes.ring_commands(SI, n, radius, angles=True) + f"""
+mass * {mass!r}
+bond_style zero
+bond_coeff 1
+angle_style plantcell/bend
+angle_coeff 1 {kb!r}
+fix fluid all plantcell/fluid wall 1 fluid 2 height 1e-4 dt auto 1.0
+fix nve all nve
+fix 2d all enforce2d
+run 0 post no
+""")
+
+
+def zigzag_growth(n, radius, mass, kb, dt, steps=400, amplitude=1e-5):
+    """Largest radial deviation over `steps` of velocity Verlet at `dt` (or until it passes
+    1000), per initial one, from the zig-zag mode (-1)^k of the ring's radius (an amplitude
+    small enough for the linear mode: without stretching springs a larger one drifts)."""
+    lmp = pt.new_lammps()
+    try:
+        bend_ring(lmp, n, radius, mass, kb)
+        pt.run_commands(lmp, f"unfix fluid\ntimestep {dt!r}\n")
+        delta = amplitude * 2 * radius * math.sin(math.pi / n)
+        for k, (x, y) in enumerate(scenes.ring_points(n, radius)):
+            r = 1 + (-1) ** k * delta / radius
+            lmp.command(f"set atom {k + 1} x {x * r!r} y {y * r!r}")
+        worst = 0.0
+        for _ in range(steps // 5):
+            lmp.command("run 5 post no")
+            x = lmp.numpy.extract_atom("x")[:n, :2]
+            worst = max(worst, float(np.max(np.abs(np.hypot(x[:, 0], x[:, 1]) - radius))) / delta)
+            if worst > 1e3:
+                break
+        return worst
+    finally:
+        lmp.close()
+
+
+def test_bending_time_step_bound_is_where_verlet_fails():
+    """The bending bound of 'dt auto' (the wall's, with no stretching: bond_style zero) is
+    sqrt(m L^2 / (2 k_b)), by hand from the zig-zag mode across the wall (dphi = 4 delta / L,
+    U ~ k_b dphi^2 / 4: omega^2 = 8 k_b / (m L^2), Verlet stable for dt < 2 / omega); and it is
+    where the integrator fails: the zig-zag stays at its amplitude at 0.9 x it and grows at 1.1 x."""
+    n, radius, mass, kb = 48, 60e-6, 1e-12, 1e-12
+    length = 2 * radius * math.sin(math.pi / n)
+    bound = math.sqrt(mass * length ** 2 / (2 * kb))
+    lmp = pt.new_lammps()
+    try:
+        bend_ring(lmp, n, radius, mass, kb)
+        assert lmp.extract_global("dt") == pytest.approx(bound, rel=1e-9)
+    finally:
+        lmp.close()
+    assert zigzag_growth(n, radius, mass, kb, 0.9 * bound) < 1.5
+    assert zigzag_growth(n, radius, mass, kb, 1.1 * bound) > 1e3
+
+
 BAD = [
     ("angle_coeff 1", "expected angle type, k_b"),
     ("angle_coeff 1 1e-12 reference", "expected angle type, k_b"),

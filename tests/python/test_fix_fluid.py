@@ -102,3 +102,45 @@ bond_coeff 1
 fix fluid all plantcell/fluid wall 1 fluid 2 turgor 0 height 1e-4
 run 0 post no
 """)
+
+
+def ring_with_wall_bond(lmp, bond_beta, fix_args, n=12, radius=50e-6, bond_types=1):
+    """A wall-only ring under bond plantcell/wall (beta `bond_beta` per type), the fluid fix."""
+    pt.run_commands(lmp, scenes.box_commands(SI, 200e-6, ntypes=2, bond_types=bond_types))
+    pt.run_commands(lmp, scenes.ring_commands(SI, n, radius))
+    coeffs = "".join(f"bond_coeff {t + 1} {scenes.wall_coeff(SI, gamma=0.0, k_wc=0.0)} beta {b}\n"
+                     for t, b in enumerate(bond_beta))
+    pt.run_commands(lmp, f"""
+mass * 1e-12
+bond_style plantcell/wall
+{coeffs}fix fluid all plantcell/fluid wall 1 fluid 2 turgor 0 {fix_args or ""}
+run 0 post no
+""")
+
+
+def test_cell_height_takes_the_wall_bonds_beta(lmp):
+    """Without its own 'beta' the fix takes bond plantcell/wall's for Z of eqn 18: a ring
+    stretched by 1.2 has Z = alpha(1.2, 0.3) 1.2 Z0 (eqn 3, closed form), not alpha(1.2, 0.5)."""
+    n, radius, lam = 12, 50e-6, 1.2
+    ring_with_wall_bond(lmp, [0.3], f"height {scenes.Z0!r}", n=n, radius=radius)
+    for k, (x, y) in enumerate(scenes.ring_points(n, lam * radius)):
+        lmp.command(f"set atom {k + 1} x {x!r} y {y!r}")
+    lmp.command("run 0 post no")
+    z = lmp.extract_fix("fluid", 0, 2, 0, 3)
+    assert z == pytest.approx(scenes.alpha(lam, 0.3) * lam * scenes.Z0, rel=1e-12)
+    assert abs(scenes.alpha(lam, 0.3) - scenes.alpha(lam, 0.5)) > 1e-3   # the two betas differ
+
+
+@pytest.mark.parametrize("bond_beta,fix_args,message", [
+    ([0.3], "height 1e-4 beta 0.5", "beta 0.5 differs from bond plantcell/wall type 1's 0.3"),
+    ([0.5], "height 2e-4", "height 0.0002 differs from bond plantcell/wall type 1's Z0 0.0001"),
+    ([0.3, 0.6], "height 1e-4", "bond plantcell/wall types 1 and 2 have beta 0.3 and 0.6"),
+], ids=["fix and bond beta differ", "heights differ", "two wall types differ"])
+def test_one_beta_for_the_cell_height(bond_beta, fix_args, message):
+    lmp = pt.new_lammps()
+    try:
+        with pytest.raises(Exception, match="Fix plantcell/fluid") as err:
+            ring_with_wall_bond(lmp, bond_beta, fix_args, bond_types=len(bond_beta))
+        assert message in str(err.value)
+    finally:
+        lmp.close()

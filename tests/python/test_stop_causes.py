@@ -9,6 +9,7 @@ blown-up fluid density, and (one drying cell) a wall that blows up in the driest
 
 import os
 import pathlib
+import re
 import subprocess
 
 import pytest
@@ -126,7 +127,9 @@ def test_density_blown_up(tmp_path, nprocs):
     # one fluid particle (the first of cell 1, atom 49 is wall of cell 2: use the last atom)
     extra = "variable last equal count(all)\nset atom ${last} d_pc_rhostar 0.2\n"
     log, _ = run_failing(tmp_path, nprocs, extra=extra)
-    assert_stopped(log, "Fix plantcell/fluid:", "density off by", "at atom")
+    # the atom named is that one, whichever rank owns it (its ID sent from there)
+    last = re.search(r"^set atom (\d+) d_pc_rhostar", log, re.M).group(1)
+    assert_stopped(log, "Fix plantcell/fluid:", "density off by", f"at atom {last} ")
 
 
 @pytest.mark.parametrize("nprocs", NPROCS)

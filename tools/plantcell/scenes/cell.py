@@ -43,7 +43,7 @@ TISSUE_FLUID = """
 comm_modify vel yes
 neighbor 1e-6 bin
 neigh_modify delay 0 every 1 check yes
-fix fluid all plantcell/fluid fluid 2 wall 1 turgor ${pc_P_T} height ${pc_Z0} beta ${pc_beta} dt auto 0.7
+fix fluid all plantcell/fluid fluid 2 wall 1 turgor ${pc_P_T} height ${pc_Z0} dt auto 0.7
 """
 
 
