@@ -20,6 +20,11 @@
    motion (a large tissue's slow shrinking and swaying), and is also zero at rest. Under
    minimize, with osmosis, a cell is at its osmotic equilibrium P_c = -Pi_c (the steady state
    of eqn 19) and its mass follows, m_c = rho(P_c) A_c Z_c; its energy is then -P_c V_c.
+   'cavitation P_cav': the fluid holds no suction beyond P_cav. Where eqn (14) would give
+     P_c < -P_cav the cell cavitates: its water stays at rho_cav, the density of eqn (14) at
+     -P_cav, the rest of the volume is gas (the fraction 1 - m_c / (rho_cav V_c)), and P_c =
+     -P_cav; the energy continues as -P_c dV, E = E_14(m_c, m_c / rho_cav) + P_cav (V_c -
+     m_c / rho_cav); eqn (19) moves liquid water (rho_cav; its slope that of eqn 14 there).
    Karunasena et al., Soft Matter 2014, section 2; doc/errata.rst, E17;
    doc/fix_plantcell_coarse.rst.
 ------------------------------------------------------------------------- */
@@ -52,11 +57,12 @@ using namespace FixConst;
 static const char STYLE[] = "Fix plantcell/coarse";
 
 /* ----------------------------------------------------------------------
-   fix ID all plantcell/coarse [eos rho0 K] [damp gamma_L] [drag gamma_D]
+   fix ID all plantcell/coarse [eos rho0 K] [damp gamma_L] [drag gamma_D] [cavitation P|none]
 ------------------------------------------------------------------------- */
 
 FixPlantCellCoarse::FixPlantCellCoarse(LAMMPS *_lmp, int narg, char **arg) :
-    Fix(_lmp, narg, arg), rho0_eos(0.0), k_eos(0.0), damp(0.0), drag(0.0), energy(0.0),
+    Fix(_lmp, narg, arg), rho0_eos(0.0), k_eos(0.0), damp(0.0), drag(0.0), p_cav(HUGE_VAL),
+    energy(0.0),
     fluid(nullptr), osmosis(nullptr)
 {
   using namespace PlantCellUtils;
@@ -80,6 +86,17 @@ FixPlantCellCoarse::FixPlantCellCoarse(LAMMPS *_lmp, int narg, char **arg) :
       double &value = key == "damp" ? damp : drag;
       value = numeric(FLERR, error, STYLE, key, arg[iarg + 1]);
       require_non_negative(FLERR, error, STYLE, key + " " + symbol, value);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "cavitation") == 0) {
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "{}: keyword 'cavitation' needs a value: P_cav (pressure > 0) or none",
+                   STYLE);
+      if (strcmp(arg[iarg + 1], "none") == 0)
+        p_cav = HUGE_VAL;
+      else {
+        p_cav = numeric(FLERR, error, STYLE, "cavitation", arg[iarg + 1]);
+        require_positive(FLERR, error, STYLE, "cavitation P_cav", p_cav);
+      }
       iarg += 2;
     } else
       error->all(FLERR, "{}: unknown keyword '{}' (see doc/fix_plantcell_coarse.rst)", STYLE,
@@ -215,6 +232,7 @@ void FixPlantCellCoarse::cell_pressures()
   auto &co = cells.coarse_rw();
   const double rho0 = fluid->rho0(), k_mod = fluid->k_eos();
   density.resize(cells.ncell() + 1, 0.0);
+  gas.assign(cells.ncell() + 1, 0.0);
   energy = 0.0;
   // minimize with osmosis: each cell at the steady state of eqn (19), P_c = -Pi_c
   const bool open = update->whichflag == 2 && osmosis && osmosis->permeability() > 0.0;
@@ -239,6 +257,15 @@ void FixPlantCellCoarse::cell_pressures()
     }
     density[c] = co.mass[c] / volume;
     co.pressure[c] = PlantCellSPH::pressure(density[c], rho0, k_mod, p_t);
+    if (co.pressure[c] < -p_cav) {    // cavitated (eqn 14 reaches -P_cav only if P_cav < K - P_T)
+      density[c] = PlantCellSPH::density_at(-p_cav, rho0, k_mod, p_t);
+      const double v_liquid = co.mass[c] / density[c];
+      gas[c] = 1.0 - v_liquid / volume;
+      co.pressure[c] = -p_cav;
+      energy += PlantCellSPH::pressure_energy(co.mass[c], v_liquid, rho0, k_mod, p_t) +
+          p_cav * (volume - v_liquid);
+      continue;
+    }
     energy += PlantCellSPH::pressure_energy(co.mass[c], volume, rho0, k_mod, p_t);
   }
 }
@@ -393,7 +420,7 @@ double FixPlantCellCoarse::compute_scalar()
 }
 
 /* ----------------------------------------------------------------------
-   per cell: m_c, P_c, rho_c (0 for cells that are not coarse)
+   per cell: m_c, P_c, rho_c (the liquid's), gas fraction (0 for cells that are not coarse)
 ------------------------------------------------------------------------- */
 
 double FixPlantCellCoarse::compute_array(int i, int j)
@@ -403,6 +430,7 @@ double FixPlantCellCoarse::compute_array(int i, int j)
   if (c > cells.ncell() || !cells.is_coarse(c)) return 0.0;
   if (j == COL_MASS) return cells.coarse().mass[c];
   if (j == COL_PRESSURE) return cells.coarse().pressure[c];
+  if (j == COL_GAS) return c < (int) gas.size() ? gas[c] : 0.0;
   return c < (int) density.size() ? density[c] : 0.0;
 }
 

@@ -39,7 +39,7 @@ class FixPlantCellCoarse : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
 
-  enum { COL_MASS, COL_PRESSURE, COL_DENSITY, NCOL };
+  enum { COL_MASS, COL_PRESSURE, COL_DENSITY, COL_GAS, NCOL };
   // the 'eos' keyword's rho0 and K; false if not given (fix plantcell/fluid reads them when
   // there is no pair plantcell/sph)
   bool eos(double &rho0, double &k) const
@@ -53,10 +53,11 @@ class FixPlantCellCoarse : public Fix {
   double rho0_eos, k_eos;    // the 'eos' keyword's rho0 and K (0: from pair plantcell/sph)
   double damp;               // 'damp': drag per unit wall length on the wall's deformation
   double drag;               // 'drag': drag per unit wall length on the wall's velocity
+  double p_cav;              // 'cavitation': the largest suction the cell fluid holds (HUGE_VAL: none)
   double energy;             // the fluid's energy, sum over the coarse cells
   class FixPlantCellFluid *fluid;
   class FixPlantCellOsmosis *osmosis;
-  std::vector<double> density, vsum;
+  std::vector<double> density, gas, vsum;    // per cell: liquid density, gas fraction
   // an owned wall atom of a coarse cell and its ring neighbours (list_ring())
   struct RingAtom {
     int i, prev, next, c;    // local indices (prev, next: -1 if missing), cell

@@ -42,8 +42,18 @@ double PlantCellDryingProgress::cell_moisture(const PlantCellSchedule &s, int i,
 
 void PlantCellDryingProgress::apply(const PlantCellSchedule &s, Registry &cells, bigint n) const
 {
-  if (state < 0 || (state == 0 && n <= state_start)) return;    // before: the defaults
   const int last = (int) s.states.size() - 1;
+  if (state < 0 || (state == 0 && n <= state_start)) {
+    // before the first state's first step (the first run's setup): the defaults, but already
+    // in its settling phase, so that angle plantcell/bend captures the settled shape, not the
+    // built one
+    Registry::Schedule &sch = cells.schedule_rw();
+    if (s.settle_steps(0) > 0) {
+      sch.bending_on = sch.contraction_on = 0;
+      sch.contraction_scale = 0.0;
+    }
+    return;
+  }
   int i = MIN(state, last);
   bigint start = state_start;
   if (state <= last && state > 0 && n <= state_start) {

@@ -135,6 +135,10 @@ def test_damp_leaves_a_rigid_translation_alone(lmp):
     ("eos 1000.0 20e6 drag -0.1", "Fix plantcell/coarse: drag gamma_D"),
     ("eos 1000.0 20e6 drag", "Fix plantcell/coarse: keyword 'drag' needs a value"),
     ("eos 1000.0 20e6 damp -1", "Fix plantcell/coarse: damp gamma_L"),
+    ("eos 1000.0 20e6 cavitation -2000", "Fix plantcell/coarse: cavitation P_cav must be > 0, got -2000"),
+    ("eos 1000.0 20e6 cavitation 0", "Fix plantcell/coarse: cavitation P_cav must be > 0, got 0"),
+    ("eos 1000.0 20e6 cavitation lots", "Fix plantcell/coarse: cavitation must be a finite number, got 'lots'"),
+    ("eos 1000.0 20e6 cavitation", "Fix plantcell/coarse: keyword 'cavitation' needs a value"),
 ])
 def test_bad_keywords_are_refused(keywords, message):
     text = cc.ring(24, eos_keyword=False)
@@ -211,6 +215,42 @@ def test_drained_coarse_cell_without_floor_loses_its_water(tmp_path):
     assert float(rows[1]["moisture"]) == pytest.approx(x * (1 + x * cc.P_T / k_eos), rel=1e-4)
     assert abs(float(rows[1]["P_mean"])) < 1e-3 * cc.P_T        # buckled: no pressure held
     assert float(rows[1]["R"]) < 0.95                            # and no longer round
+
+
+def test_cavitated_cell_keeps_its_shape_and_loses_its_water(tmp_path):
+    """fix plantcell/coarse 'cavitation P_cav' (-var cavitation 2000), drained as above, with
+    the wall's own bending (-var bending plate, whose ring buckles only near 7 kPa of
+    suction): the cell's water holds no more than 2 kPa of suction, takes in gas instead of
+    shrinking, and so loses its water (m/m0 = X (1 + (X P_T0 + P_cav) / K), the drained law's
+    steady state at P = -P_cav: 0.80648 at X/X0 = 0.8) while its wall stays round, at the
+    perimeter of the hoop balance (eqns 2, 3, 8, 18; plantcell.predict) under -P_cav; the
+    volume it does not fill with water is gas (the fix's fourth column)."""
+    p_cav, x = 2000.0, 0.8
+    deck = ("variable name index cell\nvariable rings index 0\nvariable nwall index 48\n"
+            "variable fluid index coarse\nvariable water index mass\nvariable floor index none\n"
+            "variable states index \"1.0 0.8\"\nvariable nstates index 2\n"
+            f"variable images index no\nvariable bending index plate\n"
+            f"variable cavitation index {p_cav!r}\n"
+            + (cs.ROOT / "examples" / "common" / "drying.in").read_text()
+            + "variable gas equal f_coarse[1][4]\nprint \"gas fraction ${gas}\"\n")
+    pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
+    rows = list(csv.DictReader(open(tmp_path / "cell.csv")))
+    fresh = [r for r in csv.DictReader(open(tmp_path / "cell.csv.cells")) if r["state"] == "1"]
+    lam_t = float(fresh[0]["P"]) / (6.0 * tissue.hexagon_side(150e-6))
+    par = params.read("apple")[0]
+    assert [r["steady"] for r in rows] == ["1", "1"]
+    assert float(rows[1]["P_mean"]) == pytest.approx(-p_cav, rel=1e-9)
+    assert float(rows[1]["moisture"]) == pytest.approx(
+        x * (1 + (x * cc.P_T + p_cav) / par["pc_K"]), rel=1e-9)
+    pred = predict.perimeter_ratio(x, lam_t, n_wall=48, k_wc_length=par["pc_k_wc_L"],
+                                   pressure=-p_cav)
+    assert float(rows[1]["P"]) == pytest.approx(pred, rel=1e-4)
+    assert float(rows[1]["R"]) == pytest.approx(1.0, abs=1e-6)          # round: not buckled
+    assert float(rows[1]["A"]) == pytest.approx(float(rows[1]["P"]) ** 2, rel=1e-5)
+    log = (tmp_path / "log.lammps").read_text()
+    gas = float(log.split("gas fraction ")[-1].split()[0])
+    # the gas is the volume the water leaves: 1 - m / (rho_cav A Z), about 1 - X / (A/A0)
+    assert gas == pytest.approx(1 - x / float(rows[1]["A"]), abs=0.02) and gas > 0.1
 
 
 DRYING = "fix drying all plantcell/drying states 1.0 0.8 steps 100 wall_mass fixed{extra}\n"
