@@ -119,7 +119,8 @@ void FixPlantCellOsmosis::init()
   if (p_floor < 0.0 && fluid->fluid_atoms() > 0)
     error->all(FLERR,
                "{}: floor {} < 0 needs cells without fluid particles (fix plantcell/coarse): "
-               "SPH fluid under tension is unstable; {} fluid particles present",
+               "SPH fluid holds no suction, it leaves its wall instead (doc/"
+               "fix_plantcell_osmosis.rst); {} fluid particles present",
                STYLE, std::isinf(p_floor) ? std::string("none") : fmt::format("{}", p_floor),
                fluid->fluid_atoms());
   resize(fluid->cells().ncell());

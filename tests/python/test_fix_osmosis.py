@@ -79,7 +79,7 @@ def test_osmosis_needs_the_fluid_fix():
 
 
 def test_negative_floor_refused_with_fluid_particles():
-    # suction (floor < 0) is for coarse cells: SPH fluid under tension is unstable
+    # suction (floor < 0) is for coarse cells: SPH fluid holds no suction (it leaves its wall)
     out = pt.assert_fails("fix o all plantcell/osmosis permeability 0 floor -1e3\nrun 0",
                           "floor -1000 < 0 needs cells without fluid particles",
                           setup=ss.fluid_box_commands(nx=4, ny=4))
