@@ -95,6 +95,8 @@ AGAINST_EXPERIMENT = [
      "hexagons, drained, plate bending, cavitation 3 kPa, a 0.368, to 0.1"),
     ("apple61", "results-quick-2ranks", "apple61",
      "Voronoi, drained, plate bending, cavitation 3 kPa, a 0.368, to 0.1"),
+    ("micrograph27", "results-cavitation-quick-1ranks", "micrograph27",
+     "micrograph, drained, plate bending, cavitation 3 kPa, a 0.368, to 0.1"),
 ]
 
 
