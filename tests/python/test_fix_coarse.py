@@ -253,6 +253,32 @@ def test_cavitated_cell_keeps_its_shape_and_loses_its_water(tmp_path):
     assert gas == pytest.approx(1 - x / float(rows[1]["A"]), abs=0.02) and gas > 0.1
 
 
+def test_cavitated_energy_goes_on_as_minus_p_dv(lmp):
+    """Past the cavitation limit the fluid's energy (the fix's scalar, what minimize uses) goes
+    on as -P dV: the ring's fluid (rho0 A0 Z0, no osmosis) stretched by 10 and 12 %, so that
+    eqn (14) would ask for far more suction than 10 kPa, holds P = -P_cav, its energy changes
+    by P_cav times the volume change (a constant pressure's work, by hand), and the gas
+    fraction is 1 - m / (rho_cav V), rho_cav = rho0 (1 - (P_cav + P_T) / K)^(1/7)."""
+    n, p_cav = 24, 1e4
+    pt.run_commands(lmp, cc.ring(n).replace("plantcell/coarse eos",
+                                            f"plantcell/coarse cavitation {p_cav!r} eos")
+                    + "variable gas equal f_coarse[1][4]\nrun 0 post no\n")
+    m = lmp.extract_variable("m")
+    rho_cav = cc.RHO0 * (1 - (p_cav + cc.P_T) / cc.K_EOS) ** (1 / 7)
+    energy, volume = [], []
+    for scale in (1.10, 1.12):
+        for k, (x, y) in enumerate(w.ring_points(n, scale * cc.R0)):
+            lmp.command(f"set atom {k + 1} x {x!r} y {y!r}")
+        lmp.command("run 0 post no")
+        v = lmp.extract_variable("A") * lmp.extract_variable("Z")
+        assert lmp.extract_variable("P") == -p_cav
+        assert lmp.extract_variable("gas") == pytest.approx(1 - m / (rho_cav * v), rel=1e-12)
+        energy.append(lmp.extract_fix("coarse", 0, 0))
+        volume.append(v)
+    assert energy[1] - energy[0] == pytest.approx(p_cav * (volume[1] - volume[0]), rel=1e-9)
+    assert cc.eos(m / volume[0]) < -100 * p_cav       # eqn (14) alone: far below the limit
+
+
 DRYING = "fix drying all plantcell/drying states 1.0 0.8 steps 100 wall_mass fixed{extra}\n"
 MINIMIZE = "fix_modify coarse energy yes\nmin_style fire\nminimize 0 1e-10 100 1000\n"
 
