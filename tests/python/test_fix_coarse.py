@@ -196,19 +196,26 @@ def test_coarse_cell_dries_to_the_closed_form(tmp_path, method):
         assert sum(int(r["steps"]) for r in rows) < 2000     # iterations; the dynamics: 40,000+
 
 
+def drained_cell(tmp_path, extra="", after=""):
+    """One coarse cell of 48 wall particles drained 1.0 -> 0.8 by the shared deck ('water
+    mass', 'floor none'), deck variables `extra` before and commands `after` it, 1 rank; the
+    per-state rows."""
+    deck = ("variable name index cell\nvariable rings index 0\nvariable nwall index 48\n"
+            "variable fluid index coarse\nvariable water index mass\nvariable floor index none\n"
+            "variable states index \"1.0 0.8\"\nvariable nstates index 2\n"
+            "variable images index no\n" + extra
+            + (cs.ROOT / "examples" / "common" / "drying.in").read_text() + after)
+    pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
+    return list(csv.DictReader(open(tmp_path / "cell.csv")))
+
+
 def test_drained_coarse_cell_without_floor_loses_its_water(tmp_path):
     """'water mass' with fix plantcell/osmosis 'floor none' (the deck's -var floor none): the
     coarse cell drains to its target m* = X m0 and its wall buckles, holding no pressure. The
     steady state of the drained law (P + Pi = 0, Pi = -(P_T - K (m/m* - 1))) at P = 0 is
     m/m0 = X (1 + X P_T0 / K): 0.8064 at X/X0 = 0.8 (P_T0 200 kPa, K 20 MPa). With the default
     floor 0 the cell keeps P >= 0, its wall stays taut, and it stops at 0.86."""
-    deck = ("variable name index cell\nvariable rings index 0\nvariable nwall index 48\n"
-            "variable fluid index coarse\nvariable water index mass\nvariable floor index none\n"
-            "variable states index \"1.0 0.8\"\nvariable nstates index 2\n"
-            "variable images index no\n"
-            + (cs.ROOT / "examples" / "common" / "drying.in").read_text())
-    pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
-    rows = list(csv.DictReader(open(tmp_path / "cell.csv")))
+    rows = drained_cell(tmp_path)
     k_eos = params.read("apple")[0]["pc_K"]
     assert [r["steady"] for r in rows] == ["1", "1"]
     x = 0.8
@@ -226,15 +233,9 @@ def test_cavitated_cell_keeps_its_shape_and_loses_its_water(tmp_path):
     perimeter of the hoop balance (eqns 2, 3, 8, 18; plantcell.predict) under -P_cav; the
     volume it does not fill with water is gas (the fix's fourth column)."""
     p_cav, x = 2000.0, 0.8
-    deck = ("variable name index cell\nvariable rings index 0\nvariable nwall index 48\n"
-            "variable fluid index coarse\nvariable water index mass\nvariable floor index none\n"
-            "variable states index \"1.0 0.8\"\nvariable nstates index 2\n"
-            f"variable images index no\nvariable bending index plate\n"
-            f"variable cavitation index {p_cav!r}\n"
-            + (cs.ROOT / "examples" / "common" / "drying.in").read_text()
-            + "variable gas equal f_coarse[1][4]\nprint \"gas fraction ${gas}\"\n")
-    pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
-    rows = list(csv.DictReader(open(tmp_path / "cell.csv")))
+    rows = drained_cell(tmp_path, extra=f"variable bending index plate\n"
+                        f"variable cavitation index {p_cav!r}\n",
+                        after="variable gas equal f_coarse[1][4]\nprint \"gas fraction ${gas}\"\n")
     fresh = [r for r in csv.DictReader(open(tmp_path / "cell.csv.cells")) if r["state"] == "1"]
     lam_t = float(fresh[0]["P"]) / (6.0 * tissue.hexagon_side(150e-6))
     par = params.read("apple")[0]

@@ -61,7 +61,7 @@ def main(argv=None):
     if not rows:
         sys.exit(f"fit.py: {db} holds no case with a finished state")
     def group(r):    # the cases a fit of a runs over: the same k_wc and cavitation limit
-        return (r["k_wc_scale"], _cavitation_key(r["cavitation"]))
+        return (r["k_wc_scale"], _cavitation_key(r["cavitation"]), r["cavitation"])
 
     rows.sort(key=lambda r: (group(r), r["a"]))
     out = tables.write_csv(db.with_name(db.stem + "-table.csv"), rows)
@@ -75,7 +75,7 @@ def main(argv=None):
     print(f"\nexperiments: s = {SLOPE_EXPERIMENT:.3f}")
     for key in sorted({group(r) for r in rows}):
         pts = sorted((r["a"], r["slope"]) for r in rows if group(r) == key)
-        kwc, cav = key[0], [r["cavitation"] for r in rows if group(r) == key][0]
+        kwc, _, cav = key
         if len(pts) < 2:
             continue
         fit = None
