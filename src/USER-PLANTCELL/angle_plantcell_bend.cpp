@@ -378,7 +378,7 @@ double AnglePlantCellBend::single(int type, int i1, int i2, int i3)
 
 /* ---------------------------------------------------------------------- */
 
-double AnglePlantCellBend::stable_dt()
+double AnglePlantCellBend::stable_dt(double k_contact)
 {
   double dt = HUGE_VAL;
   double **x = atom->x;
@@ -397,7 +397,8 @@ double AnglePlantCellBend::stable_dt()
     }
     if (lsq > 0.0)
       dt = MIN(dt, PlantCellStability::spring(
-                       m, PlantCellStability::bending_stiffness(k_b[type], sqrt(lsq))));
+                       m, PlantCellStability::bending_stiffness(k_b[type], sqrt(lsq)) +
+                              k_contact));
   }
   double all = HUGE_VAL;
   MPI_Allreduce(&dt, &all, 1, MPI_DOUBLE, MPI_MIN, world);

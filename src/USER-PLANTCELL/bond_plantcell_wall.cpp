@@ -317,7 +317,7 @@ double BondPlantCellWall::single(int type, double rsq, int i, int j, double &ffo
 
 /* ---------------------------------------------------------------------- */
 
-double BondPlantCellWall::stable_dt()
+double BondPlantCellWall::stable_dt(double k_contact)
 {
   double dt = HUGE_VAL;
   if (allocated) {
@@ -337,7 +337,7 @@ double BondPlantCellWall::stable_dt()
       const double m1 = atom->rmass ? atom->rmass[i1] : atom->mass[atom->type[i1]];
       const double m2 = atom->rmass ? atom->rmass[i2] : atom->mass[atom->type[i2]];
       const double k = 4.0 * g_mod[type] * z0[type] * t0[type] / l0 + k_wc[type];
-      dt = MIN(dt, PlantCellStability::spring(MIN(m1, m2), k));
+      dt = MIN(dt, PlantCellStability::spring(MIN(m1, m2), k + k_contact));
     }
   }
   double all = HUGE_VAL;

@@ -49,8 +49,9 @@ class BondPlantCellWall : public Bond {
   }
   double stiff_energy(int type, double lambda, double l0) const;
   // the wall's time-step bound sqrt(m/k) over all wall elements at their current masses,
-  // k = 4 G Z0 T0 / L0 + k_wc (collective; HUGE_VAL without elements)
-  double stable_dt();
+  // k = 4 G Z0 T0 / L0 + k_wc + k_contact (the wall contacts' share, plantcell_stability.h;
+  // collective; HUGE_VAL without elements)
+  double stable_dt(double k_contact = 0.0);
   // the largest pressure a free cell of fresh radius r0 can hold: the hoop balance
   // F^e(lambda) = P Z R with Z = alpha lambda Z0 (eqn 18) and R = lambda r0 has a solution only
   // for P <= G T0 max_lambda [lambda - 1/(alpha^2 lambda^5)] / (alpha lambda^2 r0)

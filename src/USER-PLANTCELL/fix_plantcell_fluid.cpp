@@ -27,6 +27,8 @@
 #include "memory.h"
 #include "modify.h"
 #include "pair.h"
+#include "pair_plantcell_lj.h"
+#include "pair_plantcell_segment.h"
 #include "pair_plantcell_sph.h"
 #include "plantcell_atom_store.h"
 #include "plantcell_compat.h"
@@ -231,10 +233,20 @@ PlantCellStability::Bounds FixPlantCellFluid::bounds()
   PlantCellStability::Bounds b;
   auto sph = dynamic_cast<PairPlantCellSPH *>(force->pair_match("plantcell/sph", 0, 0));
   if (sph && nfluid_all > 0) sph->stable_dt(b.fluid, b.viscous);    // no bound without fluid
+  // the cell-cell contacts, which hold turgid cells against each other, stiffen both wall
+  // modes (a single cell has none; the folds' contact within a cell acts only on a fold)
+  double k_contact = 0.0;
+  if (registry->ncell() > 1) {
+    auto lj = dynamic_cast<PairPlantCellLJ *>(force->pair_match("plantcell/lj", 0, 0));
+    if (lj) k_contact = lj->contact_stiffness(wtype, wtype);
+    auto seg = dynamic_cast<PairPlantCellSegment *>(force->pair_match("plantcell/segment", 0, 0));
+    if (seg) k_contact = std::fmax(k_contact, seg->contact_stiffness(wtype, wtype));
+  }
+  k_contact *= 0.5;    // one contact a particle (plantcell_stability.h)
   auto wall = dynamic_cast<BondPlantCellWall *>(force->bond_match("plantcell/wall"));
-  if (wall) b.wall = wall->stable_dt();
+  if (wall) b.wall = wall->stable_dt(k_contact);
   auto bend = dynamic_cast<AnglePlantCellBend *>(force->angle_match("plantcell/bend"));
-  if (bend) b.wall = std::fmin(b.wall, bend->stable_dt());    // across the wall: its bending
+  if (bend) b.wall = std::fmin(b.wall, bend->stable_dt(k_contact));    // across the wall
   return b;
 }
 

@@ -12,6 +12,7 @@
 
 #include "fix_plantcell_fluid.h"
 #include "plantcell_registry.h"
+#include "plantcell_stability.h"
 #include "update.h"
 
 #include "atom.h"
@@ -81,6 +82,20 @@ double PairPlantCellLJ::term_force(const Term &t, double r, double &energy)
   const double s = t.r0 / r, s4 = s * s * s * s, s8 = s4 * s4;
   energy = t.f0 * ((s8 - 1.0) / 8.0 - (s4 - 1.0) / 4.0);
   return t.f0 * (s8 - s4) / (r * r);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairPlantCellLJ::contact_stiffness(int i, int j) const
+{
+  double k = 0.0;
+  if (!allocated || i < 1 || j < 1 || i > atom->ntypes || j > atom->ntypes) return k;
+  for (int n = 0; n < nterm[i][j]; n++) {
+    const Term &t = term[i][j][n];
+    if (t.branch == REPULSIVE && t.cells != CELLS_SAME)
+      k = MAX(k, PlantCellStability::contact_stiffness(t.f0, t.r0));
+  }
+  return k;
 }
 
 /* ---------------------------------------------------------------------- */

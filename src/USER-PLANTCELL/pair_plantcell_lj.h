@@ -45,6 +45,9 @@ class PairPlantCellLJ : public Pair {
     double f0, r0, rc;
   };
   static double term_force(const Term &t, double r, double &energy);
+  // the largest design slope (plantcell_stability.h) of the repulsive terms between types i
+  // and j that act between cells, N/m; 0 without one
+  double contact_stiffness(int i, int j) const;
 
  protected:
   int **nterm;     // number of terms per type pair (0 = no interaction)

@@ -28,6 +28,7 @@
 #include "pair_plantcell_lj.h"
 #include "plantcell_registry.h"
 #include "plantcell_polygon.h"
+#include "plantcell_stability.h"
 #include "plantcell_utils.h"
 #include "update.h"
 
@@ -262,6 +263,14 @@ void PairPlantCellSegment::contact(int p, int a, int ti, int tj, bool first, dou
   // the virial of the three forces is (p - c) (x) F: a pair tally on del; the energy is
   // split between p and a
   if (evflag) ev_tally(p, a, atom->nlocal, 1, eflag ? energy : 0.0, 0.0, fpair, delx, dely, delz);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairPlantCellSegment::contact_stiffness(int i, int j) const
+{
+  if (!allocated || i < 1 || j < 1 || i > atom->ntypes || j > atom->ntypes) return 0.0;
+  return PlantCellStability::contact_stiffness(f0[i][j], r0[i][j]);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -39,6 +39,8 @@ class PairPlantCellSegment : public Pair {
   void read_restart(FILE *) override;
   void write_data(FILE *) override;
   void write_data_all(FILE *) override;
+  // the design slope of the contact between types i and j (plantcell_stability.h), N/m
+  double contact_stiffness(int i, int j) const;
 
  protected:
   double **f0, **r0, **lseg, **cut;           // per type pair: strength, range, longest segment

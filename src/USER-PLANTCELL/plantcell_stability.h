@@ -13,6 +13,12 @@
      wall bending  dt <= sqrt(m / k), k = 2 k_b / L^2   (eqn 7: U ~ k_b dphi^2 / 4 a joint; the
                    zig-zag mode across the wall, dphi = 4 delta / L, has omega^2 = 8 k_b /
                    (m L^2)); the wall's bound is the smaller of the two
+     cell contact  eqn 23's repulsion F = f0 [(r0/r)^8 - (r0/r)^4] / r (between the walls of
+                   two cells) has the slope k_c = f0 s^2 (9 s^8 - 5 s^4) / r0^2 at r = r0 / s;
+                   taken at the design penetration s = 1.1 (r0 / r, as the wall-fluid
+                   calibration's) and added to both wall terms as k_c / 2 (one contact a
+                   particle: Gershgorin's row bound omega^2 <= (4 k + 2 k_c) / m gives
+                   dt <= sqrt(m / (k + k_c / 2)))
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PLANTCELL_STABILITY_H
@@ -43,6 +49,12 @@ namespace PlantCellStability {
   {
     return 2.0 * k_b / (l * l);
   }
+  constexpr double CONTACT_PENETRATION = 1.1;    // s = r0 / r of the contact's design slope
+  inline double contact_stiffness(double f0, double r0)
+  {
+    const double s = CONTACT_PENETRATION, s4 = s * s * s * s;
+    return f0 > 0.0 && r0 > 0.0 ? f0 * s * s * (9.0 * s4 * s4 - 5.0 * s4) / (r0 * r0) : 0.0;
+  }
 
   // the bounds of a run, HUGE_VAL where a term is absent
   struct Bounds {
@@ -51,7 +63,7 @@ namespace PlantCellStability {
     const char *binding() const
     {
       const double s = smallest();
-      return s == wall ? "wall (sqrt(m/k) at the current wall mass)"
+      return s == wall ? "wall (sqrt(m/k) at the current wall mass, contacts included)"
                        : (s == fluid ? "fluid (CFL 0.25 h/c0)" : "viscous (0.125 h^2/nu)");
     }
   };

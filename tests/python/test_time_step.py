@@ -5,11 +5,13 @@ One cell of 48 wall particles (builder defaults, formulation 'length'). The boun
 geometry, not from the code:
   fluid CFL  0.25 h0 / c0,  h0 = 1.2 L0,  c0 = sqrt(7 K / rho0)
   wall       sqrt(m X / k), m = 0.1 rho0 (pi D0^2 / 4) Z0 / N,  k = (4 G Z0 T0 + k_wc,L) / L0
+             (a single cell: no cell-cell contact; a tissue adds it, the last test)
 At the first step the fluid binds (8.27 ns against the wall's 12.3 ns); once fix
 plantcell/drying has scaled the wall mass to X/X0 = 0.3 the wall binds (6.76 ns).
 """
 
 import math
+import re
 
 import pytest
 
@@ -65,3 +67,45 @@ def test_fixed_dt_is_left_alone(tmp_path):
         assert lmp.extract_global("dt") == 2e-9
     finally:
         lmp.close()
+
+
+def coarse_tissue7(tmp_path, dt):
+    """tissue7 of coarse cells at 24 wall particles per cell with the contact against wall
+    segments, dried 1.0 -> 0.8 by the shared deck (examples/common/drying.in) at 'dt'
+    (0: dt auto 0.7). Returns (completed, log text)."""
+    deck = ("variable name index tissue7\nvariable rings index 1\nvariable nwall index 24\n"
+            "variable fluid index coarse\nvariable contact index segment\n"
+            f"variable dt index {dt!r}\nvariable images index no\n"
+            "variable states index \"1.0 0.8\"\nvariable nstates index 2\n"
+            + (cs.ROOT / "examples" / "common" / "drying.in").read_text())
+    try:
+        pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
+        completed = True
+    except RuntimeError:
+        completed = False
+    return completed, (tmp_path / "log.lammps").read_text()
+
+
+def test_cell_contacts_enter_the_wall_bound(tmp_path):
+    """Between cells the wall's bound takes the contact's slope too: the 24-particle coarse
+    tissue7 (segment contact, f0 = f0_c L0 / L0_ref, r0 = T_p / 2) gets
+    sqrt(m / (k + k_c / 2)), k_c = f0 s^2 (9 s^8 - 5 s^4) / r0^2 at s = 1.1, by hand; 'dt auto
+    0.7' of it dries the tissue, while 0.7 x the bound without the contact (the rule before
+    it) blows up in the first state's inflation, and the stop names the wall bound."""
+    n = 24
+    l0 = 6 * tissue.hexagon_side(150e-6) / n
+    m = 0.1 * P["pc_rho0"] * math.pi * 150e-6 ** 2 / 4 * P["pc_Z0"] / n
+    k = (4 * P["pc_G"] * P["pc_Z0"] * P["pc_T0"] + P["pc_k_wc_L"]) / l0
+    l0_ref = 6 * tissue.hexagon_side(150e-6) / 96      # the parameter file's per-element values
+    f0, r0, s = P["pc_f0_c"] * l0 / l0_ref, 0.5 * P["pc_T_p"], 1.1
+    k_c = f0 * s ** 2 * (9 * s ** 8 - 5 * s ** 4) / r0 ** 2
+    bound = math.sqrt(m / (k + k_c / 2))
+    completed, log = coarse_tissue7(tmp_path / "auto", 0)
+    assert completed
+    first = re.search(r"its bounds now: .* wall ([0-9.e+-]+) ", log).group(1)
+    assert float(first) == pytest.approx(bound, rel=2e-3)     # the log's 4 digits
+    without = 0.7 * math.sqrt(m / k)
+    assert without > 1.3 * 0.7 * bound
+    completed, log = coarse_tissue7(tmp_path / "without", without)
+    assert not completed
+    assert "exceeds the" in log and "bound of the wall" in log
