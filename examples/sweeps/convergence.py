@@ -5,8 +5,9 @@
     python3 examples/sweeps/convergence.py tissue examples/sweeps/resolution-tissue7.sqlite
 
 ``cell``: each completed case's P/P0 and A/A0 per state against the closed form of
-``plantcell.predict`` (hoop balance of eqns 2, 3, 8 and 18 at the run's fresh stretch and
-measured pressure; A/A0 = (P/P0)^2 for the round cell). ``tissue``: per formulation and state,
+``plantcell.predict`` from the parameters alone (hoop balance of eqns 2, 3, 8 and 18: the fresh
+stretch at P_T0, each state at its turgor; A/A0 = (P/P0)^2 for the round cell), and the run's
+fresh stretch beside the closed form's. ``tissue``: per formulation and state,
 the internal-cell means at each wall resolution N, the Richardson extrapolation from the three
 finest N (observed order p = log2 of the ratio of successive differences; with two, p = 2 is
 assumed), each N's error against it, and the case's core-seconds. Prints markdown and writes
@@ -42,6 +43,10 @@ def cases(db):
 
 
 def cell_table(db):
+    """Per completed case and state: the run's P/P0 and A/A0 against the closed form from the
+    parameters alone (``plantcell.predict``: the fresh stretch from the fresh hoop balance at
+    P_T0, each state at its turgor X P_T0; A/A0 = (P/P0)^2 for the round cell), and the run's
+    fresh stretch against the closed form's."""
     k_wc_l = params.read()[0]["pc_k_wc_L"]
     p0 = 6.0 * tissue.hexagon_side(150e-6)
     table = []
@@ -51,18 +56,17 @@ def cell_table(db):
             directory = pathlib.Path(db).parent / directory
         cells = [r for r in csv.DictReader(open(directory / f"{name}.csv.cells"))
                  if r["state"] == "1"]
-        lam_t = float(cells[0]["P"]) / p0
         n = int(var["nwall"])
         kl = k_wc_l if var.get("formulation", "length") == "length" else None
-        ref = predict.perimeter_ratio(1.0, lam_t, n_wall=n, pressure=float(rows[0]["P_mean"]),
-                                      k_wc_length=kl)
+        lam_closed = predict.perimeter_ratio(1.0, 1.0, n_wall=n, k_wc_length=kl)
         for r in rows:
-            pc = predict.perimeter_ratio(float(r["X_nominal"]), lam_t, n_wall=n,
-                                         pressure=float(r["P_mean"]), k_wc_length=kl) / ref
+            pc = predict.perimeter_ratio(float(r["X_nominal"]), lam_closed, n_wall=n,
+                                         k_wc_length=kl)
             table.append({"formulation": var.get("formulation", "length"), "nwall": n,
                           "X_nominal": float(r["X_nominal"]), "P": float(r["P"]), "P_closed": pc,
                           "P_err_pct": 100 * (float(r["P"]) / pc - 1), "A": float(r["A"]),
                           "A_closed": pc * pc, "A_err_pct": 100 * (float(r["A"]) / pc ** 2 - 1),
+                          "lam_t": float(cells[0]["P"]) / p0, "lam_t_closed": lam_closed,
                           "core_s": core_s})
     table.sort(key=lambda t: (t["formulation"], t["nwall"], -t["X_nominal"]))
     return table
@@ -175,7 +179,7 @@ def main(argv=None):
     if args.kind == "cell":
         table = cell_table(args.db)
         cols = ["formulation", "nwall", "X_nominal", "P", "P_closed", "P_err_pct", "A",
-                "A_closed", "A_err_pct"]
+                "A_closed", "A_err_pct", "lam_t", "lam_t_closed"]
     else:
         table = tissue_table(args.db)
         cols = ["formulation", "state", "X_nominal", "quantity", "nwall", "value", "reference",

@@ -175,8 +175,8 @@ def test_coarse_cell_dries_to_the_closed_form(tmp_path, method):
     (examples/common/drying.in, -var fluid coarse), by running each state to its steady state
     or by minimizing it (-var method quasistatic): P/P0 at every state within 1e-4 of the
     closed form of ``plantcell.predict`` (hoop balance of eqns 2, 3, 8 and 18 at the run's fresh
-    stretch, k_wc,L of the parameter file). The SPH cell at 24 is 1.25 % off (the wall-fluid
-    gap); the coarse cell has none."""
+    stretch, k_wc,L of the parameter file). The SPH cell at 24 holds a fresh stretch 1.3 % below
+    the closed form's (the wall-fluid gap); the coarse cell has no gap."""
     deck = ("variable name index cell\nvariable rings index 0\nvariable nwall index 24\n"
             f"variable fluid index coarse\nvariable method index {method}\n"
             "variable images index no\nvariable min_ftol index 1e-7\n"

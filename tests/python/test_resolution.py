@@ -2,30 +2,31 @@
 perimeter is a property of the wall material, not of the number of wall particles.
 
 One cell at 24 and at 48 wall particles, dried 1.0 -> 0.3 by examples/common/drying.in with
-the same physical time per state. Expected: the closed form of ``plantcell.predict`` (hoop
-balance of eqns 2, 3, 8 and 18 at the run's fresh stretch and pressure) with the contraction
-per unit length k_wc,L of the parameter file, one value for every N. With Table 1's per-element
-k_wc (the paper formulation) the closed form itself moves with N by more than the tolerance,
-so the check fails if the builder's per-element values were not converted. The remaining
-difference is the wall-fluid gap (about one spacing: the turgor acts on a radius smaller than
-the wall's by it), a discretisation error of second order (doc/Howto_plantcell.rst,
-"Resolution-consistent parameters").
+the same physical time per state. Expected: the closed form of ``plantcell.predict`` from the
+parameters alone (hoop balance of eqns 2, 3, 8 and 18: the fresh stretch at P_T0, the dried
+state at its turgor 0.3 P_T0) with the contraction per unit length k_wc,L of the parameter
+file, one value for every N, within the issue's 0.5 % (measured: 0.27 % at 24, 0.07 % at 48).
+With Table 1's per-element k_wc (the paper formulation) the closed form itself moves with N
+by more than the tolerance (2 % at 24, 1.2 % at 48), so the check fails if the builder's
+per-element values were not converted. What remains is a discretisation error of second order
+(doc/Howto_plantcell.rst, "Resolution-consistent parameters").
 """
 
 import csv
 
 import pytest
 
-from plantcell import params, predict, tissue
+from plantcell import params, predict
 from plantcell import testing as pt
 from plantcell.scenes import cell as cs
 
-# N: (dt, steps per state, tolerance on P/P0 against the closed form)
-CASES = {24: (8e-9, 30000, 1.5e-2), 48: (4e-9, 60000, 4e-3)}
+# N: (dt, steps per state)
+CASES = {24: (8e-9, 30000), 48: (4e-9, 60000)}
+TOL = 5e-3      # on P/P0 against the closed form: the issue's 0.5 %
 
 
 def dried_cell(tmp_path, n_wall, formulation="length"):
-    dt, steps, _ = CASES[n_wall]
+    dt, steps = CASES[n_wall]
     deck = (f"variable name index cell\nvariable rings index 0\nvariable nwall index {n_wall}\n"
             f"variable dt index {dt!r}\nvariable steps index {steps}\n"
             "variable states index \"1.0 0.3\"\nvariable nstates index 2\n"
@@ -35,27 +36,23 @@ def dried_cell(tmp_path, n_wall, formulation="length"):
             + (cs.ROOT / "examples" / "common" / "drying.in").read_text())
     wd = tmp_path / f"n{n_wall}-{formulation}"
     pt.run_deck_mpi(deck, wd, 1, dump=None)
-    rows = list(csv.DictReader(open(wd / "cell.csv")))
-    fresh = [r for r in csv.DictReader(open(wd / "cell.csv.cells")) if r["state"] == "1"]
-    lam_t = float(fresh[0]["P"]) / (6.0 * tissue.hexagon_side(150e-6))
-    return rows, lam_t
+    return list(csv.DictReader(open(wd / "cell.csv")))
 
 
-def closed_form(rows, lam_t, n_wall, **kw):
-    ref = predict.perimeter_ratio(1.0, lam_t, n_wall=n_wall, pressure=float(rows[0]["P_mean"]),
-                                  **kw)
-    return predict.perimeter_ratio(0.3, lam_t, n_wall=n_wall, pressure=float(rows[1]["P_mean"]),
-                                   **kw) / ref
+def closed_form(n_wall, **kw):
+    """P/P0 at X/X0 = 0.3 from the parameters alone: the fresh stretch from the fresh hoop
+    balance at P_T0 (at X/X0 = 1 the result does not depend on the stretch passed)."""
+    lam_t = predict.perimeter_ratio(1.0, 1.0, n_wall=n_wall, **kw)
+    return predict.perimeter_ratio(0.3, lam_t, n_wall=n_wall, **kw)
 
 
 @pytest.mark.parametrize("n_wall", sorted(CASES))
 def test_dried_perimeter_follows_the_per_length_law(tmp_path, n_wall):
-    rows, lam_t = dried_cell(tmp_path, n_wall)
+    rows = dried_cell(tmp_path, n_wall)
     assert int(rows[1]["leaks"]) == 0
     k_wc_l = params.read()[0]["pc_k_wc_L"]
-    expect = closed_form(rows, lam_t, n_wall, k_wc_length=k_wc_l)
-    per_element = closed_form(rows, lam_t, n_wall)      # Table 1's k_wc per element
-    tol = CASES[n_wall][2]
+    expect = closed_form(n_wall, k_wc_length=k_wc_l)
+    per_element = closed_form(n_wall)      # Table 1's k_wc per element
     measured = float(rows[1]["P"])
-    assert measured == pytest.approx(expect, rel=tol)
-    assert measured != pytest.approx(per_element, rel=tol)    # the conversion matters at this N
+    assert measured == pytest.approx(expect, rel=TOL)
+    assert measured != pytest.approx(per_element, rel=TOL)    # the conversion matters at this N
