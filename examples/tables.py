@@ -91,7 +91,7 @@ AGAINST_EXPERIMENT = [
     ("drained19", "results-quick-1ranks", "drained19", "hexagons, drained, to 0.1"),
     ("irregular61", "results-quick-2ranks", "irregular61", "Voronoi, turgor, to 0.3"),
     ("micrograph27", "results-quick-2ranks", "micrograph27", "micrograph, turgor, to 0.3"),
-    ("apple61", "results-hexagons-quick-1ranks", "drained19",
+    ("apple61", "results-hexagons-quick-1ranks", "apple61",
      "hexagons, drained, plate bending, cavitation 3 kPa, a 0.368, to 0.1"),
     ("apple61", "results-quick-2ranks", "apple61",
      "Voronoi, drained, plate bending, cavitation 3 kPa, a 0.368, to 0.1"),
