@@ -37,7 +37,7 @@ class AnglePlantCellBend : public Angle {
   double single(int, int, int, int) override;
   // the bending's time-step bound sqrt(m/k), k = 2 k_b / L^2 (plantcell_stability.h) over
   // all angles with k_b > 0, at their shorter element and lightest atom, k_contact (N/m) added
-  // to k (the wall contacts' share, plantcell_stability.h; collective)
+  // to k (the cell-cell contacts' share, plantcell_stability.h; collective)
   double stable_dt(double k_contact = 0.0);
   // virtual in Angle only from 2022 on (fix adapt angle): no 'override', so both versions build
   void *extract(const char *, int &);

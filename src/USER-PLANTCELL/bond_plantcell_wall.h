@@ -49,7 +49,7 @@ class BondPlantCellWall : public Bond {
   }
   double stiff_energy(int type, double lambda, double l0) const;
   // the wall's time-step bound sqrt(m/k) over all wall elements at their current masses,
-  // k = 4 G Z0 T0 / L0 + k_wc + k_contact (the wall contacts' share, plantcell_stability.h;
+  // k = 4 G Z0 T0 / L0 + k_wc + k_contact (the cell-cell contacts' share, plantcell_stability.h;
   // collective; HUGE_VAL without elements)
   double stable_dt(double k_contact = 0.0);
   // the largest pressure a free cell of fresh radius r0 can hold: the hoop balance
