@@ -7,9 +7,9 @@
 ``cell``: each completed case's P/P0 and A/A0 per state against the closed form of
 ``plantcell.predict`` from the parameters alone (hoop balance of eqns 2, 3, 8 and 18: the fresh
 stretch at P_T0, each state at its turgor; A/A0 = (P/P0)^2 for the round cell), and the run's
-fresh stretch beside the closed form's. ``tissue``: per formulation and state,
-the internal-cell means at each wall resolution N, the Richardson extrapolation from the three
-finest N (observed order p = log2 of the ratio of successive differences; with two, p = 2 is
+fresh stretch beside the closed form's. ``tissue``: per formulation and state (a case stopped
+by a check gives the states it finished), the internal-cell means at each wall resolution N,
+the Richardson extrapolation from the three finest N (observed order p = log2 of the ratio of successive differences; with two, p = 2 is
 assumed), each N's error against it, and the case's core-seconds. Prints markdown and writes
 ``<sweep>-convergence.csv`` beside the results file; ``--chart PNG`` draws cost (core-seconds)
 against the largest error in A/A0, Pareto front marked, and writes ``<sweep>-chart.csv``.
@@ -29,16 +29,19 @@ from plantcell import params, predict, tissue
 QUANTITIES = ("A", "P", "R", "EL", "C")
 
 
-def cases(db):
-    """(variables, directory, core_s, rows) of every completed case, rows = the states table."""
+def cases(db, stopped=False):
+    """(variables, directory, core_s, rows, completed) of every completed case, rows = the states
+    table; with stopped, also of the cases stopped by a check (the states they finished)."""
     con = sqlite3.connect(db)
     con.row_factory = sqlite3.Row
     out = []
-    for case in con.execute("SELECT * FROM cases WHERE outcome = 'completed'"):
+    outcomes = ("completed", "stopped") if stopped else ("completed",)
+    for case in con.execute("SELECT * FROM cases WHERE outcome IN (%s)"
+                            % ", ".join("?" * len(outcomes)), outcomes):
         rows = [dict(r) for r in con.execute(
             "SELECT * FROM states WHERE case_id = ? ORDER BY state_row", (case["case_id"],))]
         out.append((json.loads(case["variables"]), pathlib.Path(case["directory"]),
-                    case["core_s"], rows))
+                    case["core_s"], rows, case["outcome"] == "completed"))
     return out
 
 
@@ -50,7 +53,7 @@ def cell_table(db):
     k_wc_l = params.read()[0]["pc_k_wc_L"]
     p0 = 6.0 * tissue.hexagon_side(150e-6)
     table = []
-    for var, directory, core_s, rows in cases(db):
+    for var, directory, core_s, rows, _ in cases(db):
         name = var.get("name", "cell")
         if not directory.is_absolute():
             directory = pathlib.Path(db).parent / directory
@@ -88,21 +91,25 @@ def richardson(values):
 
 
 def tissue_table(db):
+    """Per formulation, state and quantity: each N's value, the Richardson reference and order,
+    its error; a case stopped by a check gives the states it finished (completed False: its
+    core-seconds are not a whole series, and the chart leaves it out)."""
     by = {}
-    for var, _, core_s, rows in cases(db):
+    for var, _, core_s, rows, completed in cases(db, stopped=True):
         key = var.get("formulation", "length")
         for r in rows:
             by.setdefault((key, int(r["state"]), float(r["X_nominal"])), {})[int(var["nwall"])] = (
-                r, core_s)
+                r, core_s, completed)
     table = []
     for (form, state, x), runs in sorted(by.items()):
         for q in QUANTITIES:
-            values = {n: float(r[q]) for n, (r, _) in runs.items()}
+            values = {n: float(r[q]) for n, (r, _, _) in runs.items()}
             ref, p = richardson(values)
-            for n, (r, core_s) in sorted(runs.items()):
+            for n, (r, core_s, completed) in sorted(runs.items()):
                 table.append({"formulation": form, "state": state, "X_nominal": x, "quantity": q,
                               "nwall": n, "value": values[n], "reference": ref, "order": p,
-                              "err_pct": 100 * (values[n] / ref - 1), "core_s": core_s})
+                              "err_pct": 100 * (values[n] / ref - 1), "core_s": core_s,
+                              "completed": completed})
     return table
 
 
@@ -111,6 +118,8 @@ def cost_error(table, kind):
     A/A0, P/P0 and, for tissues, R/R0."""
     cases_ = {}
     for t in table:
+        if not t.get("completed", True):
+            continue
         key = (t["formulation"], t["nwall"])
         c = cases_.setdefault(key, {"formulation": key[0], "nwall": key[1], "core_s": t["core_s"],
                                     "A": 0.0, "P": 0.0, "R": 0.0})
