@@ -85,17 +85,18 @@ def size():
         print(f"| {name} | {vals} | {t} s |")
 
 
-# the tissues compared with the experiments: (example, results folder, csv name, what it is)
+# the tissues compared with the experiments: (example, results folder, what it is); each
+# folder holds <example>.csv and .csv.cells
 AGAINST_EXPERIMENT = [
-    ("tissue19", "results-quick-2ranks", "tissue19", "hexagons, turgor, to 0.3"),
-    ("drained19", "results-quick-1ranks", "drained19", "hexagons, drained, to 0.1"),
-    ("irregular61", "results-quick-2ranks", "irregular61", "Voronoi, turgor, to 0.3"),
-    ("micrograph27", "results-quick-2ranks", "micrograph27", "micrograph, turgor, to 0.3"),
-    ("apple61", "results-hexagons-quick-1ranks", "apple61",
+    ("tissue19", "results-quick-2ranks", "hexagons, turgor, to 0.3"),
+    ("drained19", "results-quick-1ranks", "hexagons, drained, to 0.1"),
+    ("irregular61", "results-quick-2ranks", "Voronoi, turgor, to 0.3"),
+    ("micrograph27", "results-quick-2ranks", "micrograph, turgor, to 0.3"),
+    ("apple61", "results-hexagons-quick-1ranks",
      "hexagons, drained, plate bending, cavitation 3 kPa, a 0.368, to 0.1"),
-    ("apple61", "results-quick-2ranks", "apple61",
+    ("apple61", "results-quick-2ranks",
      "Voronoi, drained, plate bending, cavitation 3 kPa, a 0.368, to 0.1"),
-    ("micrograph27", "results-cavitation-quick-1ranks", "micrograph27",
+    ("micrograph27", "results-cavitation-quick-1ranks",
      "micrograph, drained, plate bending, cavitation 3 kPa, a 0.368, to 0.1"),
 ]
 
@@ -112,8 +113,8 @@ def experiment():
     f = EXPERIMENT_FRESH
     print(f"| Gala apple, fresh | {f['A'] * 1e12:,.0f} | {f['D'] * 1e6:.0f} | {f['P'] * 1e6:.0f} | "
           f"{f['R']:.2f} | {f['EL']:.2f} | {f['C']:.2f} |")
-    for name, folder, stem, what in AGAINST_EXPERIMENT:
-        p = HERE / name / folder / f"{stem}.csv.cells"
+    for name, folder, what in AGAINST_EXPERIMENT:
+        p = HERE / name / folder / f"{name}.csv.cells"
         if not p.exists():
             continue
         c = [r for r in rows(p) if r["state"] == "1" and r["internal"] == "1"]
@@ -125,8 +126,8 @@ def experiment():
     print("|---|---|---|---|---|---|---|---|---|")
     e = EXPERIMENT_END
     print("| Gala apple, end of drying | | | " + " | ".join(f"{e[k]:.2f}" for k in q) + " |")
-    for name, folder, stem, what in AGAINST_EXPERIMENT:
-        p = HERE / name / folder / f"{stem}.csv"
+    for name, folder, what in AGAINST_EXPERIMENT:
+        p = HERE / name / folder / f"{name}.csv"
         if not p.exists():
             continue
         s = rows(p)[-1]

@@ -242,7 +242,7 @@ PlantCellStability::Bounds FixPlantCellFluid::bounds()
     auto seg = dynamic_cast<PairPlantCellSegment *>(force->pair_match("plantcell/segment", 0, 0));
     if (seg) k_contact = std::fmax(k_contact, seg->contact_stiffness(wtype, wtype));
   }
-  k_contact *= 0.5;    // one contact a particle (plantcell_stability.h)
+  k_contact = PlantCellStability::contact_share(k_contact);
   auto wall = dynamic_cast<BondPlantCellWall *>(force->bond_match("plantcell/wall"));
   if (wall) b.wall = wall->stable_dt(k_contact);
   auto bend = dynamic_cast<AnglePlantCellBend *>(force->angle_match("plantcell/bend"));

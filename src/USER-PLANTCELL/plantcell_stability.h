@@ -55,6 +55,11 @@ namespace PlantCellStability {
     const double s = CONTACT_PENETRATION, s4 = s * s * s * s;
     return f0 > 0.0 && r0 > 0.0 ? f0 * s * s * (9.0 * s4 * s4 - 5.0 * s4) / (r0 * r0) : 0.0;
   }
+  // what a contact of slope k_c adds to a wall particle's k: one contact a particle
+  inline double contact_share(double k_c)
+  {
+    return 0.5 * k_c;
+  }
 
   // the bounds of a run, HUGE_VAL where a term is absent
   struct Bounds {
