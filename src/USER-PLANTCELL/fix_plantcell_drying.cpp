@@ -7,8 +7,9 @@
    fix plantcell/drying: the moisture schedule of section 2.5. Each state i sets per cell
    X_c = X_i (1 - H r_c (1 - X_i)) (case hardening H, radial position r_c), P_T = X_c P_T0 and
    the wall masses; its first 'settle' fraction runs with bending and contraction off, then the
-   contraction is ramped in. With 'water mass' each cell from the second state on has a target
-   fluid mass that fix plantcell/osmosis drains it to. A state runs N steps, or with 'steady'
+   contraction is ramped in ('transition T': X_c moves from the last state's value over the
+   first T steps of a state, not at once). With 'water mass' each cell from the second state on
+   has a target fluid mass that fix plantcell/osmosis drains it to. A state runs N steps, or with 'steady'
    until no internal cell's area and mean pressure change by more than TOL over a window (N is
    then the cap). At the end of each state: one log line, one row of the per-state table, and
    the leak and intrusion counts; with 'halt' the run stops when the last state ends ('halt
@@ -53,7 +54,7 @@ static const char STYLE[] = "Fix plantcell/drying";
 
 /* ----------------------------------------------------------------------
    fix ID group plantcell/drying states X1 X2 ... steps N [settle F [first|all]]
-        [steady TOL WINDOW] [halt yes|no|state] [hardening H] [wall_mass scale|fixed]
+        [transition T] [steady TOL WINDOW] [halt yes|no|state] [hardening H] [wall_mass scale|fixed]
         [water turgor|mass] [internal group-ID] [output file]
 ------------------------------------------------------------------------- */
 
@@ -261,10 +262,13 @@ void FixPlantCellDrying::start_state(int i)
   const bigint settle = settle_steps(i);
   if (comm->me == 0)
     utils::logmesg(
-        lmp, "{}: state {} of {}: X/X0 = {:.4g}, P_T = {:.6g}, {}{} steps{}{}\n", STYLE, i + 1,
-        states.size(), states[i], states[i] * fluid->cells().turgor0(),
+        lmp, "{}: state {} of {}: X/X0 = {:.4g}, P_T = {:.6g}, {}{} steps{}{}{}\n", STYLE,
+        i + 1, states.size(), states[i], states[i] * fluid->cells().turgor0(),
         steady_tol > 0.0 ? "at most " : "", steps_per_state,
         settle > 0 ? fmt::format(" (first {} settling: bending and contraction off)", settle) : "",
+        (i > 0 && transition > 0)
+            ? fmt::format(" (X/X0 from {:.4g} over the first {} steps)", states[i - 1], transition)
+            : "",
         steady_tol > 0.0
             ? fmt::format(", steady when no internal cell's window-averaged area "
                           "changes by more than {:.3g} and mean pressure by more "

@@ -80,12 +80,14 @@ void PlantCellDryingProgress::apply_settled(const PlantCellSchedule &s, Registry
   Registry::Schedule &sch = cells.schedule_rw();
   sch.bending_on = sch.contraction_on = 1;
   sch.contraction_scale = 1.0;
-  set_cells(s, cells, MIN(state, (int) s.states.size() - 1), false, 0);    // 'water mass' refused
+  // the state's end: its transition done ('water mass' is refused)
+  set_cells(s, cells, MIN(state, (int) s.states.size() - 1), false, s.steps_per_state);
 }
 
 /* ----------------------------------------------------------------------
-   per cell in state i: X_c, P_T = X_c P_T0 and, when the cells drain ('water mass'), the
-   target mass after k steps of the state (0 otherwise)
+   per cell after k steps of state i: X_c (with 'transition', on its way from the last
+   state's), P_T = X_c P_T0 and, when the cells drain ('water mass'), the target mass (0
+   otherwise)
 ------------------------------------------------------------------------- */
 
 void PlantCellDryingProgress::set_cells(const PlantCellSchedule &s, Registry &cells, int i,
@@ -93,7 +95,7 @@ void PlantCellDryingProgress::set_cells(const PlantCellSchedule &s, Registry &ce
 {
   Registry::Schedule &sch = cells.schedule_rw();
   for (int c = 1; c <= cells.ncell(); c++) {
-    const double xc = cell_moisture(s, i, c);
+    const double xc = s.moisture_at(i, radial[c], k);
     sch.moisture[c] = xc;
     sch.turgor[c] = xc * cells.turgor0();
     sch.target_mass[c] = drain ? s.target_mass_ratio(i, radial[c], k) * cells.fresh_fluid_mass(c)

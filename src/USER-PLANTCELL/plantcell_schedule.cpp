@@ -17,8 +17,9 @@
 using namespace LAMMPS_NS;
 
 /* ----------------------------------------------------------------------
-   states X1 X2 ... steps N [settle F [first|all]] [steady TOL WINDOW] [halt yes|no|state]
-   [hardening H] [wall_mass scale|fixed] [water turgor|mass] [internal group-ID] [output file]
+   states X1 X2 ... steps N [settle F [first|all]] [transition T] [steady TOL WINDOW]
+   [halt yes|no|state] [hardening H] [wall_mass scale|fixed] [water turgor|mass]
+   [internal group-ID] [output file]
 ------------------------------------------------------------------------- */
 
 void PlantCellSchedule::parse(Error *error, const char *style, int narg, char **arg, int iarg)
@@ -79,6 +80,12 @@ void PlantCellSchedule::parse(Error *error, const char *style, int narg, char **
         settle_first_only = (strcmp(arg[iarg + 2], "first") == 0) ? 1 : 0;
         iarg++;
       }
+    } else if (strcmp(key, "transition") == 0) {
+      const double t = numeric(FLERR, error, style, "transition", value(key));
+      if (t != floor(t) || t < 0 || t > 1e15)
+        error->all(FLERR, "{}: transition (steps) must be an integer in [0, 1e15], got {}", style,
+                   t);
+      transition = (bigint) t;
     } else if (strcmp(key, "steady") == 0) {
       steady_tol = numeric(FLERR, error, style, "steady TOL", value(key));
       if (!(steady_tol > 0.0 && steady_tol < 1.0))
@@ -114,6 +121,9 @@ void PlantCellSchedule::parse(Error *error, const char *style, int narg, char **
   if (states.empty()) error->all(FLERR, "{}: keyword 'states' (the X/X0 list) is required", style);
   if (steps_per_state == 0)
     error->all(FLERR, "{}: keyword 'states' needs 'steps' (steps per state)", style);
+  if (transition > steps_per_state)
+    error->all(FLERR, "{}: transition {} is longer than a state (steps {})", style, transition,
+               steps_per_state);
   if (halt_flag < 0) halt_flag = (steady_tol > 0.0) ? 1 : 0;
   if (steady_tol > 0.0) {
     if (steady_window > steps_per_state)
@@ -150,12 +160,14 @@ double PlantCellSchedule::mass_ramp(int i) const
 
 /* ----------------------------------------------------------------------
    steps into state i after which nothing of the schedule changes any more: the end of the
-   settling and contraction ramp, and with 'water mass' of the target mass ramp
+   settling and contraction ramp, of the transition, and with 'water mass' of the target mass
+   ramp
 ------------------------------------------------------------------------- */
 
 bigint PlantCellSchedule::ramp_end(int i) const
 {
   bigint k = 2 * settle_steps(i);
+  if (i >= 1) k = MAX(k, transition);
   if (water_mass && i >= 1) k = MAX(k, (bigint) ceil(mass_ramp(i)));
   return k;
 }
@@ -169,6 +181,18 @@ double PlantCellSchedule::moisture(int i, double radial) const
 {
   const double x = states[i];
   return x * (1.0 - hardening * radial * (1.0 - x));
+}
+
+/* ----------------------------------------------------------------------
+   X_c after k steps of state i: with 'transition T' (states after the first) the last
+   state's X_c + min(1, k/T) of the step to this one's, else this state's
+------------------------------------------------------------------------- */
+
+double PlantCellSchedule::moisture_at(int i, double radial, bigint k) const
+{
+  if (i < 1 || transition <= 0 || k >= transition) return moisture(i, radial);
+  const double s = (double) MAX(k, (bigint) 0) / (double) transition;
+  return moisture(i - 1, radial) + s * (moisture(i, radial) - moisture(i - 1, radial));
 }
 
 /* ----------------------------------------------------------------------

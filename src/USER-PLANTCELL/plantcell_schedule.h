@@ -31,6 +31,9 @@ class PlantCellSchedule {
   bigint steps_per_state = 0;    // N: the steps of a state, the cap of one with 'steady'
   double settle_fraction = 0.25, hardening = 0.0;
   int settle_first_only = 0;    // 'settle F first': only the first state settles
+  // 'transition T': from the second state on, X_c goes linearly from the last state's value
+  // to this one's over T steps (0: at once, the paper's)
+  bigint transition = 0;
   int scale_wall_mass = 1;
   int water_mass = 0;    // 1: drain cells to X/X0 of their mass; 0: to their turgor (paper)
   // 'steady TOL WINDOW': a state ends once no internal cell's area and mean pressure changed
@@ -49,6 +52,7 @@ class PlantCellSchedule {
   double mass_ramp(int i) const;
   bigint ramp_end(int i) const;
   double moisture(int i, double radial) const;    // X_c of a cell at radial position r_c
+  double moisture_at(int i, double radial, bigint k) const;    // ... after k steps of state i
   double target_mass_ratio(int i, double radial, bigint k) const;
 };
 

@@ -57,3 +57,24 @@ TEST(PlantCellSchedule, HardeningAndTargetMass)
   // edge cell of state 1: from 1 to 0.48 of its fresh mass
   EXPECT_DOUBLE_EQ(s.target_mass_ratio(1, 1.0, 100), 0.5 * (1.0 + 0.48));
 }
+
+TEST(PlantCellSchedule, Transition)
+{
+  PlantCellSchedule s = schedule(0.1, 1, 0);
+  s.transition = 400;
+  // the first state has nothing to move from; later ones go from the last X_i to theirs
+  EXPECT_DOUBLE_EQ(s.moisture_at(0, 0.0, 0), 1.0);
+  EXPECT_DOUBLE_EQ(s.moisture_at(1, 0.0, 0), 1.0);
+  EXPECT_DOUBLE_EQ(s.moisture_at(1, 0.0, 100), 0.9);    // a quarter of 1 -> 0.6
+  EXPECT_DOUBLE_EQ(s.moisture_at(1, 0.0, 400), 0.6);
+  EXPECT_DOUBLE_EQ(s.moisture_at(2, 0.0, 200), 0.5);    // half of 0.6 -> 0.4
+  EXPECT_DOUBLE_EQ(s.moisture_at(2, 0.0, 999), 0.4);
+  EXPECT_EQ(s.ramp_end(0), 200);    // the first state's settling and ramp only
+  EXPECT_EQ(s.ramp_end(1), 400);    // the criterion waits for the transition's end
+  // with hardening the edge cell moves between its own X_c: 0.6 (1 - 0.5 0.4) = 0.48 and
+  // 0.4 (1 - 0.5 0.6) = 0.28
+  s.hardening = 0.5;
+  EXPECT_DOUBLE_EQ(s.moisture_at(2, 1.0, 100), 0.48 + 0.25 * (0.28 - 0.48));
+  s.transition = 0;    // the paper's: at once
+  EXPECT_DOUBLE_EQ(s.moisture_at(1, 0.0, 0), 0.6);
+}

@@ -56,6 +56,24 @@ def test_schedule_sets_turgor_mass_and_records_states(tmp_path):
     assert len(cells) == 2 * 7
 
 
+def test_transition_moves_the_moisture_linearly(tmp_path):
+    """'transition 400': state 2 (X/X0 1 -> 0.6, started at the end of step 1500) moves X_c and
+    P_T = X_c P_T0 by (step - 1500) / 400 of the way: at step 1600 X_c = 1 - 0.25 x 0.4 = 0.9
+    (hand calculation), at 1900 and after 0.6; the wall mass drops at the state's start."""
+    lmp, t = run_schedule(tmp_path, extra="transition 400")
+    try:
+        lmp.command("run 1600 post no")
+        assert lmp.extract_compute("cell", 0, 2)[0][6] == pytest.approx(0.9, rel=1e-12)
+        n = lmp.extract_global("nlocal")
+        typ = lmp.numpy.extract_atom("type")[:n]
+        rmass = lmp.numpy.extract_atom("rmass")[:n]
+        np.testing.assert_allclose(rmass[typ == 1], 0.6 * t.masses[1], rtol=1e-12)
+        lmp.command("run 300 post no")
+        assert lmp.extract_compute("cell", 0, 2)[0][6] == pytest.approx(0.6, rel=1e-12)
+    finally:
+        lmp.close()
+
+
 def test_case_hardening_dries_outer_cells_first(tmp_path):
     lmp, _ = run_schedule(tmp_path, extra="hardening 0.5", steps=200)
     try:
@@ -136,6 +154,11 @@ BAD_FIX = [
      "WINDOW 60 + state 2's settling and ramp (50 steps) > cap 100"),
     ("states 1.0 steps 10 halt maybe", "halt must be yes, no or state, got 'maybe'"),
     ("states 1.0 steps 10 settle 0.25 second", "unknown keyword 'second'"),
+    ("states 1.0 0.5 steps 100 transition -5", "transition (steps) must be an integer in [0, 1e15], "
+                                               "got -5"),
+    ("states 1.0 0.5 steps 100 transition 2.5", "transition (steps) must be an integer"),
+    ("states 1.0 0.5 steps 100 transition fast", "transition must be a finite number, got 'fast'"),
+    ("states 1.0 0.5 steps 100 transition 200", "transition 200 is longer than a state (steps 100)"),
 ]
 
 SCHEDULE_BOX = scenes.box_commands(SI, 50e-6, ntypes=2) + \

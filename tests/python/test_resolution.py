@@ -33,6 +33,8 @@ def dried_cell(tmp_path, n_wall, formulation="length"):
             f"variable images index no\nvariable formulation index {formulation}\n"
             # states of fixed length, each settling a quarter (as measured in the Howto)
             "variable steady_tol index 0\nvariable settle index 0.25\n"
+            # each state's X/X0 at once, as the committed resolution-cell sweep
+            "variable transition index 0\n"
             + (cs.ROOT / "examples" / "common" / "drying.in").read_text())
     wd = tmp_path / f"n{n_wall}-{formulation}"
     pt.run_deck_mpi(deck, wd, 1, dump=None)
