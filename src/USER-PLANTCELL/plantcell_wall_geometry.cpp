@@ -150,16 +150,23 @@ const std::vector<PlantCellWallGeometry::Edge> &PlantCellWallGeometry::wall_edge
 
 inline void PlantCellWallGeometry::edge_points(const Edge &e, double *pq) const
 {
-  double u0[3];
+  // both ends shifted by i0's image shift (i1 is i0's closest image partner): a vertex gets the
+  // same coordinates in its two edges, so that the ring is closed to the last bit and a point
+  // level with a vertex is counted by the crossing test exactly once (u0 + (x1 - x0) rounds)
+  double shift[2];
   double **x = atom->x;
   if (domain->triclinic) {
+    double u0[3];
     domain->unmap(x[e.i0], atom->image[e.i0], u0);
-  } else {    // Domain::unmap's orthogonal case, inline: x + (image count) x (box length)
+    shift[0] = u0[0] - x[e.i0][0];
+    shift[1] = u0[1] - x[e.i0][1];
+  } else {    // Domain::unmap's orthogonal case: (image count) x (box length), 0 if not periodic
     const imageint im = atom->image[e.i0];
-    u0[0] = x[e.i0][0] + (int) ((im & IMGMASK) - IMGMAX) * domain->xprd;
-    u0[1] = x[e.i0][1] + (int) ((im >> IMGBITS & IMGMASK) - IMGMAX) * domain->yprd;
+    shift[0] = (int) ((im & IMGMASK) - IMGMAX) * domain->xprd;
+    shift[1] = (int) ((im >> IMGBITS & IMGMASK) - IMGMAX) * domain->yprd;
   }
-  const double u1x = u0[0] + x[e.i1][0] - x[e.i0][0], u1y = u0[1] + x[e.i1][1] - x[e.i0][1];
+  const double u0[2] = {x[e.i0][0] + shift[0], x[e.i0][1] + shift[1]};
+  const double u1x = x[e.i1][0] + shift[0], u1y = x[e.i1][1] + shift[1];
   pq[0] = e.i0_is_p ? u0[0] : u1x;
   pq[1] = e.i0_is_p ? u0[1] : u1y;
   pq[2] = e.i0_is_p ? u1x : u0[0];

@@ -13,7 +13,7 @@ from plantcell.scenes import sph as ss
 
 
 def test_single_cell_inflates_to_turgor(lmp, tmp_path):
-    """Reduced resolution (48 wall + 128 fluid particles, dt 4 ns, 40,000 steps): steady mean
+    """Reduced resolution (48 wall + 147 fluid particles, dt 4 ns, 40,000 steps): steady mean
     pressure within 2 % of P_T, density deviation below 0.1 %, no leaks, mass bookkeeping
     exact, diameter within 0.5 % of the hoop balance of the wall law."""
     data, _ = cs.make_cell(tmp_path, n_wall=48)

@@ -186,7 +186,9 @@ def test_trimmed_neighbours_miss_no_pair(tmp_path):
     list at the same positions ('neigh_modify once yes' gives no rebuild guarantee, so the loop
     reads the whole list). After 3,000 steps, in the middle of a list's life (atoms moved up to
     half the skin since it was built): the same forces (the run 0 sorts the atoms: round-off).
-    At a rebuild the copy keeps the list's order: the same forces to the bit."""
+    At a rebuild: the same forces to round-off (measured: 5e-14 of the largest; the fluid's
+    symmetric lattice leaves force components that cancel to 1e-19, where the order of a sum
+    shows; the square grid's gave the same bits)."""
     from plantcell.scenes import cell as cs
     data, _ = cs.make_cell(tmp_path, n_wall=48, rings=0)
     lmp = pt.new_lammps(["-log", str(tmp_path / "log.lammps")])
@@ -217,4 +219,5 @@ run 3000 post no
         lmp.close()
     assert np.abs(f_whole).max() > 0.0
     np.testing.assert_allclose(f_run, f_whole, rtol=0, atol=1e-10 * np.abs(f_whole).max())
-    np.testing.assert_array_equal(f_trim, f_whole)
+    # a missed pair inside a kernel would move a force by > 1e-6 of the largest
+    np.testing.assert_allclose(f_trim, f_whole, rtol=0, atol=1e-12 * np.abs(f_whole).max())

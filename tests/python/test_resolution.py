@@ -5,7 +5,7 @@ One cell at 24 and at 48 wall particles, dried 1.0 -> 0.3 by examples/common/dry
 the same physical time per state. Expected: the closed form of ``plantcell.predict`` from the
 parameters alone (hoop balance of eqns 2, 3, 8 and 18: the fresh stretch at P_T0, the dried
 state at its turgor 0.3 P_T0) with the contraction per unit length k_wc,L of the parameter
-file, one value for every N, within the issue's 0.5 % (measured: 0.27 % at 24, 0.07 % at 48).
+file, one value for every N, within the issue's 0.5 % in P/P0 and A/A0 = (P/P0)^2.
 With Table 1's per-element k_wc (the paper formulation) the closed form itself moves with N
 by more than the tolerance (2 % at 24, 1.2 % at 48), so the check fails if the builder's
 per-element values were not converted. What remains is a discretisation error of second order
@@ -33,8 +33,6 @@ def dried_cell(tmp_path, n_wall, formulation="length"):
             f"variable images index no\nvariable formulation index {formulation}\n"
             # states of fixed length, each settling a quarter (as measured in the Howto)
             "variable steady_tol index 0\nvariable settle index 0.25\n"
-            # each state's X/X0 at once, as the committed resolution-cell sweep
-            "variable transition index 0\n"
             + (cs.ROOT / "examples" / "common" / "drying.in").read_text())
     wd = tmp_path / f"n{n_wall}-{formulation}"
     pt.run_deck_mpi(deck, wd, 1, dump=None)
@@ -58,3 +56,6 @@ def test_dried_perimeter_follows_the_per_length_law(tmp_path, n_wall):
     measured = float(rows[1]["P"])
     assert measured == pytest.approx(expect, rel=TOL)
     assert measured != pytest.approx(per_element, rel=TOL)    # the conversion matters at this N
+    # a round cell: A/A0 = (P/P0)^2 (the fluid lattice and the wall-fluid range hold it round
+    # and let the turgor act at nearly the wall's radius)
+    assert float(rows[1]["A"]) == pytest.approx(expect ** 2, rel=TOL)

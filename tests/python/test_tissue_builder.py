@@ -42,7 +42,13 @@ def test_wall_spacing_and_fluid_clearance():
             assert np.linalg.norm(p[a - 1] - p[b - 1]) == pytest.approx(t.spacing, rel=1e-12)
     w, f = p[t.types == 1], p[t.types == 2]
     d = np.min(np.linalg.norm(f[:, None] - w[None], axis=2))
-    assert d >= 0.95 * t.spacing * (1 - 1e-9)
+    assert d >= tissue.FLUID_CLEARANCE * t.spacing * (1 - 1e-9)
+    # the paper formulation's fluid: the square grid, 0.95 spacings from the wall
+    lattice, clearance = tissue.fluid_defaults("paper")
+    t = tissue.build(rings=1, lattice=lattice, clearance=clearance)
+    w, f = t.positions[t.types == 1], t.positions[t.types == 2]
+    assert np.min(np.linalg.norm(f[:, None] - w[None], axis=2)) >= 0.95 * t.spacing * (1 - 1e-9)
+    assert t.count(2, 1) == 588
     assert t.spacing == pytest.approx(6 * tissue.hexagon_side(150e-6) / 96, rel=1e-14)
 
 
@@ -159,3 +165,35 @@ def test_parameter_file_contraction_factors_reach_the_wall(tmp_path, lmp):
     lines = [s for s in log.read_text().splitlines()
              if s.startswith("Bond plantcell/wall: bond type 1")]
     assert lines and "beta = 0.4, a = 0.35, b = 0.7," in lines[0]
+
+
+@pytest.mark.parametrize("n_wall", [24, 48, 96])
+def test_triangular_fluid_lattice_holds_the_cell_round(n_wall):
+    """The default fluid lattice, centred on a lattice point or on a triangle's centre, is
+    invariant under 120-degree rotations about the cell's centre (as the hexagonal cell is),
+    so its second moments are isotropic (an elongation of exactly 1); the
+    square grid is only mirror-symmetric in a hexagon (at 24 wall particles its 28 points
+    have moments 4 % apart, which held the fresh SPH cell at EL 1.11). One particle per
+    spacing^2 on both (the particle mass rho0 spacing^2 Z0)."""
+    def moments(t):
+        f = t.positions[t.types == 2] - t.centres[0]
+        ev = np.linalg.eigvalsh(f.T @ f / len(f))
+        return ev[1] / ev[0] - 1.0
+
+    t = tissue.build(rings=0, n_wall=n_wall)
+    assert moments(t) < 1e-12
+    rot = np.array([[-0.5, -np.sqrt(3) / 2], [np.sqrt(3) / 2, -0.5]])
+    f = t.positions[t.types == 2]
+    turned = f @ rot.T
+    d = np.min(np.linalg.norm(turned[:, None] - f[None], axis=2), axis=1)
+    assert d.max() < 1e-12 * t.side                 # the same points after 120 degrees
+    assert t.count(2) == {24: 37, 48: 147, 96: 631}[n_wall]
+    assert t.masses[2] == pytest.approx(1000.0 * t.spacing ** 2 * 100e-6, rel=1e-14)
+    if n_wall == 24:
+        sq = tissue.build(rings=0, n_wall=24, lattice="square", clearance=0.95)
+        assert sq.count(2) == 28 and moments(sq) > 0.03
+
+
+def test_unknown_fluid_lattice_refused():
+    with pytest.raises(ValueError, match="fluid lattice must be one of hex, square, got 'tri'"):
+        tissue.build(lattice="tri")

@@ -119,7 +119,7 @@ BAD = [
     ("tissue-pectin_gap-minus-8e-6", "range", "tissue", "--pectin-gap -8e-6", "--pectin-gap", "-8e-6"),
     ("tissue-clearance-negative", "range", "tissue", "--clearance -1", "--clearance", "-1"),
     ("tissue-clearance-zero", "range", "tissue", "--clearance 0", "--clearance", "0"),
-    ("tissue-clearance-too-large", "range", "tissue", "--clearance 1.75", "--clearance", "1.75"),
+    ("tissue-clearance-too-large", "range", "tissue", "--clearance 2.5", "--clearance", "2.5"),
     ("tissue-void-outside", "range", "tissue", "--rings 1 --voids 7", "--voids", "7"),
     ("tissue-slab-with-rings", "range", "tissue", "--slab 3x3 --rings 2", "--slab", "2"),
     ("tissue-slab-zero", "type", "tissue", "--slab 0x3", "--slab", "0x3"),
@@ -258,10 +258,10 @@ def test_builder_good_input(d):
 
 def test_builder_estimate_before_a_large_build(d):
     """Above 100,000 particles the size comes first; --estimate stops there. The counts are
-    the builder's (169 cells of 96 + 588 particles)."""
+    the builder's (169 cells of 96 + 631 particles)."""
     proc = run_tool("tissue", ["--rings", "7", "--estimate", "--out", str(d / "big.data")], d)
     assert proc.returncode == 0, proc.stderr
-    assert "about 115,596 particles (169 cells" in proc.stdout and "MiB" in proc.stdout
+    assert "about 122,863 particles (169 cells" in proc.stdout and "MiB" in proc.stdout
     assert not (d / "big.data").exists()
 
 

@@ -6,7 +6,7 @@ parameter file (``potentials/apple.plantcell``).
 
 import pathlib
 
-from .tissue import BuildError
+from .tissue import WALL_FLUID_RANGE, BuildError
 
 L0_REFERENCE = 5.1545442693340670e-06   # m, wall spacing of the default cell (D0 150 um, 96 particles)
 FORMULATIONS = ("length", "paper")
@@ -39,8 +39,10 @@ def write_coefficients(tissue, path, formulation="length", contact=None):
     contraction k_wc, eqn 8); the pectin layer's stiffness per unit length of shared wall is
     spread over the bonds of each side (eqn 22; an irregular tissue, whose ``pectin_share`` is
     set, gives every bond the same share of the shared wall). The wall-fluid contact is the
-    repulsion alone (eqn 5): it holds the fluid in; the attraction F^a (eqn 6), which pulls
-    the dried wall into a zig-zag of wavelength 2 L0, is left out. The cell-cell contact is the
+    repulsion alone (eqn 5) over the least range that holds the fluid in with a margin,
+    WALL_FLUID_RANGE = 0.85 L0 for hexagons (one spacing for irregular walls, whose elements
+    are up to 1.5 spacings long): it holds the fluid in; the attraction F^a (eqn 6), which
+    pulls the dried wall into a zig-zag of wavelength 2 L0, is left out. The cell-cell contact is the
     paper's (eqn 23): range T_p/2, at least 0.65 L0 so that no wall particle fits between two
     of the other wall. (With fewer than 42 wall particles per cell, L0 > T_p/1.3 puts the
     pectin partners inside that range: such tissues stop at once, "the cells start in
@@ -99,7 +101,12 @@ variable pc_k_wc_e     equal v_pc_k_wc_L/v_pc_spacing     # N/m,   eqn (8) per e
 # the gap between two particles of the other wall (coarse walls, L0 > T_p/1.3)
 variable pc_r0_c       equal {max(0.5 * tissue.pectin_gap, 0.65 * lmax)!r}
 """
-        wall_fluid = "repulsive ${pc_f0_rf_L} ${pc_spacing} cells same"
+        # the wall-fluid range: WALL_FLUID_RANGE x L0 for hexagons (plantcell.tissue: the least
+        # that holds the fluid in, with a margin); irregular walls, whose elements are up to 1.5
+        # spacings long, keep one spacing
+        r0_wf = f"{WALL_FLUID_RANGE!r}*v_pc_spacing" if share is None else "v_pc_spacing"
+        laws += f"variable pc_r0_wf       equal {r0_wf}    # m, wall-fluid range (eqn 5)\n"
+        wall_fluid = "repulsive ${pc_f0_rf_L} ${pc_r0_wf} cells same"
     else:
         laws = f"""# formulation 'paper': Table 1's per-element values at every resolution
 variable pc_gamma_e    equal v_pc_gamma

@@ -736,7 +736,8 @@ def estimate_irregular(cells, n_wall=96, diameter=150e-6, clearance=0.95, sph_ce
     side = hexagon_side(diameter)
     nw6 = max(6, 6 * round(n_wall / 6))
     spacing = 6 * side / nw6
-    fluid = len(fluid_points(side, spacing, (0.0, 0.0), clearance, wall_points(side, nw6)))
+    fluid = len(fluid_points(side, spacing, (0.0, 0.0), clearance, wall_points(side, nw6),
+                             "square"))    # the irregular cells' grid (_fluid)
     fluid = int(round(fluid / 1.06 ** 2))
     n_sph = ncell if sph_cells is None else len(set(sph_cells))
     pectin = 3 * ncell * (n_wall // 6)

@@ -4,7 +4,8 @@ Cells are regular hexagons (flat top) whose area equals that of a circle of diam
 out in rings around a centre cell (1, 7, 19, 37 cells for 0-3 rings) with a pectin gap T_p
 between neighbouring walls; cells may be removed to make voids. Each cell has N_w wall
 particles evenly spaced along its perimeter (N_w divisible by 6, so a particle sits on every
-corner) and fluid particles on a square grid at the same spacing.
+corner) and fluid particles on a triangular lattice of the same area per particle (or a square
+grid at the same spacing, ``lattice="square"``).
 
 Numbering and types: cell c is molecule c; its wall particles have consecutive atom IDs running
 counter-clockwise (fix plantcell/drying relies on this), followed by its fluid particles.
@@ -36,6 +37,26 @@ import numpy as np
 # command-line limits: --rings and --n-wall bounds, the size above which the estimate is
 # printed first and the size refused without --force
 MAX_RINGS = 10000
+# The hexagonal cells' wall-fluid contact ('length' formulation, plantcell.coefficients) and
+# fluid fill, in wall spacings L0. The contact's range: the least that holds the fluid in with
+# a margin (measured at 24 wall particles per cell: 0.6 leaks in a steady state, 0.7 in the
+# state change of tests/python/test_fix_drying.py, 0.85 in none); the paper's one spacing
+# keeps the fluid about a spacing inside the wall line, so the turgor acts on a smaller
+# radius than the wall's. The clearance of the triangular lattice: its fill of the fresh cell
+# (24 wall particles: 37 fluid particles at 0.7, 27 at 0.75-0.95). Together: the dried single
+# cell's A/A0 within 0.12 % (24) and 0.07 % (48) of its closed form, against 0.78 % and 0.13 %
+# with the square grid at 0.95 and one spacing. The fluid starts inside the range: the first
+# steps push it off the wall.
+WALL_FLUID_RANGE = 0.85
+FLUID_CLEARANCE = 0.7
+LATTICES = ("hex", "square")
+
+
+def fluid_defaults(formulation="length"):
+    """The hexagonal builder's fluid (lattice, clearance) for a formulation of the wall laws:
+    the triangular lattice at FLUID_CLEARANCE, or with 'paper' PLANTCELL 0.1's square grid at
+    0.95 spacings (the model that reproduces the paper's numbers)."""
+    return ("square", 0.95) if formulation == "paper" else ("hex", FLUID_CLEARANCE)
 MAX_N_WALL = 3000
 ESTIMATE_ABOVE = 100_000
 MAX_PARTICLES = 50_000_000
@@ -133,16 +154,48 @@ def inside_hexagon(points, side, centre, margin):
     return np.all(d <= apothem - margin, axis=1)
 
 
-def fluid_points(side, spacing, centre=(0.0, 0.0), clearance=0.95, wall=None):
-    """Square-grid fluid points (pitch ``spacing``) inside the hexagon.
+def lattice_grids(lattice, spacing, extent):
+    """The candidate fluid lattices of :func:`fluid_points` about the origin, each an (n, 2)
+    array covering a square of half-width ``extent``, one fluid particle per area spacing^2
+    (the particle mass rho0 spacing^2 Z0 is the same on both lattices).
 
-    The grid is centred on the cell (the centre between four grid points, or on one) and cut
-    at a distance from the wall line; of these candidates the one with the most points is
-    taken whose every point keeps at least ``clearance`` x spacing from every wall particle.
-    The default 0.95 keeps the fluid outside the wall-fluid LJ range r0 = spacing at the start
-    (pair plantcell/lj balances the turgor load near r0/r = 1.1), so a run starts without an
-    initial LJ kick; it gives 588 fluid particles for the default 96-particle cell (the paper
-    packs 656, half a spacing from the wall).
+    ``"hex"``: a triangular lattice of nearest distance spacing sqrt(2/sqrt(3)) (1.0746
+    spacings), one row along x, centred on a lattice point (6-fold symmetric about the cell's
+    centre, like the hexagonal cell) or on a triangle's centre (3-fold); either way the fresh
+    fluid's second moments are isotropic and it holds the cell round. ``"square"``: the grid
+    of pitch spacing centred between four points or on one (2-fold in a hexagon: 28 fluid
+    particles hold the 24-particle cell at EL 1.11)."""
+    if lattice == "hex":
+        d = spacing * math.sqrt(2.0 / math.sqrt(3.0))
+        a1, a2 = np.array([d, 0.0]), np.array([0.5 * d, 0.5 * math.sqrt(3.0) * d])
+        offsets, n = ((0.0, 0.0), (1.0 / 3.0, 1.0 / 3.0)), int(math.ceil(2.0 * extent / d)) + 2
+    elif lattice == "square":
+        a1, a2 = np.array([spacing, 0.0]), np.array([0.0, spacing])
+        offsets, n = ((0.5, 0.5), (0.0, 0.0)), int(math.ceil(extent / spacing)) + 2
+    else:
+        raise BuildError("lattice", f"fluid lattice must be one of {', '.join(LATTICES)}, "
+                                    f"got {lattice!r}")
+    grids = []
+    for oi, oj in offsets:
+        i, j = np.meshgrid(np.arange(-n, n + 1) + oi, np.arange(-n, n + 1) + oj)
+        grids.append(np.outer(i.ravel(), a1) + np.outer(j.ravel(), a2))
+    return grids
+
+
+def fluid_points(side, spacing, centre=(0.0, 0.0), clearance=FLUID_CLEARANCE, wall=None,
+                 lattice="hex"):
+    """Fluid points on a lattice (:func:`lattice_grids`: ``"hex"``, the default, or
+    ``"square"``) inside the hexagon.
+
+    Each candidate lattice, centred on the cell, is cut at a distance from the wall line; of
+    the candidates the one with the most points is taken whose every point keeps at least
+    ``clearance`` x spacing from every wall particle. The default FLUID_CLEARANCE = 0.7 fills
+    the cell closer to its wall than the wall-fluid range (WALL_FLUID_RANGE = 0.85 spacings;
+    pair plantcell/lj balances the turgor near r0/r = 1.1), so the first steps push the outer
+    fluid off the wall; it gives 37 / 147 / 631 fluid particles for cells of 24 / 48 / 96 wall particles (the paper
+    packs 656 in its 96-particle cell, half a spacing from the wall). The paper formulation's
+    square grid at 0.95, which keeps the fluid outside that range at the start, gives 28 / 128
+    / 588.
 
     The margins from the wall line are tried in steps of 0.01 spacing up to 1.5; the smallest
     that keeps clear is found by bisection (a larger margin keeps a subset of the points), and
@@ -152,7 +205,6 @@ def fluid_points(side, spacing, centre=(0.0, 0.0), clearance=0.95, wall=None):
     if wall is None:
         raise ValueError("fluid_points needs the wall particle positions")
     wall = np.asarray(wall, dtype=float)
-    n = int(math.ceil(side / spacing)) + 2
     apothem = side * math.sqrt(3.0) / 2.0
     normals = np.array([[math.cos(a), math.sin(a)] for a in (np.arange(6) * math.pi / 3 + math.pi / 6)])
     limit = clearance * spacing * (1 - 1e-9)
@@ -160,10 +212,8 @@ def fluid_points(side, spacing, centre=(0.0, 0.0), clearance=0.95, wall=None):
     on_lines = len(wall) == 0 or bool(
         np.min(np.max((wall - np.asarray(centre)) @ normals.T, axis=1)) >= apothem - tol)
     best = None
-    for ox, oy in ((0.5, 0.5), (0.0, 0.0)):
-        gx, gy = np.meshgrid((np.arange(-n, n + 1) + ox) * spacing,
-                             (np.arange(-n, n + 1) + oy) * spacing)
-        grid = np.column_stack([gx.ravel(), gy.ravel()]) + np.asarray(centre)
+    for grid in lattice_grids(lattice, spacing, side):
+        grid = grid + np.asarray(centre)
         # the test of inside_hexagon, for every margin at once: the largest projection
         reach = np.max((grid - np.asarray(centre)) @ normals.T, axis=1)
         margins = np.linspace(0.0, 1.5, 151) * spacing
@@ -295,8 +345,8 @@ def _positive_finite(name, value):
         raise BuildError(name, f"{name} must be > 0 and finite, got {value!r}")
 
 
-def check(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, voids=(),
-          height=100e-6, rho0=1000.0, wall_mass_fraction=0.1, slab=None):
+def check(rings=0, diameter=150e-6, n_wall=96, clearance=FLUID_CLEARANCE, pectin_gap=8e-6,
+          voids=(), height=100e-6, rho0=1000.0, wall_mass_fraction=0.1, slab=None, lattice="hex"):
     """Check the parameters of :func:`build` (same meaning); raise :class:`BuildError` (a
     ``ValueError``) naming the first one out of range. Returns (rings, n_wall, voids, side,
     spacing) with rings, n_wall and voids as Python ints."""
@@ -319,6 +369,9 @@ def check(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, 
             and math.isfinite(clearance)):
         raise BuildError("clearance", "clearance must be > 0 and finite (a fluid particle closer "
                                       f"than that to a wall particle overlaps it), got {clearance!r}")
+    if lattice not in LATTICES:
+        raise BuildError("lattice", f"fluid lattice must be one of {', '.join(LATTICES)}, "
+                                    f"got {lattice!r}")
     try:
         voids = [operator.index(v) for v in voids]
     except TypeError:
@@ -403,14 +456,15 @@ def _sph_cells(sph_cells, ncell):
     return ids
 
 
-def estimate(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, voids=(),
-             sph_cells=None, slab=None):
+def estimate(rings=0, diameter=150e-6, n_wall=96, clearance=FLUID_CLEARANCE, pectin_gap=8e-6,
+             voids=(), sph_cells=None, slab=None, lattice="hex"):
     """The :class:`Size` of ``build(rings, diameter, n_wall, clearance, pectin_gap, voids)``
     without building it: the counts are exact (the fluid of one cell is placed, the rest is
     counted). Raises :class:`BuildError` for parameters :func:`build` refuses."""
     rings, n_wall, voids, side, spacing = check(rings, diameter, n_wall, clearance, pectin_gap,
-                                                voids, slab=slab)
-    fluid = len(fluid_points(side, spacing, (0.0, 0.0), clearance, wall_points(side, n_wall)))
+                                                voids, slab=slab, lattice=lattice)
+    fluid = len(fluid_points(side, spacing, (0.0, 0.0), clearance, wall_points(side, n_wall),
+                             lattice))
     if slab is not None:
         # the slab's neighbour pairs, counted on its layout (three directions: each pair once)
         present = {(q, r) for q, r, _ in slab_layout(*slab, voids)}
@@ -432,9 +486,9 @@ def estimate(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-
     return Size(cells, cells * n_wall, n_sph * fluid, cells * n_wall + pectin, cells * n_wall)
 
 
-def build(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, voids=(),
-          height=100e-6, rho0=1000.0, wall_mass_fraction=0.1, seed=None, sph_cells=None,
-          slab=None):
+def build(rings=0, diameter=150e-6, n_wall=96, clearance=FLUID_CLEARANCE, pectin_gap=8e-6,
+          voids=(), height=100e-6, rho0=1000.0, wall_mass_fraction=0.1, seed=None,
+          sph_cells=None, slab=None, lattice="hex"):
     """Build a tissue (SI units).
 
     Parameters
@@ -447,7 +501,7 @@ def build(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, 
         Wall particles per cell (multiple of 6).
     clearance : float
         Smallest distance of a fluid particle from a wall particle, in wall spacings (see
-        :func:`fluid_points`).
+        :func:`fluid_points`; default FLUID_CLEARANCE).
     pectin_gap : float
         T_p (m), the gap between facing walls and the pectin bond rest length.
     voids : sequence of int
@@ -465,9 +519,12 @@ def build(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, 
         A rectangular slab of (columns, rows) cells instead of rings (``rings`` 0); ``voids``
         index its cells row by row from the lower left; its internal cells are those off its
         border.
+    lattice : str
+        The fluid's lattice, ``"hex"`` (default) or ``"square"`` (:func:`lattice_grids`).
     """
     rings, n_wall, voids, side, spacing = check(rings, diameter, n_wall, clearance, pectin_gap,
-                                                voids, height, rho0, wall_mass_fraction, slab)
+                                                voids, height, rho0, wall_mass_fraction, slab,
+                                                lattice)
     pitch = math.sqrt(3.0) * side + pectin_gap      # centre-to-centre distance
     layout = slab_layout(*slab, voids) if slab is not None else cell_layout(rings, voids)
     cell_at = {(q, r): idx + 1 for idx, (q, r, _) in enumerate(layout)}
@@ -484,7 +541,8 @@ def build(rings=0, diameter=150e-6, n_wall=96, clearance=0.95, pectin_gap=8e-6, 
     pos, typ, mol, bonds, angles = [], [], [], [], []
     wall_ids = {}
     # every cell is the same hexagon: place its fluid once, then translate
-    fluid0 = fluid_points(side, spacing, (0.0, 0.0), clearance, wall_points(side, n_wall))
+    fluid0 = fluid_points(side, spacing, (0.0, 0.0), clearance, wall_points(side, n_wall),
+                          lattice)
     for c, centre in enumerate(centres, start=1):
         w = wall_points(side, n_wall, centre)
         first = len(pos) + 1

@@ -16,8 +16,8 @@ from . import cli
 from . import irregular
 from . import micrograph
 from .coefficients import CONTACTS, FORMULATIONS, write_coefficients
-from .tissue import (ESTIMATE_ABOVE, MAX_N_WALL, MAX_PARTICLES, MAX_RINGS, BuildError, build,
-                     estimate, write_data)
+from .tissue import (ESTIMATE_ABOVE, FLUID_CLEARANCE, LATTICES, MAX_N_WALL, MAX_PARTICLES,
+                     MAX_RINGS, BuildError, build, estimate, fluid_defaults, write_data)
 
 
 def _available_memory():
@@ -39,7 +39,8 @@ _OPTION = {"rings": "--rings", "diameter": "--diameter", "n_wall": "--n-wall",
            "area_cv": "--area-cv", "elongation": "--elongation", "orientation": "--orientation",
            "spaces": "--spaces", "micrograph": "--micrograph", "pixel_size": "--pixel-size",
            "smooth": "--smooth", "tolerance": "--tolerance", "expand": "--expand",
-           "min_area": "--min-area", "keep_border": "--keep-border"}
+           "min_area": "--min-area", "keep_border": "--keep-border",
+           "lattice": "--fluid-lattice"}
 
 # the options of an irregular tissue (--voronoi) and their defaults
 _IRREGULAR = {"seed": 1, "regularity": 4.0, "area_cv": None, "elongation": 1.0,
@@ -111,9 +112,16 @@ def main(argv=None):
                     help=f"wall particles per cell (multiple of 6, 6-{MAX_N_WALL}; with "
                          f"--voronoi the mean per cell, 6-{MAX_N_WALL}: the wall spacing is the "
                          "mean wall perimeter over it)")
-    ap.add_argument("--clearance", type=cli.positive("clearance"), default=0.95,
-                    help="smallest fluid-wall particle distance in spacings (default 0.95; "
-                         "> 0, and at most about 1.5 fit)")
+    ap.add_argument("--clearance", type=cli.positive("clearance"), default=None,
+                    help="smallest fluid-wall particle distance in spacings (default "
+                         f"{FLUID_CLEARANCE} for hexagonal cells in the 'length' formulation; "
+                         "0.95 with --formulation paper and for irregular and micrograph "
+                         "cells; > 0, and at most about 2 fit)")
+    ap.add_argument("--fluid-lattice", choices=LATTICES, default=None,
+                    help="hexagonal cells' fluid lattice: 'hex' (the default), triangular, "
+                         "which holds a fresh cell round; 'square' (the default with "
+                         "--formulation paper, PLANTCELL 0.1's grid); irregular and micrograph "
+                         "cells use a square grid")
     ap.add_argument("--pectin-gap", type=cli.positive("pectin_gap"), default=8e-6,
                     help="T_p in m (> 0)")
     ap.add_argument("--voids", type=_void, nargs="*", default=[],
@@ -206,6 +214,15 @@ def main(argv=None):
         args.n_wall = n_wall_type(args.n_wall)
     except argparse.ArgumentTypeError as err:
         ap.fail("--n-wall", str(err))
+    hexagonal = args.micrograph is None and args.voronoi is None
+    if not hexagonal and args.fluid_lattice is not None:
+        ap.fail("--fluid-lattice", "--fluid-lattice is an option of hexagonal cells (irregular "
+                "and micrograph cells use a square grid)", args.fluid_lattice)
+    lattice, clearance = fluid_defaults(args.formulation if hexagonal else "paper")
+    if args.clearance is None:
+        args.clearance = clearance
+    if args.fluid_lattice is None:
+        args.fluid_lattice = lattice
     if args.micrograph is not None:
         return _micrograph(ap, args)
     for name in _MICROGRAPH:
@@ -230,7 +247,7 @@ def main(argv=None):
                 "has fluid particles)", args.sph_cells[0])
     sph_cells = None if args.fluid == "sph" else args.sph_cells
     try:
-        size = estimate(*params, sph_cells=sph_cells, slab=args.slab)
+        size = estimate(*params, sph_cells=sph_cells, slab=args.slab, lattice=args.fluid_lattice)
     except BuildError as err:     # each message quotes the value at fault
         ap.fail(_OPTION[err.parameter], str(err))
     if _size_first(ap, args, size, "--rings", args.rings,
@@ -241,7 +258,7 @@ def main(argv=None):
                    "anyway)"):
         return 0
     try:
-        t = build(*params, sph_cells=sph_cells, slab=args.slab)
+        t = build(*params, sph_cells=sph_cells, slab=args.slab, lattice=args.fluid_lattice)
         write_data(t, args.out)
         write_coefficients(t, coeffs, args.formulation, args.contact)
     except BuildError as err:

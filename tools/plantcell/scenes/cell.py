@@ -16,7 +16,8 @@ DECK = ROOT / "examples" / "single-cell" / "in.single-cell"
 def make_cell(tmp_path, n_wall=48, rings=0, formulation="length", contact="particle"):
     """Build a data file (+ .coeffs, the builder's ``formulation`` and ``contact``) for a
     tissue; returns its path and the tissue."""
-    t = tissue.build(rings=rings, n_wall=n_wall)
+    lattice, clearance = tissue.fluid_defaults(formulation)
+    t = tissue.build(rings=rings, n_wall=n_wall, lattice=lattice, clearance=clearance)
     data = pathlib.Path(tmp_path) / f"cell{n_wall}.data"
     tissue.write_data(t, data)
     coefficients.write_coefficients(t, str(data) + ".coeffs", formulation, contact)
