@@ -419,10 +419,12 @@ void FixPlantCellDrying::end_state(bool steady)
                    "{}: end of state {} (X/X0 = {:.4g}) after {} steps{}: A/A0 = {:.4f} +- {:.4f}, "
                    "D/D0 = {:.4f}, P/P0 = {:.4f}, R/R0 = {:.4f}, EL/EL0 = {:.4f}, C/C0 = {:.4f}, "
                    "moisture (fluid mass) {:.4f}, mean P = {:.6g}, area change over the last 10 % "
-                   "{:.2e}, leaks {}, intrusions {}\n",
+                   "{}, leaks {}, intrusions {}\n",
                    STYLE, state + 1, x, taken, how, mean[R::Q_AREA], sd[R::Q_AREA],
                    mean[R::Q_DIAMETER], mean[R::Q_PERIMETER], mean[R::Q_ROUNDNESS],
-                   mean[R::Q_ELONGATION], mean[R::Q_COMPACTNESS], mean[R::Q_FLUID_MASS], pm, change,
+                   mean[R::Q_ELONGATION], mean[R::Q_COMPACTNESS], mean[R::Q_FLUID_MASS], pm,
+                   std::isnan(change) ? std::string("n/a (ended before 90 % of the steps)")
+                                      : fmt::format("{:.2e}", change),
                    leaks, intrusions);
     const PlantCellStateTable::State row{
         state + 1,  x,     fluid->elapsed_time(),       x * cells.turgor0(),   pm,
