@@ -8,12 +8,12 @@
    X_c = X_i (1 - H r_c (1 - X_i)) (case hardening H, radial position r_c), P_T = X_c P_T0 and
    the wall masses; its first 'settle' fraction runs with bending and contraction off, then the
    contraction is ramped in ('transition T': X_c moves from the last state's value over the
-   first T steps of a state, not at once). With 'water mass' each cell from the second state on
-   has a target fluid mass that fix plantcell/osmosis drains it to. A state runs N steps, or with 'steady'
-   until no internal cell's area and mean pressure change by more than TOL over a window (N is
-   then the cap). At the end of each state: one log line, one row of the per-state table, and
-   the leak and intrusion counts; with 'halt' the run stops when the last state ends ('halt
-   state': at the end of every state).
+   first T steps of a state, not at once). With 'water mass' each cell from the second state
+   on has a target fluid mass that fix plantcell/osmosis drains it to. A state runs N steps, or
+   with 'steady' until no internal cell's area and mean pressure change by more than TOL over
+   a window (N is then the cap). At the end of each state: one log line, one row of the
+   per-state table, and the leak and intrusion counts; with 'halt' the run stops when the last
+   state ends ('halt state': at the end of every state).
 
    Every value the forces of step n use is a function of n and of the steps at which the
    states started (PlantCellDryingProgress::apply(), called before the forces); those steps
@@ -54,8 +54,8 @@ static const char STYLE[] = "Fix plantcell/drying";
 
 /* ----------------------------------------------------------------------
    fix ID group plantcell/drying states X1 X2 ... steps N [settle F [first|all]]
-        [transition T] [steady TOL WINDOW] [halt yes|no|state] [hardening H] [wall_mass scale|fixed]
-        [water turgor|mass] [internal group-ID] [output file]
+        [transition T] [steady TOL WINDOW] [halt yes|no|state] [hardening H]
+        [wall_mass scale|fixed] [water turgor|mass] [internal group-ID] [output file]
 ------------------------------------------------------------------------- */
 
 FixPlantCellDrying::FixPlantCellDrying(LAMMPS *_lmp, int narg, char **arg) :

@@ -37,6 +37,19 @@ import numpy as np
 # command-line limits: --rings and --n-wall bounds, the size above which the estimate is
 # printed first and the size refused without --force
 MAX_RINGS = 10000
+MAX_N_WALL = 3000
+ESTIMATE_ABOVE = 100_000
+MAX_PARTICLES = 50_000_000
+
+# bytes per particle: the builder's Python lists and arrays (measured about 350 at the peak,
+# while writing the data file) and a LAMMPS run (about 1 KiB with neighbour lists)
+BUILDER_BYTES = 400
+LAMMPS_BYTES = 1024
+
+
+# axial directions of the six neighbours of a flat-top hexagon cell
+_AXIAL = [(1, 0), (0, 1), (-1, 1), (-1, 0), (0, -1), (1, -1)]
+
 # The hexagonal cells' wall-fluid contact ('length' formulation, plantcell.coefficients) and
 # fluid fill, in wall spacings L0. The contact's range: the least that holds the fluid in with
 # a margin (measured at 24 wall particles per cell: 0.6 leaks in a steady state, 0.7 in the
@@ -57,17 +70,6 @@ def fluid_defaults(formulation="length"):
     the triangular lattice at FLUID_CLEARANCE, or with 'paper' PLANTCELL 0.1's square grid at
     0.95 spacings (the model that reproduces the paper's numbers)."""
     return ("square", 0.95) if formulation == "paper" else ("hex", FLUID_CLEARANCE)
-MAX_N_WALL = 3000
-ESTIMATE_ABOVE = 100_000
-MAX_PARTICLES = 50_000_000
-# bytes per particle: the builder's Python lists and arrays (measured about 350 at the peak,
-# while writing the data file) and a LAMMPS run (about 1 KiB with neighbour lists)
-BUILDER_BYTES = 400
-LAMMPS_BYTES = 1024
-
-
-# axial directions of the six neighbours of a flat-top hexagon cell
-_AXIAL = [(1, 0), (0, 1), (-1, 1), (-1, 0), (0, -1), (1, -1)]
 
 
 class BuildError(ValueError):
@@ -192,10 +194,10 @@ def fluid_points(side, spacing, centre=(0.0, 0.0), clearance=FLUID_CLEARANCE, wa
     ``clearance`` x spacing from every wall particle. The default FLUID_CLEARANCE = 0.7 fills
     the cell closer to its wall than the wall-fluid range (WALL_FLUID_RANGE = 0.85 spacings;
     pair plantcell/lj balances the turgor near r0/r = 1.1), so the first steps push the outer
-    fluid off the wall; it gives 37 / 147 / 631 fluid particles for cells of 24 / 48 / 96 wall particles (the paper
-    packs 656 in its 96-particle cell, half a spacing from the wall). The paper formulation's
-    square grid at 0.95, which keeps the fluid outside that range at the start, gives 28 / 128
-    / 588.
+    fluid off the wall; it gives 37 / 147 / 631 fluid particles for cells of 24 / 48 / 96 wall
+    particles (the paper packs 656 in its 96-particle cell, half a spacing from the wall). The
+    paper formulation's square grid at 0.95, which keeps the fluid outside its range of one
+    spacing at the start, gives 28 / 128 / 588.
 
     The margins from the wall line are tried in steps of 0.01 spacing up to 1.5; the smallest
     that keeps clear is found by bisection (a larger margin keeps a subset of the points), and
