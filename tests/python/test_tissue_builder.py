@@ -197,3 +197,20 @@ def test_triangular_fluid_lattice_holds_the_cell_round(n_wall):
 def test_unknown_fluid_lattice_refused():
     with pytest.raises(ValueError, match="fluid lattice must be one of hex, square, got 'tri'"):
         tissue.build(lattice="tri")
+
+
+@pytest.mark.parametrize("n_wall,contact", [(24, "segment"), (36, "segment"), (42, "particle"),
+                                            (48, "particle")])
+def test_default_contact_follows_the_wall_spacing(tmp_path, n_wall, contact):
+    """The include's default cell-cell contact: the particle contact's range is at least
+    0.65 L0, which reaches the pectin partners T_p = 8 um apart when L0 = 494.8 um / N_w >=
+    12.3 um, i.e. below 42 wall particles per cell (D0 150 um): there the segment contact
+    (range T_p/2 at any spacing); a single cell has no cell-cell contact to choose."""
+    from plantcell import coefficients
+    t = tissue.build(rings=1, n_wall=n_wall)
+    path = tmp_path / "t.coeffs"
+    coefficients.write_coefficients(t, path)
+    assert f"variable pc_contact string {contact}" in path.read_text()
+    one = tissue.build(rings=0, n_wall=24)
+    coefficients.write_coefficients(one, path)
+    assert "variable pc_contact string particle" in path.read_text()

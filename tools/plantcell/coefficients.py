@@ -42,11 +42,12 @@ def write_coefficients(tissue, path, formulation="length", contact=None):
     repulsion alone (eqn 5) over the least range that holds the fluid in with a margin,
     WALL_FLUID_RANGE = 0.85 L0 for hexagons (one spacing for irregular walls, whose elements
     are up to 1.5 spacings long): it holds the fluid in; the attraction F^a (eqn 6), which
-    pulls the dried wall into a zig-zag of wavelength 2 L0, is left out. The cell-cell contact is the
-    paper's (eqn 23): range T_p/2, at least 0.65 L0 so that no wall particle fits between two
-    of the other wall. (With fewer than 42 wall particles per cell, L0 > T_p/1.3 puts the
+    pulls the dried wall into a zig-zag of wavelength 2 L0, is left out. The cell-cell contact
+    is the paper's (eqn 23): range T_p/2, at least 0.65 L0 so that no wall particle fits
+    between two of the other wall. (With fewer than 42 wall particles per cell, L0 > T_p/1.3 puts the
     pectin partners inside that range: such tissues stop at once, "the cells start in
-    contact"; single cells run at any resolution.)
+    contact", and the default contact there is 'segment'; single cells run at any
+    resolution.)
 
     formulation ``"paper"``: Table 1's per-element values at every resolution, with the
     wall-fluid attraction (the model of
@@ -66,8 +67,12 @@ def write_coefficients(tissue, path, formulation="length", contact=None):
     cell-cell strength (range fixed) with L0/L0_ref.
     """
     share = getattr(tissue, "pectin_share", None)
-    if contact is None:      # the default: particles for hexagons, segments for irregular walls
-        contact = "particle" if share is None else "segment"
+    if contact is None:
+        # the default: segments for irregular walls and for hexagonal walls so coarse that the
+        # particle contact's range, at least 0.65 L0, reaches the pectin partners T_p apart
+        # (below 42 wall particles per cell at the default D0 and T_p); particles otherwise
+        coarse = tissue.ncell > 1 and 0.65 * tissue.spacing >= tissue.pectin_gap
+        contact = "particle" if share is None and not coarse else "segment"
     if contact not in CONTACTS:
         raise BuildError("contact", f"contact must be one of {', '.join(CONTACTS)}, got {contact!r}")
     if formulation not in FORMULATIONS:

@@ -131,12 +131,13 @@ def main(argv=None):
                          "the same model at every resolution; 'paper', Table 1's "
                          "per-element values (the paper's numbers at 96 wall particles)")
     ap.add_argument("--contact", choices=CONTACTS, default=None,
-                    help="cell-cell contact: 'particle' (the default for hexagons), between "
-                         "wall particles; 'segment' (the default for --voronoi), a wall "
+                    help="cell-cell contact: 'particle' (the default for hexagons of 42 "
+                         "or more wall particles), between wall particles; 'segment' (the "
+                         "default for --voronoi, --micrograph and coarser hexagons), a wall "
                          "particle against the other cell's wall segments (range T_p/2 at any "
-                         "resolution; needed below 42 wall particles per cell in hexagonal "
-                         "tissues and for irregular walls, whose elements vary in length; the "
-                         "deck adds pair plantcell/segment)")
+                         "resolution; needed where 0.65 L0 reaches T_p and for irregular "
+                         "walls, whose elements vary in length; the deck adds pair "
+                         "plantcell/segment)")
     ap.add_argument("--slab", type=_slab, default=None, metavar="COLSxROWS",
                     help="a rectangular slab of COLS x ROWS cells instead of rings (e.g. 40x25; "
                          "--voids index its cells row by row from the lower left; internal "
