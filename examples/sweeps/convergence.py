@@ -9,8 +9,9 @@
 stretch at P_T0, each state at its turgor; A/A0 = (P/P0)^2 for the round cell), and the run's
 fresh stretch beside the closed form's. ``tissue``: per formulation and state (a case stopped
 by a check gives the states it finished), the internal-cell means at each wall resolution N,
-the Richardson extrapolation from the three finest N (observed order p = log2 of the ratio of successive differences; with two, p = 2 is
-assumed), each N's error against it, and the case's core-seconds. Prints markdown and writes
+the Richardson extrapolation from the three finest N (observed order p = log2 of the ratio of
+successive differences; with two, p = 2 is assumed; the finest value where the three do not
+form a sequence or p < 0.5), each N's error against it, and the case's core-seconds. Prints markdown and writes
 ``<sweep>-convergence.csv`` beside the results file; ``--chart PNG`` draws cost (core-seconds)
 against the largest error in A/A0, Pareto front marked, and writes ``<sweep>-chart.csv``.
 """
@@ -85,8 +86,12 @@ def richardson(values):
     else:
         d1, d2 = values[ns[0]] - values[ns[1]], values[ns[1]] - values[ns[2]]
         p = math.log2(abs(d1 / d2)) if d1 and d2 and d1 * d2 > 0 else float("nan")
-        if not math.isfinite(p) or p <= 0.0:
-            return values[ns[-1]], p      # not in the asymptotic range: the finest value
+        # not in the asymptotic range: the finest value. Below order 0.5 the differences do
+        # not shrink (values converged to the states' own noise: tissue7's P/P0 at 0.8,
+        # 0.9616 / 0.9617 / 0.9617) and 1 / (2^p - 1) would blow them up into a reference
+        # far from every run
+        if not math.isfinite(p) or p < 0.5:
+            return values[ns[-1]], p
     return values[ns[-1]] + (values[ns[-1]] - values[ns[-2]]) / (2 ** p - 1), p
 
 
