@@ -19,6 +19,12 @@ def pectin_bonds_per_side(tissue):
     return int(round(tissue.side / tissue.spacing)) + 1
 
 
+def _cells_start_in_contact(tissue, lmax):
+    """Whether the particle contact's range, at least 0.65 x the longest wall element, reaches
+    the pectin partners T_p apart (a tissue of more than one cell would start in contact)."""
+    return tissue.ncell > 1 and 0.65 * lmax >= tissue.pectin_gap
+
+
 def _longest_wall_element(tissue):
     """The longest wall bond (type 1) of a tissue, in metres."""
     p = tissue.positions
@@ -44,8 +50,8 @@ def write_coefficients(tissue, path, formulation="length", contact=None):
     are up to 1.5 spacings long): it holds the fluid in; the attraction F^a (eqn 6), which
     pulls the dried wall into a zig-zag of wavelength 2 L0, is left out. The cell-cell contact
     is the paper's (eqn 23): range T_p/2, at least 0.65 L0 so that no wall particle fits
-    between two of the other wall. (With fewer than 42 wall particles per cell, L0 > T_p/1.3 puts the
-    pectin partners inside that range: such tissues stop at once, "the cells start in
+    between two of the other wall. (With fewer than 42 wall particles per cell, L0 > T_p/1.3
+    puts the pectin partners inside that range: such tissues stop at once, "the cells start in
     contact", and the default contact there is 'segment'; single cells run at any
     resolution.)
 
@@ -71,7 +77,7 @@ def write_coefficients(tissue, path, formulation="length", contact=None):
         # the default: segments for irregular walls and for hexagonal walls so coarse that the
         # particle contact's range, at least 0.65 L0, reaches the pectin partners T_p apart
         # (below 42 wall particles per cell at the default D0 and T_p); particles otherwise
-        coarse = tissue.ncell > 1 and 0.65 * tissue.spacing >= tissue.pectin_gap
+        coarse = _cells_start_in_contact(tissue, tissue.spacing)
         contact = "particle" if share is None and not coarse else "segment"
     if contact not in CONTACTS:
         raise BuildError("contact", f"contact must be one of {', '.join(CONTACTS)}, got {contact!r}")
@@ -82,7 +88,7 @@ def write_coefficients(tissue, path, formulation="length", contact=None):
     # the longest wall element: L0 for hexagons; an irregular tissue's wall spacing varies
     # (0.5-1.5 s), and the contact ranges and the segment search must cover its longest one
     lmax = s if share is None else _longest_wall_element(tissue)
-    if share is not None and contact == "particle" and 0.65 * lmax >= tissue.pectin_gap:
+    if share is not None and contact == "particle" and _cells_start_in_contact(tissue, lmax):
         raise BuildError("contact", f"an irregular tissue's wall elements are up to {lmax:.3g} m "
                          f"long: the particle contact's range 0.65 x that reaches the pectin "
                          f"partners {tissue.pectin_gap:.3g} m apart (the cells would start in "
