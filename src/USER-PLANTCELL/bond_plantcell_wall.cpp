@@ -64,9 +64,8 @@ BondPlantCellWall::~BondPlantCellWall()
 }
 
 /* ----------------------------------------------------------------------
-   U^e(L) = integral of F^e dL from L0 to L = L0 G Z0 T0 [ (lambda^2 - 1)/2 - I(lambda) ],
-   I(lambda) = integral_1^lambda ds / (alpha(s)^2 s^5), by composite 8-point Gauss-Legendre
-   (panels of at most 0.05 in ln s: relative error below 1e-14 for 0.2 < lambda < 5)
+   U^e(L) = integral of F^e dL from L0 to L = L0 G Z0 T0 integral_1^lambda F^e(s) / (G Z0 T0) ds
+   (the quadrature and its measured accuracy: plantcell_wall_law.h, stiff_energy_ratio)
 ------------------------------------------------------------------------- */
 
 double BondPlantCellWall::stiff_energy(int type, double lambda, double l0) const

@@ -40,19 +40,50 @@ namespace PlantCellWallLaw {
     return lambda - 1.0 / (alpha_squared(lambda, beta) * l5);
   }
 
-  // the energy of eqn (2) per L0 G Z0 T0: (lambda^2 - 1)/2 - I(lambda), I = int_1^lambda
-  // ds / (alpha(s)^2 s^5) by composite 8-point Gauss-Legendre in ln s, panels of at most 0.3
-  // (one panel for 0.74 < lambda < 1.35). Against a 30-digit quadrature (mpmath), beta 0, 0.5,
-  // 1: relative error below 4e-14 for 0.2 < lambda < 5 and |lambda - 1| >= 0.01, where only the
-  // cancellation in the difference remains (3e-11 at |lambda - 1| = 1e-3); panels of 0.05 give
-  // the same values to 3e-15. One panel of 8 points instead of up to 7: the energy is needed at
-  // every minimizer iteration
+  // eqn (2)'s F^e / (G Z0 T0) at s = 1 + d, written without the cancellation of
+  // s - 1 / (alpha^2 s^5) near s = 1: with q = s^6 and X = beta^2 q^2 + 4 (1 - beta) q,
+  // alpha^2 q = (beta q + sqrt(X)) / 2 and alpha^2 q - 1 = 2 (q - 1) / (sqrt(X) + 2 - beta q), so
+  // F^e / (G Z0 T0) = (alpha^2 q - 1) / (alpha^2 s^5) = 4 s (q - 1) / ((sqrt(X) + 2 - beta q)
+  // (sqrt(X) + beta q)), q - 1 from d exactly; both factors are positive for 0 <= beta <= 1.
+  // One square root and one division: for the energy's quadrature
+  inline double stiff_force_ratio_at_excess(double d, double beta)
+  {
+    const double s = 1.0 + d;
+    const double s3 = s * s * s, q = s3 * s3;
+    const double qm1 = d * (6.0 + d * (15.0 + d * (20.0 + d * (15.0 + d * (6.0 + d)))));
+    const double x = std::sqrt(beta * beta * q * q + 4.0 * (1.0 - beta) * q);
+    return 4.0 * s * qm1 / ((x + 2.0 - beta * q) * (x + beta * q));
+  }
+
+  // the energy of eqn (2) per L0 G Z0 T0, U^e = integral_1^lambda F^e ds. For 0.5 <= lambda <= 2
+  // (every state of a wall): 8-point Gauss-Legendre in s on panels of at most 0.2 (one panel
+  // for 0.8 < lambda < 1.2), of the force itself (no exp, log or difference of two terms).
+  // Against a 30-digit quadrature (mpmath), beta 0, 0.5, 0.99, 1: relative error below 3e-15
+  // for 0.5 <= lambda <= 2, lambda = 1 +- 1e-6 included; panels of 0.3 would give 7e-13 at
+  // beta = 1 (tests/cpp/test_wall_law.cpp: the closed forms at beta 0 and 1, mpmath at 0.5).
+  // Outside, (lambda^2 - 1)/2 - I(lambda), I = int_1^lambda ds / (alpha(s)^2 s^5) by the same
+  // rule in ln s, panels of at most 0.3 (relative error below 4e-14 for 0.2 < lambda < 5). The
+  // energy is needed at every minimizer iteration: the s panels take a ninth of the time
   inline double stiff_energy_ratio(double lambda, double beta)
   {
     static const double xg[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
                                  0.9602898564975363};
     static const double wg[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
                                  0.1012285362903763};
+    if (lambda >= 0.5 && lambda <= 2.0) {
+      const double excess = lambda - 1.0;
+      const int npanel = 1 + (int) (std::fabs(excess) / 0.2);
+      double energy = 0.0;
+      for (int p = 0; p < npanel; p++) {
+        const double d0 = excess * p / npanel, d1 = excess * (p + 1) / npanel;
+        const double mid = 0.5 * (d0 + d1), half = 0.5 * (d1 - d0);
+        for (int g = 0; g < 4; g++)
+          energy += wg[g] * half *
+              (stiff_force_ratio_at_excess(mid + half * xg[g], beta) +
+               stiff_force_ratio_at_excess(mid - half * xg[g], beta));
+      }
+      return energy;
+    }
     const double span = std::log(lambda);
     const int npanel = 1 + (int) (std::fabs(span) / 0.3);
     double integral = 0.0;

@@ -22,3 +22,34 @@ TEST(PlantCellWallLaw, AlphaByHand)
   // eqn (18)
   EXPECT_NEAR(PlantCellWallLaw::cell_height(1.3, 0.0, 1e-4), std::pow(1.3, -0.5) * 1e-4, 1e-19);
 }
+
+TEST(PlantCellWallLaw, StiffEnergyAgainstClosedForms)
+{
+  // U^e / (L0 G Z0 T0) = integral_1^lambda (s - 1 / (alpha^2 s^5)) ds. beta = 0: alpha^2 =
+  // s^-3, the integrand s - s^-2, U = (lambda - 1)^2 (lambda + 2) / (2 lambda); beta = 1:
+  // alpha = 1, s - s^-5, U = (lambda^2 - 1)^2 (2 lambda^2 + 1) / (4 lambda^4) (by hand, written
+  // without cancellation). Both quadratures of stiff_energy_ratio (0.5-2 in s, outside in ln s)
+  for (double lambda : {0.25, 0.45, 0.6, 0.9, 0.999, 1.0 - 1e-6, 1.0 + 1e-6, 1.001, 1.19, 1.21,
+                        1.7, 2.0, 2.6, 4.5}) {
+    const double l2 = lambda * lambda, l2m1 = (lambda - 1.0) * (lambda + 1.0);
+    const double u0 = (lambda - 1.0) * (lambda - 1.0) * (lambda + 2.0) / (2.0 * lambda);
+    const double u1 = l2m1 * l2m1 * (2.0 * l2 + 1.0) / (4.0 * l2 * l2);
+    // the s rule: 3e-15 measured; the ln s rule: 4e-14 away from lambda = 1
+    const double tol = (lambda >= 0.5 && lambda <= 2.0) ? 1e-14 : 1e-13;
+    EXPECT_NEAR(PlantCellWallLaw::stiff_energy_ratio(lambda, 0.0) / u0, 1.0, tol) << lambda;
+    EXPECT_NEAR(PlantCellWallLaw::stiff_energy_ratio(lambda, 1.0) / u1, 1.0, tol) << lambda;
+  }
+  // beta = 0.5 (Table 1), against a 40-digit quadrature of the same integrand (mpmath.quad)
+  const double ref[][2] = {{0.6, 0.4788715078460489752},   {0.999, 2.001556945808857401e-6},
+                           {1.01, 1.984581984714119680e-4}, {1.25, 0.1050717174798275075},
+                           {1.7, 0.6498376794798198214},   {2.6, 2.537690774888015153}};
+  for (const auto &r : ref)
+    EXPECT_NEAR(PlantCellWallLaw::stiff_energy_ratio(r[0], 0.5) / r[1], 1.0, 1e-14) << r[0];
+  // its derivative is the force (eqn 2): central differences at beta 0.5
+  for (double lambda : {0.7, 1.1, 1.5}) {
+    const double h = 1e-5;
+    const double de = (PlantCellWallLaw::stiff_energy_ratio(lambda + h, 0.5) -
+                       PlantCellWallLaw::stiff_energy_ratio(lambda - h, 0.5)) / (2.0 * h);
+    EXPECT_NEAR(de / PlantCellWallLaw::stiff_force_ratio(lambda, 0.5), 1.0, 1e-9) << lambda;
+  }
+}
