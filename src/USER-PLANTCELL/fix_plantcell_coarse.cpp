@@ -17,7 +17,11 @@
    unit wall length on each wall particle's velocity relative to its cell's mean wall velocity
    (no force at rest: steady states do not change). 'drag' is a drag per unit wall length on
    each wall particle's own velocity: it damps what 'damp' leaves alone, the cells' collective
-   motion (a large tissue's slow shrinking and swaying), and is also zero at rest. Under
+   motion (a large tissue's slow shrinking and swaying), and is also zero at rest. 'inertia
+   fluid': the fluid moves with its wall, so each of a cell's n_c wall particles carries m_c /
+   n_c in its per-atom mass on top of its own (updated as m_c changes; no force, and no
+   change to a steady state): the cell has the inertia of the SPH cell, wall and contents,
+   and the wall's time-step bound sqrt(m/k) grows with it. Under
    minimize, with osmosis, a cell is at its osmotic equilibrium P_c = -Pi_c (the steady state
    of eqn 19) and its mass follows, m_c = rho(P_c) A_c Z_c; its energy is then -P_c V_c.
    'cavitation P_cav': the fluid holds no suction beyond P_cav. Where eqn (14) would give
@@ -58,11 +62,12 @@ static const char STYLE[] = "Fix plantcell/coarse";
 
 /* ----------------------------------------------------------------------
    fix ID all plantcell/coarse [eos rho0 K] [damp gamma_L] [drag gamma_D] [cavitation P|none]
+                               [inertia fluid|none]
 ------------------------------------------------------------------------- */
 
 FixPlantCellCoarse::FixPlantCellCoarse(LAMMPS *_lmp, int narg, char **arg) :
     Fix(_lmp, narg, arg), rho0_eos(0.0), k_eos(0.0), damp(0.0), drag(0.0), p_cav(HUGE_VAL),
-    energy(0.0),
+    inertia_fluid(0), energy(0.0),
     fluid(nullptr), osmosis(nullptr)
 {
   using namespace PlantCellUtils;
@@ -98,6 +103,16 @@ FixPlantCellCoarse::FixPlantCellCoarse(LAMMPS *_lmp, int narg, char **arg) :
         require_positive(FLERR, error, STYLE, "cavitation P_cav", p_cav);
       }
       iarg += 2;
+    } else if (strcmp(arg[iarg], "inertia") == 0) {
+      if (iarg + 1 >= narg)
+        error->all(FLERR, "{}: keyword 'inertia' needs a value: fluid or none", STYLE);
+      if (strcmp(arg[iarg + 1], "fluid") == 0)
+        inertia_fluid = 1;
+      else if (strcmp(arg[iarg + 1], "none") == 0)
+        inertia_fluid = 0;
+      else
+        error->all(FLERR, "{}: inertia must be fluid or none, got '{}'", STYLE, arg[iarg + 1]);
+      iarg += 2;
     } else
       error->all(FLERR, "{}: unknown keyword '{}' (see doc/fix_plantcell_coarse.rst)", STYLE,
                  arg[iarg]);
@@ -130,7 +145,7 @@ FixPlantCellCoarse::FixPlantCellCoarse(LAMMPS *_lmp, int narg, char **arg) :
 
 int FixPlantCellCoarse::setmask()
 {
-  return POST_FORCE | FINAL_INTEGRATE | MIN_POST_FORCE;
+  return POST_FORCE | FINAL_INTEGRATE | END_OF_STEP | MIN_POST_FORCE;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -152,6 +167,11 @@ void FixPlantCellCoarse::init()
   }
   osmosis = dynamic_cast<FixPlantCellOsmosis *>(
       PlantCellUtils::find_fix_style(modify, "plantcell/osmosis"));
+  if (inertia_fluid && !atom->rmass_flag)
+    error->all(FLERR, "{}: 'inertia fluid' puts the cell's fluid mass into the wall particles' "
+                      "per-atom masses, which this atom style lacks (pair_style plantcell/sph "
+                      "creates them)",
+               STYLE);
   if (atom->map_style == Atom::MAP_NONE)
     error->all(FLERR, "{}: needs an atom map (atom_modify map array or yes) to find each wall "
                       "particle's ring neighbours",
@@ -185,6 +205,13 @@ void FixPlantCellCoarse::claim_cells()
   for (int c = 1; c <= cells.ncell(); c++)
     if (mass[c] == 0.0 && g.nfluid[c] == 0 && g.area[c] > 0.0 && g.perimeter[c] > 0.0)
       mass[c] = fluid->rho0() * g.area[c] * g.z[c];
+  // each cell's wall particles, for 'inertia fluid'
+  nwall.assign(cells.ncell() + 1, 0.0);
+  const int wtype = fluid->wall_type();
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->type[i] == wtype && atom->molecule[i] >= 1 && atom->molecule[i] <= cells.ncell())
+      nwall[atom->molecule[i]] += 1.0;
+  MPI_Allreduce(MPI_IN_PLACE, nwall.data(), (int) nwall.size(), MPI_DOUBLE, MPI_SUM, world);
   // list_ring() again: which cells are coarse may have changed, and claim_cells() runs in every
   // setup (run, minimize, setup_minimal), whose neighbor build resets Neighbor::ncalls to 0
   ring_stamp = -1;
@@ -195,7 +222,51 @@ void FixPlantCellCoarse::claim_cells()
 void FixPlantCellCoarse::setup(int vflag)
 {
   claim_cells();
+  list_ring();
+  carry_fluid_mass();
   post_force(vflag);
+}
+
+/* ----------------------------------------------------------------------
+   'inertia fluid': each wall particle of a coarse cell carries m_c / n_c in its per-atom mass
+   (the share in the registry, which fix plantcell/drying adds back when it sets the wall
+   masses); moved when the share changed by more than 0.1 %, and then 'dt auto' follows.
+   'inertia none', and minimize (whose masses only scale FIRE's steps: with the fluid's, FIRE
+   takes 6x the iterations), take a share that is there out again. The same on every rank
+   (the shares are per cell)
+------------------------------------------------------------------------- */
+
+void FixPlantCellCoarse::carry_fluid_mass()
+{
+  PlantCellRegistry &cells = fluid->cells_rw();
+  auto &co = cells.coarse_rw();
+  std::vector<double> change(cells.ncell() + 1, 0.0);
+  bool changed = false;
+  for (int c = 1; c <= cells.ncell(); c++) {
+    const bool carry =
+        inertia_fluid && update->whichflag == 1 && cells.is_coarse(c) && nwall[c] > 0.0;
+    const double share = carry ? co.mass[c] / nwall[c] : 0.0;
+    const bool moved = fabs(share - co.inertia[c]) > 1e-3 * co.inertia[c];
+    if (moved || (share == 0.0) != (co.inertia[c] == 0.0)) {
+      change[c] = share - co.inertia[c];
+      co.inertia[c] = share;
+      changed = true;
+    }
+  }
+  if (!changed) return;
+  double *rmass = atom->rmass;
+  const int wtype = fluid->wall_type();
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->type[i] == wtype && atom->molecule[i] >= 1 && atom->molecule[i] <= cells.ncell())
+      rmass[i] += change[atom->molecule[i]];
+  fluid->wall_mass_changed();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixPlantCellCoarse::end_of_step()
+{
+  carry_fluid_mass();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -218,6 +289,7 @@ void FixPlantCellCoarse::min_setup(int vflag)
                "present (their states need the dynamics: run)",
                STYLE, fluid->fluid_atoms());
   claim_cells();
+  carry_fluid_mass();
   post_force(vflag);
 }
 
@@ -435,24 +507,29 @@ double FixPlantCellCoarse::compute_array(int i, int j)
 }
 
 /* ----------------------------------------------------------------------
-   global restart: the cells' fluid masses
+   global restart: the cells' fluid masses and the shares of them in the wall particles'
+   per-atom masses ('inertia fluid'; the per-atom masses, shares included, are in the restart
+   file's per-atom data). -n cells marks a record with the shares (n: the masses only)
 ------------------------------------------------------------------------- */
 
 void FixPlantCellCoarse::write_restart(FILE *fp)
 {
   if (comm->me != 0) return;
-  const auto &mass = fluid->cells().coarse().mass;
-  std::vector<double> buf = {(double) fluid->cells().ncell()};
-  buf.insert(buf.end(), mass.begin() + 1, mass.end());
+  const auto &co = fluid->cells().coarse();
+  std::vector<double> buf = {-(double) fluid->cells().ncell()};
+  buf.insert(buf.end(), co.mass.begin() + 1, co.mass.end());
+  buf.insert(buf.end(), co.inertia.begin() + 1, co.inertia.end());
   PlantCellUtils::write_restart_record(fp, buf);
 }
 
 void FixPlantCellCoarse::restart(char *buf)
 {
   auto *list = reinterpret_cast<double *>(buf);
-  const int n = (int) list[0];
+  const bool shares = list[0] < 0.0;
+  const int n = (int) fabs(list[0]);
   PlantCellRegistry &cells = fluid->cells_rw();
   if (n != cells.ncell())
     error->all(FLERR, "{}: restart file has {} cells, this system {}", STYLE, n, cells.ncell());
   for (int c = 1; c <= n; c++) cells.coarse_rw().mass[c] = list[c];
+  for (int c = 1; c <= n; c++) cells.coarse_rw().inertia[c] = shares ? list[n + c] : 0.0;
 }

@@ -34,6 +34,7 @@ class FixPlantCellCoarse : public Fix {
   void post_force(int) override;
   void min_post_force(int) override;
   void final_integrate() override;
+  void end_of_step() override;
   double compute_scalar() override;
   double compute_array(int, int) override;
   void write_restart(FILE *) override;
@@ -54,10 +55,12 @@ class FixPlantCellCoarse : public Fix {
   double damp;               // 'damp': drag per unit wall length on the wall's deformation
   double drag;               // 'drag': drag per unit wall length on the wall's velocity
   double p_cav;              // 'cavitation': the largest suction the cell fluid holds (HUGE_VAL: none)
+  int inertia_fluid;         // 'inertia fluid': the wall particles carry the cell's fluid mass
   double energy;             // the fluid's energy, sum over the coarse cells
   class FixPlantCellFluid *fluid;
   class FixPlantCellOsmosis *osmosis;
   std::vector<double> density, gas, vsum;    // per cell: liquid density, gas fraction
+  std::vector<double> nwall;                  // per cell: its wall particles (all ranks)
   // an owned wall atom of a coarse cell and its ring neighbours (list_ring())
   struct RingAtom {
     int i, prev, next, c;    // local indices (prev, next: -1 if missing), cell
@@ -70,6 +73,7 @@ class FixPlantCellCoarse : public Fix {
   void claim_cells();
   void cell_pressures();
   void cell_velocities();
+  void carry_fluid_mass();
 };
 
 }    // namespace LAMMPS_NS

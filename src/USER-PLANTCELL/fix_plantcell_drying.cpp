@@ -254,7 +254,8 @@ void FixPlantCellDrying::start_state(int i)
   if (scale_wall_mass && atom->rmass_flag && atom->mass && atom->mass_setflag[wtype]) {
     for (int k = 0; k < atom->nlocal; k++)
       if (atom->type[k] == wtype)
-        atom->rmass[k] = atom->mass[wtype] * cell_moisture(*this, i, atom->molecule[k]);
+        atom->rmass[k] = atom->mass[wtype] * cell_moisture(*this, i, atom->molecule[k]) +
+            fluid->cells().coarse().inertia[atom->molecule[k]];    // a coarse cell's fluid
     fluid->wall_mass_changed();    // 'dt auto': the step follows the lighter wall at once
   }
   area_at_90 = 0.0;    // set at step round(0.9 N) of this state, if it gets there

@@ -32,6 +32,7 @@ void PlantCellRegistry::resize(int n)
   sched_.internal.resize(n1, 1);
   coarse_.mass.resize(n1, 0.0);
   coarse_.pressure.resize(n1, 0.0);
+  coarse_.inertia.resize(n1, 0.0);
   if (!sched_.fresh.empty()) sched_.fresh.resize(NQ * n1, 0.0);
   n_ = n;
 }

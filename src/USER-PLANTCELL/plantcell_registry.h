@@ -64,6 +64,9 @@ class PlantCellRegistry {
   struct Coarse {
     std::vector<double> mass;        // m_c
     std::vector<double> pressure;    // P of eqn (14) at rho = m_c / (A_c Z_c)
+    // 'inertia fluid': the share of m_c each of the cell's wall particles carries in its
+    // per-atom mass (0: none); fix plantcell/drying adds it back when it sets the wall masses
+    std::vector<double> inertia;
   };
 
   PlantCellRegistry(double z0, double turgor0) : z0_(z0), turgor0_(turgor0) {}

@@ -14,7 +14,7 @@ import math
 
 import pytest
 
-from plantcell import params, predict, tissue
+from plantcell import coefficients, params, predict, tissue
 from plantcell import testing as pt
 from plantcell.scenes import cell as cs
 from plantcell.scenes import coarse as cc
@@ -79,6 +79,40 @@ run 0 post no
     assert m_written > 1.01 * cc.closed_form(24)[2]     # partly filled, not the start value
 
 
+def test_restart_keeps_the_fluid_in_the_wall_masses(lmp, tmp_path):
+    """'inertia fluid' across a restart (a builder's tissue7 of coarse cells, as the deck reads
+    it): the wall particles' masses in the restart file hold the fluid's shares; the restarted
+    fix neither adds them again nor loses them."""
+    t = tissue.build(rings=1, n_wall=24, sph_cells=())
+    data = tmp_path / "t.data"
+    tissue.write_data(t, data)
+    coefficients.write_coefficients(t, str(data) + ".coeffs", "length", "segment")
+    fixes = cs.TISSUE_FLUID + """
+fix coarse all plantcell/coarse damp 0.1 inertia fluid
+fix osmosis all plantcell/osmosis permeability ${pc_L_p}
+fix nve all nve
+fix 2d all enforce2d
+variable m1 equal mass[1]
+variable m60 equal mass[60]
+"""
+    pt.run_commands(lmp, cs.read_tissue_commands(data, contact="segment") + fixes +
+                    f"timestep 2e-9\nrun 300 post no\nwrite_restart {tmp_path / 'r.restart'}\n")
+    written = [lmp.extract_variable(v) for v in ("m1", "m60")]
+    other = pt.new_lammps()
+    try:
+        pt.run_commands(other, f"read_restart {tmp_path / 'r.restart'}\n"
+                        "variable pot getenv LAMMPS_POTENTIALS\ninclude ${pot}/apple.plantcell\n"
+                        f"include {data}.coeffs\n" + fixes + "run 0 post no\n")
+        assert [other.extract_variable(v) for v in ("m1", "m60")] == \
+            pytest.approx(written, rel=1e-15)
+    finally:
+        other.close()
+    lines = data.read_text().splitlines()
+    own = float(lines[lines.index("Masses") + 2].split()[1])      # the wall type's mass
+    lmp.command("variable mc equal f_coarse[1][1]")
+    assert written[0] == pytest.approx(own + lmp.extract_variable("mc") / 24, rel=2e-3)
+
+
 @pytest.mark.mpi
 def test_one_and_two_ranks_agree(tmp_path):
     """The ring split over two ranks (ring neighbours as ghosts): the same steady state."""
@@ -120,6 +154,29 @@ def test_drag_slows_a_rigid_translation_at_its_rate(lmp):
     assert math.log(ratio) == pytest.approx(expected, rel=2e-4)   # Verlet: 5e-5
 
 
+def test_inertia_fluid_moves_the_fluid_with_the_wall(lmp):
+    """'inertia fluid': the cell's fluid moves with its wall, each wall particle carrying m_c / n
+    of it, so the drag decelerates wall and fluid together: V = V0 exp(-gamma_D P t / (M_wall
+    + m_c)), m_c = rho0 A0 Z0 (the ring's fluid at its first setup; 11 x the wall's mass).
+    Without it the same drag stops the wall 12 x faster (the test above)."""
+    gamma, steps, dt = 0.02, 10000, 2e-9
+    text = cc.ring(24).replace("fix coarse all plantcell/coarse",
+                               f"fix coarse all plantcell/coarse drag {gamma!r} inertia fluid")
+    pt.run_commands(lmp, text + cc.dynamics(dt))
+    cc.run_to_steady(lmp)
+    pt.run_commands(lmp, "unfix damp\nvelocity all set 1e-3 0.0 0.0\n"
+                         "variable vx equal vcm(all,x)\n"
+                         f"run {steps} post no\n")
+    m_c = cc.RHO0 * cc.area0(24) * w.Z0
+    lam = math.sqrt(cc.closed_form(24)[0] / cc.area0(24))
+    perimeter = 2.0 * 24 * lam * cc.R0 * math.sin(math.pi / 24)
+    expected = -gamma * perimeter * steps * dt / (w.M_WALL + m_c)
+    assert math.log(lmp.extract_variable("vx") / 1e-3) == pytest.approx(expected, rel=1e-3)
+    # each wall particle's per-atom mass: its own and its share
+    lmp.command("variable rm equal mass[1]")
+    assert lmp.extract_variable("rm") == pytest.approx(w.M_WALL / 24 + m_c / 24, rel=1e-12)
+
+
 def test_damp_leaves_a_rigid_translation_alone(lmp):
     """'damp' acts on the velocity relative to the cell's mean: a rigid translation keeps its
     momentum (no other force acts on it)."""
@@ -139,6 +196,8 @@ def test_damp_leaves_a_rigid_translation_alone(lmp):
     ("eos 1000.0 20e6 cavitation 0", "Fix plantcell/coarse: cavitation P_cav must be > 0, got 0"),
     ("eos 1000.0 20e6 cavitation lots", "Fix plantcell/coarse: cavitation must be a finite number, got 'lots'"),
     ("eos 1000.0 20e6 cavitation", "Fix plantcell/coarse: keyword 'cavitation' needs a value"),
+    ("eos 1000.0 20e6 inertia lots", "Fix plantcell/coarse: inertia must be fluid or none, got 'lots'"),
+    ("eos 1000.0 20e6 inertia", "Fix plantcell/coarse: keyword 'inertia' needs a value"),
 ])
 def test_bad_keywords_are_refused(keywords, message):
     text = cc.ring(24, eos_keyword=False)

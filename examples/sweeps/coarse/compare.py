@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
-"""Coarse and mixed cells against full SPH, from one sweep of the fluid levels (levels.toml).
+"""Coarse and mixed cells against full SPH, from one sweep of the fluid levels (levels.toml at
+48 wall particles per cell, levels96.toml at 96).
 
     python3 examples/sweeps/coarse/compare.py examples/sweeps/coarse/levels.sqlite
 
 For every completed case that is not full SPH, and every state, against the full-SPH case of
-the same tissue (rings; at 48 wall particles per cell, the resolution within 1 %): the largest relative difference of the
+the same tissue (rings) at the same resolution (else at 48, the resolution within 1 %): the
+largest relative difference of the
 internal-cell means of A/A0, P/P0, R/R0, EL/EL0 and C/C0, and of the per-cell values (the
 case's ``.csv.cells``: every cell's A, P, R and EL, C relative to its own fresh state), the
 steps and the core-seconds, with the ratio of SPH's core-seconds to the level's. Writes
@@ -82,12 +84,14 @@ def main(argv=None):
     ap = tables.results_parser(__doc__)
     args = tables.checked(ap, ap.parse_args(argv))
     all_cases = cases(args.db)
-    sph = {c["key"]: c for c in all_cases if c["level"] == "sph" and c["vars"].get("nwall") == "48"}
+    # the reference: full SPH of the same tissue at the same resolution, else at 48 (the
+    # coarse cases at 24 of levels.toml)
+    sph = {(c["key"], c["vars"].get("nwall")): c for c in all_cases if c["level"] == "sph"}
     table, summary = [], []
     for c in sorted(all_cases, key=lambda c: (int(c["key"]), c["level"])):
-        if c["level"] == "sph" or c["key"] not in sph:
+        ref = sph.get((c["key"], c["vars"].get("nwall"))) or sph.get((c["key"], "48"))
+        if c["level"] == "sph" or ref is None:
             continue
-        ref = sph[c["key"]]
         if len(c["states"]) != len(ref["states"]):
             ap.error(f"db: {c['level']} (rings {c['key']}) has {len(c['states'])} states, its "
                      f"SPH reference {len(ref['states'])}: compare runs of the same schedule")
