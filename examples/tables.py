@@ -122,17 +122,23 @@ def experiment():
         print(f"| {name} ({what}) | {m['A'] * 1e12:,.0f} | {m['D'] * 1e6:.0f} | "
               f"{m['P'] * 1e6:.0f} | {m['R']:.3f} | {m['EL']:.3f} | {m['C']:.3f} |")
     print("\nthe last state, normalised by the fresh state (internal cells)\n")
-    print("| tissue | X/X0 | moisture reached | A/A0 | D/D0 | P/P0 | R/R0 | EL/EL0 | C/C0 |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    # R = 4 pi A / P^2 (the paper's footnote), so a cell's R/R0 is (A/A0) / (P/P0)^2 exactly;
+    # the last column puts that beside every row, the experiments' too (their own A and P
+    # imply 0.82 where they report 1.05)
+    print("| tissue | X/X0 | moisture reached | A/A0 | D/D0 | P/P0 | R/R0 | EL/EL0 | C/C0 "
+          "| (A/A0) / (P/P0)^2 |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     e = EXPERIMENT_END
-    print("| Gala apple, end of drying | | | " + " | ".join(f"{e[k]:.2f}" for k in q) + " |")
+    print("| Gala apple, end of drying | | | " + " | ".join(f"{e[k]:.2f}" for k in q) +
+          f" | {e['A'] / e['P'] ** 2:.2f} |")
     for name, folder, what in AGAINST_EXPERIMENT:
         p = HERE / name / folder / f"{name}.csv"
         if not p.exists():
             continue
         s = rows(p)[-1]
         print(f"| {name} ({what}) | {float(s['X_nominal']):g} | {float(s['moisture']):.3f} | " +
-              " | ".join(f"{float(s[k]):.3f}" for k in q) + " |")
+              " | ".join(f"{float(s[k]):.3f}" for k in q) +
+              f" | {float(s['A']) / float(s['P']) ** 2:.3f} |")
 
 
 def main():

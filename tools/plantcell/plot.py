@@ -119,6 +119,12 @@ def plot(runs, out_png, title=None, x="moisture"):
                     ax.annotate(f"{nominal:g}", (xv, yv), xytext=(4, -10),
                                 textcoords="offset points", fontsize=7, color="grey")
         ax.axhline(EXPERIMENT_END[q], color="k", ls="--", lw=1, label="Gala apple, end of drying")
+        if q == "R":
+            # R = 4 pi A / P^2: the R/R0 the experiments' own A/A0 and P/P0 imply (0.82)
+            e = EXPERIMENT_END
+            ax.axhline(e["A"] / e["P"] ** 2, color="grey", ls=":", lw=1,
+                       label="(A/A$_0$)/(P/P$_0$)$^2$ of the experiments' end values")
+            ax.legend(fontsize=7, loc="lower left")
         ax.set_title(label, fontsize=10)
         ax.invert_xaxis()
         ax.grid(alpha=0.3)
