@@ -72,9 +72,11 @@ def test_fixed_dt_is_left_alone(tmp_path):
 def coarse_tissue7(tmp_path, dt):
     """tissue7 of coarse cells at 24 wall particles per cell with the contact against wall
     segments, dried 1.0 -> 0.8 by the shared deck (examples/common/drying.in) at 'dt'
-    (0: dt auto 0.7). Returns (completed, log text)."""
+    (0: dt auto 0.7), the wall's mass alone (coarse_inertia none: the bound of the wall's own
+    mass, which the fluid's inertia would raise 3.3x). Returns (completed, log text)."""
     deck = ("variable name index tissue7\nvariable rings index 1\nvariable nwall index 24\n"
             "variable fluid index coarse\nvariable contact index segment\n"
+            "variable coarse_inertia index none\n"
             f"variable dt index {dt!r}\nvariable images index no\n"
             "variable states index \"1.0 0.8\"\nvariable nstates index 2\n"
             + (cs.ROOT / "examples" / "common" / "drying.in").read_text())

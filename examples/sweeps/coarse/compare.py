@@ -35,6 +35,10 @@ def level(variables):
     extra += [f"{variables['contact']} contact"] if variables.get("contact") == "segment" else []
     if float(variables.get("coarse_drag", 0)) > 0:
         extra += [f"drag {variables['coarse_drag']}"]
+    if variables.get("coarse_inertia") == "none" and cells in ("none", ""):
+        extra += ["the wall's mass alone"]    # the deck's auto: the fluid's inertia
+    if variables.get("settle"):
+        extra += [f"settle {variables['settle']}"]
     if variables.get("method") == "quasistatic":
         extra += [f"quasi-static, ftol {float(variables.get('min_ftol', 1e-8)):.0e}"]
     return name + (f", {', '.join(extra)}" if extra else "")
@@ -76,6 +80,12 @@ def compare(level_case, sph):
                     other = sph["cells"][(state, cell)]
                     worst = max(worst, max(abs(vals[q] / other[q] - 1.0) for q in qs))
             row[f"cell_{group}_max_pct"] = 100.0 * worst
+        # a mixed tissue's own SPH cells against the same cells of the all-SPH run
+        mine = [int(c) for c in level_case["vars"].get("sph_cells", "none").split()
+                if c.isdigit()]
+        row["sph_cells_max_pct"] = 100.0 * max(
+            (abs(level_case["cells"][(s["state"], c)][q] / sph["cells"][(s["state"], c)][q] - 1.0)
+             for c in mine for q in MEANS), default=0.0)
         rows.append(row)
     return rows
 
@@ -100,6 +110,10 @@ def main(argv=None):
         for r in rows:
             table.append({"cells": ncell, "level": c["level"], **r,
                           "core_s": round(c["core_s"], 1), "core_s_sph": round(ref["core_s"], 1)})
+        if any(r["sph_cells_max_pct"] > 0.0 for r in rows):
+            print(f"tissue{ncell}, {c['level']}: its SPH cells within "
+                  f"{max(r['sph_cells_max_pct'] for r in rows):.2f} % of the all-SPH run's "
+                  "(A, P, R, EL, C, every state)", file=sys.stderr)
         summary.append((ncell, c["level"], max(max(r[f"d{q}_pct"] for q in MEANS) for r in rows),
                         max(r["cell_APR_max_pct"] for r in rows),
                         max(r["cell_ELC_max_pct"] for r in rows),
