@@ -205,13 +205,6 @@ void FixPlantCellCoarse::claim_cells()
   for (int c = 1; c <= cells.ncell(); c++)
     if (mass[c] == 0.0 && g.nfluid[c] == 0 && g.area[c] > 0.0 && g.perimeter[c] > 0.0)
       mass[c] = fluid->rho0() * g.area[c] * g.z[c];
-  // each cell's wall particles, for 'inertia fluid'
-  nwall.assign(cells.ncell() + 1, 0.0);
-  const int wtype = fluid->wall_type();
-  for (int i = 0; i < atom->nlocal; i++)
-    if (atom->type[i] == wtype && atom->molecule[i] >= 1 && atom->molecule[i] <= cells.ncell())
-      nwall[atom->molecule[i]] += 1.0;
-  MPI_Allreduce(MPI_IN_PLACE, nwall.data(), (int) nwall.size(), MPI_DOUBLE, MPI_SUM, world);
   // list_ring() again: which cells are coarse may have changed, and claim_cells() runs in every
   // setup (run, minimize, setup_minimal), whose neighbor build resets Neighbor::ncalls to 0
   ring_stamp = -1;
@@ -239,13 +232,15 @@ void FixPlantCellCoarse::setup(int vflag)
 void FixPlantCellCoarse::carry_fluid_mass()
 {
   PlantCellRegistry &cells = fluid->cells_rw();
+  const PlantCellWallGeometry &walls = fluid->wall_geometry();
   auto &co = cells.coarse_rw();
-  std::vector<double> change(cells.ncell() + 1, 0.0);
+  change.assign(cells.ncell() + 1, 0.0);
   bool changed = false;
   for (int c = 1; c <= cells.ncell(); c++) {
-    const bool carry =
-        inertia_fluid && update->whichflag == 1 && cells.is_coarse(c) && nwall[c] > 0.0;
-    const double share = carry ? co.mass[c] / nwall[c] : 0.0;
+    // the cell's wall particles: its wall IDs are consecutive (checked by the wall geometry)
+    const tagint n = walls.last_wall(c) - walls.first_wall(c) + 1;
+    const bool carry = inertia_fluid && update->whichflag == 1 && cells.is_coarse(c) && n > 0;
+    const double share = carry ? co.mass[c] / (double) n : 0.0;
     const bool moved = fabs(share - co.inertia[c]) > 1e-3 * co.inertia[c];
     if (moved || (share == 0.0) != (co.inertia[c] == 0.0)) {
       change[c] = share - co.inertia[c];

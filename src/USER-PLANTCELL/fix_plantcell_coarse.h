@@ -60,7 +60,7 @@ class FixPlantCellCoarse : public Fix {
   class FixPlantCellFluid *fluid;
   class FixPlantCellOsmosis *osmosis;
   std::vector<double> density, gas, vsum;    // per cell: liquid density, gas fraction
-  std::vector<double> nwall;                  // per cell: its wall particles (all ranks)
+  std::vector<double> change;                 // per cell: carry_fluid_mass()'s change of share
   // an owned wall atom of a coarse cell and its ring neighbours (list_ring())
   struct RingAtom {
     int i, prev, next, c;    // local indices (prev, next: -1 if missing), cell
