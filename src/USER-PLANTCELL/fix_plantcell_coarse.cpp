@@ -15,7 +15,8 @@
    The energy -integral P dV of the fluid is the fix's scalar (fix_modify energy yes puts it in
    pe for minimize). 'damp' stands in for the fluid's viscosity in the transient: a drag per
    unit wall length on each wall particle's velocity relative to its cell's mean wall velocity
-   (no force at rest: steady states do not change). 'drag' is a drag per unit wall length on
+   (weighted by wall length: no net force on a cell; no force at rest: steady states do not
+   change). 'drag' is a drag per unit wall length on
    each wall particle's own velocity: it damps what 'damp' leaves alone, the cells' collective
    motion (a large tissue's slow shrinking and swaying), and is also zero at rest. 'inertia
    fluid': the fluid moves with its wall, so each of a cell's n_c wall particles carries m_c /
@@ -226,7 +227,7 @@ void FixPlantCellCoarse::setup(int vflag)
    masses); moved when the share changed by more than 0.1 %, and then 'dt auto' follows.
    'inertia none', and minimize (whose masses only scale FIRE's steps: with the fluid's, FIRE
    takes 6x the iterations), take a share that is there out again. The same on every rank
-   (the shares are per cell)
+   (the shares are per cell). A particle whose mass moves keeps its momentum
 ------------------------------------------------------------------------- */
 
 void FixPlantCellCoarse::carry_fluid_mass()
@@ -249,11 +250,18 @@ void FixPlantCellCoarse::carry_fluid_mass()
     }
   }
   if (!changed) return;
+  // each particle keeps its momentum (m v), so the tissue's is conserved: a heavier particle
+  // at the same velocity would add sum dm_i v_i, which drifted micrograph27 out of its box
   double *rmass = atom->rmass;
+  double **v = atom->v;
   const int wtype = fluid->wall_type();
   for (int i = 0; i < atom->nlocal; i++)
-    if (atom->type[i] == wtype && atom->molecule[i] >= 1 && atom->molecule[i] <= cells.ncell())
+    if (atom->type[i] == wtype && atom->molecule[i] >= 1 && atom->molecule[i] <= cells.ncell()) {
+      const double before = rmass[i];
       rmass[i] += change[atom->molecule[i]];
+      if (rmass[i] > 0.0)
+        for (int d = 0; d < 3; d++) v[i][d] *= before / rmass[i];
+    }
   fluid->wall_mass_changed();
 }
 
@@ -338,7 +346,21 @@ void FixPlantCellCoarse::cell_pressures()
 }
 
 /* ----------------------------------------------------------------------
-   'damp': per coarse cell the mean velocity of its wall particles (vsum: 3 per cell)
+   a wall particle's share of its cell's wall length: half its two elements
+------------------------------------------------------------------------- */
+
+double FixPlantCellCoarse::wall_share(double **x, const RingAtom &e)
+{
+  const double *xi = x[e.i], *xp = x[e.prev], *xn = x[e.next];
+  return 0.5 * (sqrt((xi[0] - xp[0]) * (xi[0] - xp[0]) + (xi[1] - xp[1]) * (xi[1] - xp[1])) +
+                sqrt((xn[0] - xi[0]) * (xn[0] - xi[0]) + (xn[1] - xi[1]) * (xn[1] - xi[1])));
+}
+
+/* ----------------------------------------------------------------------
+   'damp': per coarse cell the mean velocity of its wall particles weighted by their shares of
+   wall length (vsum: 3 per cell), the weights of the drag itself, so that its forces on a
+   cell sum to zero (a plain mean does only where every element has the same length: on an
+   irregular wall it pushed the whole tissue, micrograph27 drifted out of its box)
 ------------------------------------------------------------------------- */
 
 void FixPlantCellCoarse::cell_velocities()
@@ -346,10 +368,12 @@ void FixPlantCellCoarse::cell_velocities()
   const int n1 = fluid->cells().ncell() + 1;
   double **v = atom->v;
   vsum.assign(3 * n1, 0.0);
-  for (const RingAtom &e : ring) {
-    vsum[3 * e.c] += v[e.i][0];
-    vsum[3 * e.c + 1] += v[e.i][1];
-    vsum[3 * e.c + 2] += 1.0;
+  for (size_t k = 0; k < ring.size(); k++) {
+    const RingAtom &e = ring[k];
+    const double l = share[k];    // 0 for a particle whose ring neighbour is missing
+    vsum[3 * e.c] += l * v[e.i][0];
+    vsum[3 * e.c + 1] += l * v[e.i][1];
+    vsum[3 * e.c + 2] += l;
   }
   MPI_Allreduce(MPI_IN_PLACE, vsum.data(), 3 * n1, MPI_DOUBLE, MPI_SUM, world);
   for (int c = 1; c < n1; c++)
@@ -414,12 +438,18 @@ void FixPlantCellCoarse::post_force(int /*vflag*/)
   const bool transient = update->whichflag == 1;    // no drag in minimize
   const bool damping = damp > 0.0 && transient;
   const bool dragging = drag > 0.0 && transient;
+  double **x = atom->x, **f = atom->f, **v = atom->v;
+  if (damping || dragging) {    // each particle's share of wall length, once a step
+    share.assign(ring.size(), 0.0);
+    for (size_t k = 0; k < ring.size(); k++)
+      if (ring[k].prev >= 0 && ring[k].next >= 0) share[k] = wall_share(x, ring[k]);
+  }
   if (damping) cell_velocities();
   const PlantCellRegistry &cells = fluid->cells();
   const auto &g = cells.geometry();
   const auto &co = cells.coarse();
-  double **x = atom->x, **f = atom->f, **v = atom->v;
-  for (const RingAtom &e : ring) {
+  for (size_t k = 0; k < ring.size(); k++) {
+    const RingAtom &e = ring[k];
     const int i = e.i, jp = e.prev, jn = e.next, c = e.c;
     if (jp < 0 || jn < 0) {
       cells.report_failure(fmt::format("{}: wall atom {}'s ring neighbour {} of cell {} is not "
@@ -431,18 +461,15 @@ void FixPlantCellCoarse::post_force(int /*vflag*/)
     const double half = 0.5 * co.pressure[c] * g.z[c];
     f[i][0] += half * (x[jn][1] - x[jp][1]);
     f[i][1] += half * (x[jp][0] - x[jn][0]);
-    if (damping || dragging) {    // the particle's share of wall length: half its two elements
-      const double lp = sqrt((x[i][0] - x[jp][0]) * (x[i][0] - x[jp][0]) +
-                             (x[i][1] - x[jp][1]) * (x[i][1] - x[jp][1]));
-      const double ln = sqrt((x[jn][0] - x[i][0]) * (x[jn][0] - x[i][0]) +
-                             (x[jn][1] - x[i][1]) * (x[jn][1] - x[i][1]));
+    if (damping || dragging) {
+      const double l = share[k];
       if (damping) {    // relative to the cell's mean wall velocity
-        const double gam = damp * 0.5 * (lp + ln);
+        const double gam = damp * l;
         f[i][0] -= gam * (v[i][0] - vsum[3 * c]);
         f[i][1] -= gam * (v[i][1] - vsum[3 * c + 1]);
       }
       if (dragging) {    // on the particle's own velocity
-        const double gam = drag * 0.5 * (lp + ln);
+        const double gam = drag * l;
         f[i][0] -= gam * v[i][0];
         f[i][1] -= gam * v[i][1];
       }

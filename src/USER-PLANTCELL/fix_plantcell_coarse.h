@@ -60,6 +60,7 @@ class FixPlantCellCoarse : public Fix {
   class FixPlantCellFluid *fluid;
   class FixPlantCellOsmosis *osmosis;
   std::vector<double> density, gas, vsum;    // per cell: liquid density, gas fraction
+  std::vector<double> share;    // per ring atom: its share of wall length (damp, drag)
   std::vector<double> change;                 // per cell: carry_fluid_mass()'s change of share
   // an owned wall atom of a coarse cell and its ring neighbours (list_ring())
   struct RingAtom {
@@ -73,6 +74,7 @@ class FixPlantCellCoarse : public Fix {
   void claim_cells();
   void cell_pressures();
   void cell_velocities();
+  static double wall_share(double **x, const RingAtom &e);
   void carry_fluid_mass();
 };
 

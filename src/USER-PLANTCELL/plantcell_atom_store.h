@@ -10,7 +10,8 @@
    PLANTCELL_ATOM). One fix, one data-file section: LAMMPS 29Sep2021 cannot read two fix
    sections in a row. LAMMPS migrates the values with the atoms and keeps them in restart files.
      rmass                                   per-atom mass (if the atom style has none and a
-                                             fluid style asks; else fix PLANTCELL_MASS)
+                                             fluid style asks first; else fix PLANTCELL_MASS;
+                                             after read_restart: as the file has it)
      d_pc_rhostar d_pc_drhostar d_pc_visc    fluid: rho*, its rate, viscosity correction
      d2_pc_forcestate 6                      fluid: the state of the last force evaluation
      i2_pcwall_key 2, d2_pcwall_L0/Lt0 2     bond plantcell/wall: L0 and L'0 per bond

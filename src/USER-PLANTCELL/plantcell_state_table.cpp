@@ -19,7 +19,7 @@ const char *const PlantCellStateTable::HEADER[2] = {
     "state,X_nominal,time,P_T,P_mean,moisture,A,A_sd,D,D_sd,P,P_sd,R,R_sd,EL,EL_sd,C,C_sd,"
     "area_change_last10pct,leaks,intrusions,density_deviation,density_rms,steps,steady,window_dA,"
     "window_dP\n",
-    "state,X_nominal,cell,internal,radial,cx,cy,A,D,P,R,EL,C,fluid_mass,X,P_mean\n"};
+    "state,X_nominal,cell,internal,radial,cx,cy,A,D,P,R,EL,C,fluid_mass,X,P_mean,model\n"};
 
 PlantCellStateTable::~PlantCellStateTable()
 {
@@ -85,7 +85,9 @@ void PlantCellStateTable::write_state(const State &s, const PlantCellRegistry &c
     rows += fmt::format("{},{},{},{},{},{},{}", s.state, s.x, c, internal[c], radial[c], g.cx[c],
                         g.cy[c]);
     for (int k = 0; k < R::NQ; k++) rows += fmt::format(",{}", q[k]);
-    rows += fmt::format(",{},{}\n", cells.schedule().moisture[c], p_cell(c));
+    // the cell's fluid model: one mass (fix plantcell/coarse) or SPH particles
+    rows += fmt::format(",{},{},{}\n", cells.schedule().moisture[c], p_cell(c),
+                        cells.is_coarse(c) ? "coarse" : "sph");
   }
   write(CELLS, rows);
 }

@@ -37,11 +37,14 @@ def rows(path):
 
 
 def assert_same_table(got, ref, rel):
-    """Same rows (state by state), every number within rel; centroids (0 for the centre cell
+    """Same rows (state by state), every number within rel (the model the same word); centroids (0 for the centre cell
     up to round-off) within rel of the cell size (1e-4 m)."""
     assert [r["state"] for r in got] == [r["state"] for r in ref]
     for rg, rr in zip(got, ref):
         for key in rr:
+            if key == "model":                      # the cell's fluid model, a word
+                assert rg[key] == rr[key], (rr["state"], key)
+                continue
             floor = rel * 1e-4 if key in ("cx", "cy") else 1e-300
             # nan: the area change over the last 10 % of a state that ended before 90 % of N
             assert float(rg[key]) == pytest.approx(float(rr[key]), rel=rel, abs=floor,

@@ -60,6 +60,34 @@ def test_minimize_reaches_the_same_state(lmp):
     assert lmp.extract_global("ntimestep") < 200
 
 
+def test_damp_and_the_carried_fluid_conserve_momentum(lmp):
+    """An irregular ring (its particles displaced at random before the wall takes its rest
+    lengths: elements of unequal length) with random velocities of zero total momentum,
+    'damp' and 'inertia fluid' while osmosis fills it (each share moving with m_c): the total
+    momentum stays zero to round-off against the momenta of the particles (Newton's third law
+    and a mass exchange inside the cell). With damp relative to the plain mean velocity, or
+    heavier particles at the same velocity, it grew (micrograph27 drifted out of its box)."""
+    deck = cc.ring(24, osmosis=True) + f"""
+displace_atoms all random 2e-6 2e-6 0 4321 units box
+unfix coarse
+fix coarse all plantcell/coarse eos {cc.RHO0!r} {cc.K_EOS!r} damp 0.1 inertia fluid
+variable px atom mass*vx
+variable py atom mass*vy
+variable p atom mass*sqrt(vx*vx+vy*vy)
+compute p all reduce sum v_px v_py v_p
+variable m1 equal mass[1]
+thermo_style custom step c_p[1] c_p[2] c_p[3] v_m1
+""" + cc.dynamics()
+    pt.run_commands(lmp, deck + "run 0 post no\n"      # the masses, then their velocities
+                    "velocity all create 1e6 8765 mom yes rot no dist gaussian\n")
+    m_start = lmp.extract_variable("m1")
+    pt.run_commands(lmp, "run 3000 post no\n")
+    p = [lmp.extract_compute("p", 0, 1)[k] for k in range(3)]
+    assert lmp.extract_variable("m1") > 1.001 * m_start     # the shares moved
+    assert p[2] > 0.0
+    assert abs(p[0]) < 1e-12 * p[2] and abs(p[1]) < 1e-12 * p[2]
+
+
 def test_restart_keeps_the_masses(lmp, tmp_path):
     """Half way to the turgid state: the restarted run has the mass it was written with."""
     pt.run_commands(lmp, cc.ring(24, osmosis=True) + cc.dynamics() + "run 3000 post no\n"
@@ -77,6 +105,35 @@ run 0 post no
     finally:
         other.close()
     assert m_written > 1.01 * cc.closed_form(24)[2]     # partly filled, not the start value
+
+
+def test_restart_keeps_the_wall_masses_of_a_ring(lmp, tmp_path):
+    """A ring whose wall style came first (its per-atom masses a fix of their own, beside the
+    package's per-atom state): read_restart restores the bond style but not the fixes, which
+    the fluid fix then re-creates in the file's layout (read in another, every column shifts:
+    the walls' reference lengths L0 gave another energy, the masses were lost): the masses
+    are the deck's per-type mass, the wall's energy the one it was written with."""
+    pt.run_commands(lmp, cc.ring(24) + cc.dynamics() + "run 200 post no\n"
+                    "variable m1 equal mass[1]\nvariable e equal pe\n")
+    pe_written = lmp.extract_variable("e")
+    lmp.command(f"write_restart {tmp_path / 'w.restart'}")
+    assert lmp.extract_variable("m1") == w.M_WALL / 24
+    other = pt.new_lammps()
+    try:
+        pt.run_commands(other, f"read_restart {tmp_path / 'w.restart'}\n" + """
+fix fluid all plantcell/fluid fluid 2 wall 1 turgor 200e3 height 100e-6
+fix coarse all plantcell/coarse eos 1000.0 20e6
+variable m1 equal mass[1]
+variable m24 equal mass[24]
+variable e equal pe
+run 0 post no
+""")
+        assert other.extract_variable("m1") == w.M_WALL / 24
+        assert other.extract_variable("m24") == w.M_WALL / 24
+        assert other.extract_variable("e") == pytest.approx(pe_written, rel=1e-12)
+    finally:
+        other.close()
+    assert pe_written > 0.0                              # the wall is stretched
 
 
 def test_restart_keeps_the_fluid_in_the_wall_masses(lmp, tmp_path):
@@ -226,6 +283,21 @@ def test_group_must_be_all():
 def test_minimize_settings_are_checked(setting, message):
     pt.assert_fails(cc.ring(24) + setting + "minimize 0 1e-10 100 1000\n",
                     "Fix plantcell/coarse: minimize " + message)
+
+
+def test_the_shared_deck_takes_several_sph_cells(tmp_path):
+    """-var sph_cells "1 5" (two words, which LAMMPS' if cannot compare) reaches the builder:
+    40 steps of tissue7's first state, the per-cell table's model column sph for cells 1 and
+    5 and coarse for the five others."""
+    deck = ("variable name index t\nvariable rings index 1\nvariable nwall index 24\n"
+            "variable fluid index coarse\nvariable sph_cells index \"1 5\"\n"
+            "variable images index no\nvariable states index 1.0\nvariable nstates index 1\n"
+            "variable steps index 40\nvariable steady_tol index 0\n"
+            + (cs.ROOT / "examples" / "common" / "drying.in").read_text())
+    pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
+    rows = list(csv.DictReader(open(tmp_path / "t.csv.cells")))
+    assert {int(r["cell"]): r["model"] for r in rows} == \
+        {c: "sph" if c in (1, 5) else "coarse" for c in range(1, 8)}
 
 
 @pytest.mark.parametrize("method", ["dynamic", "quasistatic"])

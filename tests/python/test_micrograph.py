@@ -7,6 +7,7 @@ which cells touch; which cells the edge cuts. Then the builder's own rules (pect
 long, wall spacing, walls that do not overlap), LAMMPS reading and drying the tissue, and bad
 input."""
 
+import csv
 import math
 import pathlib
 
@@ -264,6 +265,22 @@ def test_lammps_dries_the_micrograph_tissue_200_steps(tmp_path, lmp, built):
     assert len(rows) == 2
     for r in rows:
         assert r["leaks"] == "0" and r["intrusions"] == "0"
+
+
+def test_the_shared_deck_runs_a_micrograph(tmp_path):
+    """examples/common/drying.in with -var micrograph: the image's file name (with '.' and
+    '-', no word LAMMPS' if can compare) reaches the builder and the deck's choices; 40 steps
+    of the first state: a row per cell, every cell coarse (the deck's fluid coarse)."""
+    deck = (f"variable name index m\nvariable micrograph index {IMAGE}\n"
+            f"variable micrograph_args index \"--pixel-size {PIXEL!r}\"\n"
+            "variable nwall index 48\nvariable fluid index coarse\nvariable images index no\n"
+            "variable states index 1.0\nvariable nstates index 1\nvariable steps index 40\n"
+            "variable steady_tol index 0\n"
+            + (ROOT / "examples" / "common" / "drying.in").read_text())
+    pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
+    rows = list(csv.DictReader(open(tmp_path / "m.csv.cells")))
+    ncell = micrograph.build_micrograph(IMAGE, PIXEL, n_wall=48, sph_cells=[]).ncell
+    assert len(rows) == ncell and {r["model"] for r in rows} == {"coarse"}
 
 
 # ------------------------------------------------------------------ the command line ---------
