@@ -148,6 +148,8 @@ void PlantCellHealth::check_motion(const PlantCellRegistry &cells)
   MPI_Allreduce(&fast, &all, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
   const double skin = neighbor->skin;
   const double step = sqrt(all.value) * update->dt;
+  if (update->ntimestep % BOUNDARY_EVERY == 0 && std::isfinite(step))
+    check_boundary(cells, 2.0 * BOUNDARY_EVERY * step, sqrt(all.value));    // twice the travel
   if (!(step > skin) || skin <= 0.0) return;
   tagint tag = (comm->me == all.rank && index >= 0) ? atom->tag[index] : 0;
   MPI_Allreduce(MPI_IN_PLACE, &tag, 1, MPI_LMP_TAGINT, MPI_MAX, world);
@@ -158,6 +160,64 @@ void PlantCellHealth::check_motion(const PlantCellRegistry &cells)
                                    "blowing up: {}",
                                    style, tag, step, update->ntimestep, skin, sqrt(all.value),
                                    cause));
+}
+
+/* ----------------------------------------------------------------------
+   an atom within `margin` of a fixed box face (boundary f), which LAMMPS loses when it
+   crosses it (then "Bond atoms missing" or "Lost atoms", no cause): stop first, naming a
+   drift of the whole tissue (its centre of mass at half the fastest atom's speed `vmax` or
+   more) or else a run blowing up, with its likely cause
+------------------------------------------------------------------------- */
+
+void PlantCellHealth::check_boundary(const PlantCellRegistry &cells, double margin, double vmax)
+{
+  double **x = atom->x, **v = atom->v;
+  const double *lo = domain->boxlo, *hi = domain->boxhi;
+  int near = 0;
+  tagint tag = 0;
+  double where[2] = {0.0, 0.0};
+  for (int i = 0; i < atom->nlocal && !near; i++)
+    for (int d = 0; d < domain->dimension && !near; d++)
+      for (int side = 0; side < 2 && !near; side++)
+        if (domain->boundary[d][side] == 1 &&
+            (side == 0 ? x[i][d] - lo[d] : hi[d] - x[i][d]) < margin) {
+          near = 1;
+          tag = atom->tag[i];
+          where[0] = d;
+          where[1] = side;
+        }
+  int any = 0;
+  MPI_Allreduce(&near, &any, 1, MPI_INT, MPI_MAX, world);
+  if (!any) return;
+  // the atom with the largest tag among those found (one per rank), and the total momentum
+  tagint first = 0;
+  MPI_Allreduce(&tag, &first, 1, MPI_LMP_TAGINT, MPI_MAX, world);
+  double found[2] = {tag == first && near ? where[0] : 0.0, tag == first && near ? where[1] : 0.0};
+  double face[2];
+  MPI_Allreduce(found, face, 2, MPI_DOUBLE, MPI_SUM, world);
+  double p[3] = {0.0, 0.0, 0.0};
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double m = atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]];
+    p[0] += m * v[i][0];
+    p[1] += m * v[i][1];
+    p[2] += m;
+  }
+  double all[3];
+  MPI_Allreduce(p, all, 3, MPI_DOUBLE, MPI_SUM, world);
+  const int d = (int) face[0];
+  const double vx = all[0] / all[2], vy = all[1] / all[2];
+  const bool drift = sqrt(vx * vx + vy * vy) >= 0.5 * vmax;
+  const std::string why = drift
+      ? std::string("a drift of the whole tissue: a force or mass exchange that does not "
+                    "conserve momentum; make the box larger or find what moves it")
+      : fmt::format("the fastest atom moves at {:.3g} m/s: the run is blowing up: {}", vmax,
+                    likely_cause(cells));    // collective
+  PlantCellUtils::stop(FLERR, lmp,
+                       fmt::format("{}: atom {} is within {:.3g} m of the box's fixed {} {} "
+                                   "face at step {}, where LAMMPS would lose it; the tissue's "
+                                   "centre of mass moves at ({:.3g}, {:.3g}) m/s: {}",
+                                   style, first, margin, face[1] > 0.5 ? "upper" : "lower",
+                                   "xyz"[d], update->ntimestep, vx, vy, why));
 }
 
 /* ----------------------------------------------------------------------

@@ -36,6 +36,10 @@ class PlantCellHealth : protected Pointers {
   // a particle that would move more than the neighbour skin in the next step: pairs would be
   // missed and particles lost (LAMMPS' "bond atoms missing"); stops with the likely cause
   void check_motion(const PlantCellRegistry &cells);
+  // every BOUNDARY_EVERY steps (from check_motion): an atom within twice the fastest atom's
+  // travel until the next check of a fixed box face stops the run, naming it
+  static constexpr int BOUNDARY_EVERY = 100;
+  void check_boundary(const PlantCellRegistry &cells, double margin, double vmax);
   // fluid particles outside their own cell's wall polygon (even-odd rule); collective
   int count_leaks(int ncell);
   // wall particles inside another cell's wall polygon; collective

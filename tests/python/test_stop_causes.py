@@ -3,7 +3,7 @@ and the message is in log.lammps when the screen output goes to a file.
 
 The 7-cell tissue (48 wall particles per cell unless stated) under `mpirun lmp`, one case per
 cause: a time step above the fluid's CFL bound, a turgor too high for the wall, a wall bond
-across two cells, a tissue too coarse for its pectin gap (cells start in contact), a
+across two cells, a tissue drifting out of its box, a tissue too coarse for its pectin gap (cells start in contact), a
 blown-up fluid density, and (one drying cell) a wall that blows up in the driest state.
 """
 
@@ -90,14 +90,28 @@ def test_wall_blows_up_in_the_driest_state(tmp_path, nprocs):
             "variable settle index 0.25\n"
             + (cs.ROOT / "examples" / "common" / "drying.in").read_text())
     log, _ = run_failing(tmp_path, nprocs, deck=deck)
-    # found by the motion check (a particle moving more than the skin) or, earlier, by pair
+    # found by the motion check (a particle moving more than the skin; or one that nears the
+    # box's fixed face first, not as fast as the tissue's centre of mass), or, earlier, by pair
     # plantcell/sph (a drying cell outgrowing the cutoff it started the state's run with: in
     # the state before, at X/X0 = 0.6, where dt is 0.96 x the wall's bound 8.37 ns): either way
     # the run is blowing up and the cause named is the time step against the wall's bound
     assert_stopped(log, "blowing up", "the time step 8e-09 ", "bound of the wall")
     first_error = next(line for line in log.splitlines() if line.startswith("ERROR"))
     assert ("Fix plantcell/fluid:" in first_error and "more than the neighbour skin" in first_error
+            or "Fix plantcell/fluid:" in first_error and "box's fixed" in first_error
             or "Pair plantcell/sph:" in first_error and "past the cutoff's" in first_error)
+
+
+@pytest.mark.parametrize("nprocs", NPROCS)
+def test_tissue_drifting_out_of_its_box(tmp_path, nprocs):
+    # the whole tissue moving at 50 m/s (0.15 um a step, within the skin): it reaches the box's
+    # fixed upper x face (127 um away) after some 850 steps, where LAMMPS would lose its atoms
+    # ("Bond atoms missing"); the run stops first, naming the face and the centre of mass's
+    # velocity (50 m/s: a drift of the whole tissue)
+    log, _ = run_failing(tmp_path, nprocs, extra="velocity all set 50.0 0.0 0.0\n")
+    assert_stopped(log, "Fix plantcell/fluid:", "of the box's fixed upper x face",
+                   "centre of mass moves at (50, ", "a drift of the whole tissue")
+    assert "Bond atoms" not in log and "Lost atoms" not in log
 
 
 def pectin_pair(n_wall=48):
