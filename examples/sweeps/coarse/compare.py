@@ -39,6 +39,12 @@ def level(variables):
         extra += ["the wall's mass alone"]    # the deck's auto: the fluid's inertia
     if variables.get("settle"):
         extra += [f"settle {variables['settle']}"]
+    if variables.get("steady_window"):
+        extra += [f"window {variables['steady_window']}"]
+    if variables.get("transition"):
+        extra += [f"ramp {variables['transition']}"]
+    if variables.get("coarse_damp"):
+        extra += [f"damp {variables['coarse_damp']}"]
     if variables.get("method") == "quasistatic":
         extra += [f"quasi-static, ftol {float(variables.get('min_ftol', 1e-8)):.0e}"]
     return name + (f", {', '.join(extra)}" if extra else "")
@@ -117,16 +123,19 @@ def main(argv=None):
         summary.append((ncell, c["level"], max(max(r[f"d{q}_pct"] for q in MEANS) for r in rows),
                         max(r["cell_APR_max_pct"] for r in rows),
                         max(r["cell_ELC_max_pct"] for r in rows),
-                        all(r["steady"] for r in rows), c["core_s"], ref["core_s"]))
+                        all(r["steady"] for r in rows), c["core_s"], ref["core_s"],
+                        rows[-1]["EL"], rows[-1]["EL_sph"]))
     if not table:
         ap.error(f"db: {args.db} holds no level with a full-SPH case to compare with")
     out = tables.write_csv(args.db.with_name(args.db.stem + "-compare.csv"), table)
     print("| tissue | level | internal-cell means (A, P, R, EL, C), all states | per cell: A, P, R "
-          "| per cell: EL, C | every state steady | core-s (SPH) | SPH / level |")
-    print("|---|---|---|---|---|---|---|---|")
-    for ncell, lev, dmean, dcell, dshape, steady, cost, cost_sph in summary:
+          "| per cell: EL, C | every state steady | EL/EL0 dried (SPH) | core-s (SPH) "
+          "| SPH / level |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for ncell, lev, dmean, dcell, dshape, steady, cost, cost_sph, el, el_sph in summary:
         print(f"| tissue{ncell} | {lev} | {dmean:.2f} % | {dcell:.2f} % | {dshape:.2f} % | "
-              f"{'yes' if steady else 'no'} | {cost:.1f} ({cost_sph:.1f}) | "
+              f"{'yes' if steady else 'no'} | {el:.4f} ({el_sph:.4f}) | "
+              f"{cost:.1f} ({cost_sph:.1f}) | "
               f"{cost_sph / cost:.1f}x |")
     print(f"wrote {out}", file=sys.stderr)
 
