@@ -173,28 +173,22 @@ void PlantCellHealth::check_boundary(const PlantCellRegistry &cells, double marg
 {
   double **x = atom->x, **v = atom->v;
   const double *lo = domain->boxlo, *hi = domain->boxhi;
-  int near = 0;
+  // this rank's first such atom and its face (2 d + side), then the one of the largest tag
   tagint tag = 0;
-  double where[2] = {0.0, 0.0};
-  for (int i = 0; i < atom->nlocal && !near; i++)
-    for (int d = 0; d < domain->dimension && !near; d++)
-      for (int side = 0; side < 2 && !near; side++)
+  int face = 0;
+  for (int i = 0; i < atom->nlocal && !tag; i++)
+    for (int d = 0; d < domain->dimension && !tag; d++)
+      for (int side = 0; side < 2 && !tag; side++)
         if (domain->boundary[d][side] == 1 &&
             (side == 0 ? x[i][d] - lo[d] : hi[d] - x[i][d]) < margin) {
-          near = 1;
           tag = atom->tag[i];
-          where[0] = d;
-          where[1] = side;
+          face = 2 * d + side;
         }
-  int any = 0;
-  MPI_Allreduce(&near, &any, 1, MPI_INT, MPI_MAX, world);
-  if (!any) return;
-  // the atom with the largest tag among those found (one per rank), and the total momentum
   tagint first = 0;
   MPI_Allreduce(&tag, &first, 1, MPI_LMP_TAGINT, MPI_MAX, world);
-  double found[2] = {tag == first && near ? where[0] : 0.0, tag == first && near ? where[1] : 0.0};
-  double face[2];
-  MPI_Allreduce(found, face, 2, MPI_DOUBLE, MPI_SUM, world);
+  if (first == 0) return;
+  int mine = (tag == first) ? face : 0, which = 0;
+  MPI_Allreduce(&mine, &which, 1, MPI_INT, MPI_SUM, world);
   double p[3] = {0.0, 0.0, 0.0};
   for (int i = 0; i < atom->nlocal; i++) {
     const double m = atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]];
@@ -204,7 +198,6 @@ void PlantCellHealth::check_boundary(const PlantCellRegistry &cells, double marg
   }
   double all[3];
   MPI_Allreduce(p, all, 3, MPI_DOUBLE, MPI_SUM, world);
-  const int d = (int) face[0];
   const double vx = all[0] / all[2], vy = all[1] / all[2];
   const bool drift = sqrt(vx * vx + vy * vy) >= 0.5 * vmax;
   const std::string why = drift
@@ -216,8 +209,8 @@ void PlantCellHealth::check_boundary(const PlantCellRegistry &cells, double marg
                        fmt::format("{}: atom {} is within {:.3g} m of the box's fixed {} {} "
                                    "face at step {}, where LAMMPS would lose it; the tissue's "
                                    "centre of mass moves at ({:.3g}, {:.3g}) m/s: {}",
-                                   style, first, margin, face[1] > 0.5 ? "upper" : "lower",
-                                   "xyz"[d], update->ntimestep, vx, vy, why));
+                                   style, first, margin, which % 2 ? "upper" : "lower",
+                                   "xyz"[which / 2], update->ntimestep, vx, vy, why));
 }
 
 /* ----------------------------------------------------------------------

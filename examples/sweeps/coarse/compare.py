@@ -17,6 +17,7 @@ import csv
 import pathlib
 import sys
 
+from plantcell import tissue
 from plantcell.sweep import tables
 
 MEANS = ("A", "P", "R", "EL", "C")
@@ -37,14 +38,10 @@ def level(variables):
         extra += [f"drag {variables['coarse_drag']}"]
     if variables.get("coarse_inertia") == "none" and cells in ("none", ""):
         extra += ["the wall's mass alone"]    # the deck's auto: the fluid's inertia
-    if variables.get("settle"):
-        extra += [f"settle {variables['settle']}"]
-    if variables.get("steady_window"):
-        extra += [f"window {variables['steady_window']}"]
-    if variables.get("transition"):
-        extra += [f"ramp {variables['transition']}"]
-    if variables.get("coarse_damp"):
-        extra += [f"damp {variables['coarse_damp']}"]
+    for key, label in (("settle", "settle"), ("steady_window", "window"), ("transition", "ramp"),
+                       ("coarse_damp", "damp")):    # the schedule's settings a case sets
+        if variables.get(key):
+            extra += [f"{label} {variables[key]}"]
     if variables.get("method") == "quasistatic":
         extra += [f"quasi-static, ftol {float(variables.get('min_ftol', 1e-8)):.0e}"]
     return name + (f", {', '.join(extra)}" if extra else "")
@@ -112,7 +109,7 @@ def main(argv=None):
             ap.error(f"db: {c['level']} (rings {c['key']}) has {len(c['states'])} states, its "
                      f"SPH reference {len(ref['states'])}: compare runs of the same schedule")
         rows = compare(c, ref)
-        ncell = {1: 7, 2: 19, 3: 37}.get(int(c["vars"].get("rings", 0)), "?")
+        ncell = tissue.cell_count(int(c["vars"]["rings"]))
         for r in rows:
             table.append({"cells": ncell, "level": c["level"], **r,
                           "core_s": round(c["core_s"], 1), "core_s_sph": round(ref["core_s"], 1)})

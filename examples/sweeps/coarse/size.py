@@ -3,8 +3,8 @@
 
     python3 examples/sweeps/coarse/size.py examples/sweeps/coarse/size.sqlite
 
-For every completed case: level (fluid), cells, drag, the steps of each state and in all, core-seconds, and
-core-microseconds per cell-step and core-milliseconds per cell for the five states; the
+For every completed case: level (fluid), cells, drag, the steps of each state and in all,
+core-seconds, core-microseconds per cell-step and core-milliseconds per cell for the five states; the
 internal-cell means at the last state (A/A0, P/P0, R/R0) and, for a case with the drag, the
 largest relative difference of the means over the states from the same tissue without it (A,
 P, R; and EL, C). Writes
