@@ -358,12 +358,17 @@ void FixPlantCellFluid::end_of_step()
 }
 
 /* ----------------------------------------------------------------------
-   fix plantcell/drying changed the wall mass: with 'dt auto', the step follows at once
+   fix plantcell/drying or plantcell/coarse changed the wall masses of the owned atoms: with
+   'dt auto', the step follows at once. The bound takes each element's lighter end, ghosts
+   included, so the ghosts get the new masses first (else, at 2 ranks, an element across the
+   ranks' border kept the old mass: the fluid's share reached dt only at the next change)
 ------------------------------------------------------------------------- */
 
 void FixPlantCellFluid::wall_mass_changed()
 {
-  if (time_step) time_step->adjust(bounds(), "the wall mass changed");
+  if (!time_step) return;
+  PlantCellCompat::forward_comm(comm, this);    // the masses (and rho*, as in pre_force)
+  time_step->adjust(bounds(), "the wall mass changed");
 }
 
 /* ---------------------------------------------------------------------- */

@@ -81,7 +81,7 @@ class FixPlantCellFluid : public Fix, protected PlantCellFluidSettings {
   double density_deviation() const { return max_deviation; }
   int ncell_grow();    // grow the registry to the largest molecule ID; returns the count
   struct PlantCellStability::Bounds bounds();    // time-step bounds now (collective)
-  void wall_mass_changed();    // fix plantcell/drying scaled the wall masses (collective)
+  void wall_mass_changed();    // the wall masses changed (drying, coarse): dt auto (collective)
   // simulated time since the first run's setup: the sum of the steps' dt (with 'dt auto' dt
   // changes; LAMMPS 29Sep2021 keeps no elapsed time in restart files), continued by restarts
   double elapsed_time() const { return elapsed; }

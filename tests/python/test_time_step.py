@@ -69,19 +69,17 @@ def test_fixed_dt_is_left_alone(tmp_path):
         lmp.close()
 
 
-def coarse_tissue7(tmp_path, dt):
+def coarse_tissue7(tmp_path, dt, nprocs=1, **variables):
     """tissue7 of coarse cells at 24 wall particles per cell with the contact against wall
     segments, dried 1.0 -> 0.8 by the shared deck (examples/common/drying.in) at 'dt'
     (0: dt auto 0.7), the wall's mass alone (coarse_inertia none: the bound of the wall's own
-    mass, which the fluid's inertia would raise 3.3x). Returns (completed, log text)."""
-    deck = ("variable name index tissue7\nvariable rings index 1\nvariable nwall index 24\n"
-            "variable fluid index coarse\nvariable contact index segment\n"
-            "variable coarse_inertia index none\n"
-            f"variable dt index {dt!r}\nvariable images index no\n"
-            "variable states index \"1.0 0.8\"\nvariable nstates index 2\n"
-            + (cs.ROOT / "examples" / "common" / "drying.in").read_text())
+    mass, which the fluid's inertia would raise 3.3x), other deck variables as given. Returns
+    (completed, log text)."""
+    deck = pt.shared_deck(**{"name": "tissue7", "rings": 1, "nwall": 24, "fluid": "coarse",
+                             "contact": "segment", "coarse_inertia": "none", "dt": dt,
+                             "images": "no", "states": "1.0 0.8", "nstates": 2, **variables})
     try:
-        pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
+        pt.run_deck_mpi(deck, tmp_path, nprocs, dump=None)
         completed = True
     except RuntimeError:
         completed = False
@@ -111,3 +109,29 @@ def test_cell_contacts_enter_the_wall_bound(tmp_path):
     completed, log = coarse_tissue7(tmp_path / "without", without)
     assert not completed
     assert "exceeds the" in log and "bound of the wall" in log
+
+
+@pytest.mark.parametrize("nprocs", [1, 2])
+def test_the_fluids_inertia_enters_the_first_step(tmp_path, nprocs):
+    """coarse_inertia fluid: each wall particle carries 1/n of its cell's fluid, m_c = rho0 A
+    Z0 (the built hexagon's area, Z = Z0 fresh), so the wall bound at the first step is
+    sqrt((m + m_c / n) / (k + k_c / 2)) (the bound above, by hand) at 1 rank and at 2, where
+    the elements across the ranks' border once kept the wall's mass alone in their ghost end
+    until the next change of the fluid's share (step 17)."""
+    n = 24
+    side = tissue.hexagon_side(150e-6)
+    l0 = 6 * side / n
+    m = 0.1 * P["pc_rho0"] * math.pi * 150e-6 ** 2 / 4 * P["pc_Z0"] / n
+    m_share = P["pc_rho0"] * 1.5 * math.sqrt(3) * side ** 2 * P["pc_Z0"] / n
+    k = (4 * P["pc_G"] * P["pc_Z0"] * P["pc_T0"] + P["pc_k_wc_L"]) / l0
+    l0_ref = 6 * side / 96
+    f0, r0, s = P["pc_f0_c"] * l0 / l0_ref, 0.5 * P["pc_T_p"], 1.1
+    k_c = f0 * s ** 2 * (9 * s ** 8 - 5 * s ** 4) / r0 ** 2
+    bound = math.sqrt((m + m_share) / (k + k_c / 2))
+    completed, log = coarse_tissue7(tmp_path, 0, nprocs, coarse_inertia="fluid", states="1.0",
+                                    nstates=1, steps=40, steady_tol=0)
+    assert completed
+    at_setup = re.findall(r"dt auto: step 0: dt \S+ -> ([0-9.e+-]+) = 0.7 x the wall .* bound "
+                          r"([0-9.e+-]+) ", log)
+    assert float(at_setup[-1][1]) == pytest.approx(bound, rel=2e-3)     # the log's 4 digits
+    assert float(at_setup[-1][0]) == pytest.approx(0.7 * bound, rel=2e-3)
