@@ -289,11 +289,8 @@ def test_the_shared_deck_takes_several_sph_cells(tmp_path):
     """-var sph_cells "1 5" (two words, which LAMMPS' if cannot compare) reaches the builder:
     40 steps of tissue7's first state, the per-cell table's model column sph for cells 1 and
     5 and coarse for the five others."""
-    deck = ("variable name index t\nvariable rings index 1\nvariable nwall index 24\n"
-            "variable fluid index coarse\nvariable sph_cells index \"1 5\"\n"
-            "variable images index no\nvariable states index 1.0\nvariable nstates index 1\n"
-            "variable steps index 40\nvariable steady_tol index 0\n"
-            + (cs.ROOT / "examples" / "common" / "drying.in").read_text())
+    deck = pt.shared_deck(name="t", rings=1, nwall=24, fluid="coarse", sph_cells="1 5",
+                          images="no", states="1.0", nstates=1, steps=40, steady_tol=0)
     pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
     rows = list(csv.DictReader(open(tmp_path / "t.csv.cells")))
     assert {int(r["cell"]): r["model"] for r in rows} == \
@@ -308,10 +305,8 @@ def test_coarse_cell_dries_to_the_closed_form(tmp_path, method):
     closed form of ``plantcell.predict`` (hoop balance of eqns 2, 3, 8 and 18 at the run's fresh
     stretch, k_wc,L of the parameter file). The SPH cell at 24 holds a fresh stretch 1.3 % below
     the closed form's (the wall-fluid gap); the coarse cell has no gap."""
-    deck = ("variable name index cell\nvariable rings index 0\nvariable nwall index 24\n"
-            f"variable fluid index coarse\nvariable method index {method}\n"
-            "variable images index no\nvariable min_ftol index 1e-7\n"
-            + (cs.ROOT / "examples" / "common" / "drying.in").read_text())
+    deck = pt.shared_deck(name="cell", rings=0, nwall=24, fluid="coarse", method=method,
+                          images="no", min_ftol="1e-7")
     pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
     rows = list(csv.DictReader(open(tmp_path / "cell.csv")))
     fresh = [r for r in csv.DictReader(open(tmp_path / "cell.csv.cells")) if r["state"] == "1"]
@@ -327,15 +322,12 @@ def test_coarse_cell_dries_to_the_closed_form(tmp_path, method):
         assert sum(int(r["steps"]) for r in rows) < 2000     # iterations; the dynamics: 40,000+
 
 
-def drained_cell(tmp_path, extra="", after=""):
+def drained_cell(tmp_path, after="", **extra):
     """One coarse cell of 48 wall particles drained 1.0 -> 0.8 by the shared deck ('water
-    mass', 'floor none'), deck variables `extra` before and commands `after` it, 1 rank; the
+    mass', 'floor none'), deck variables `extra` and commands `after` it, 1 rank; the
     per-state rows."""
-    deck = ("variable name index cell\nvariable rings index 0\nvariable nwall index 48\n"
-            "variable fluid index coarse\nvariable water index mass\nvariable floor index none\n"
-            "variable states index \"1.0 0.8\"\nvariable nstates index 2\n"
-            "variable images index no\n" + extra
-            + (cs.ROOT / "examples" / "common" / "drying.in").read_text() + after)
+    deck = pt.shared_deck(after, name="cell", rings=0, nwall=48, fluid="coarse", water="mass",
+                          floor="none", states="1.0 0.8", nstates=2, images="no", **extra)
     pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
     return list(csv.DictReader(open(tmp_path / "cell.csv")))
 
@@ -364,8 +356,7 @@ def test_cavitated_cell_keeps_its_shape_and_loses_its_water(tmp_path):
     perimeter of the hoop balance (eqns 2, 3, 8, 18; plantcell.predict) under -P_cav; the
     volume it does not fill with water is gas (the fix's fourth column)."""
     p_cav, x = 2000.0, 0.8
-    rows = drained_cell(tmp_path, extra=f"variable bending index plate\n"
-                        f"variable cavitation index {p_cav!r}\n",
+    rows = drained_cell(tmp_path, bending="plate", cavitation=p_cav,
                         after="variable gas equal f_coarse[1][4]\nprint \"gas fraction ${gas}\"\n")
     fresh = [r for r in csv.DictReader(open(tmp_path / "cell.csv.cells")) if r["state"] == "1"]
     lam_t = float(fresh[0]["P"]) / (6.0 * tissue.hexagon_side(150e-6))

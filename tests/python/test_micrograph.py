@@ -271,12 +271,9 @@ def test_the_shared_deck_runs_a_micrograph(tmp_path):
     """examples/common/drying.in with -var micrograph: the image's file name (with '.' and
     '-', no word LAMMPS' if can compare) reaches the builder and the deck's choices; 40 steps
     of the first state: a row per cell, every cell coarse (the deck's fluid coarse)."""
-    deck = (f"variable name index m\nvariable micrograph index {IMAGE}\n"
-            f"variable micrograph_args index \"--pixel-size {PIXEL!r}\"\n"
-            "variable nwall index 48\nvariable fluid index coarse\nvariable images index no\n"
-            "variable states index 1.0\nvariable nstates index 1\nvariable steps index 40\n"
-            "variable steady_tol index 0\n"
-            + (ROOT / "examples" / "common" / "drying.in").read_text())
+    deck = pt.shared_deck(name="m", micrograph=IMAGE, micrograph_args=f"--pixel-size {PIXEL!r}",
+                          nwall=48, fluid="coarse", images="no", states="1.0", nstates=1,
+                          steps=40, steady_tol=0)
     pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
     rows = list(csv.DictReader(open(tmp_path / "m.csv.cells")))
     ncell = micrograph.build_micrograph(IMAGE, PIXEL, n_wall=48, sph_cells=[]).ncell

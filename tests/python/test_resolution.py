@@ -18,7 +18,6 @@ import pytest
 
 from plantcell import params, predict
 from plantcell import testing as pt
-from plantcell.scenes import cell as cs
 
 # N: (dt, steps per state)
 CASES = {24: (8e-9, 30000), 48: (4e-9, 60000)}
@@ -27,13 +26,10 @@ TOL = 5e-3      # on P/P0 against the closed form: the issue's 0.5 %
 
 def dried_cell(tmp_path, n_wall, formulation="length"):
     dt, steps = CASES[n_wall]
-    deck = (f"variable name index cell\nvariable rings index 0\nvariable nwall index {n_wall}\n"
-            f"variable dt index {dt!r}\nvariable steps index {steps}\n"
-            "variable states index \"1.0 0.3\"\nvariable nstates index 2\n"
-            f"variable images index no\nvariable formulation index {formulation}\n"
-            # states of fixed length, each settling a quarter (as measured in the Howto)
-            "variable steady_tol index 0\nvariable settle index 0.25\n"
-            + (cs.ROOT / "examples" / "common" / "drying.in").read_text())
+    # states of fixed length, each settling a quarter (as measured in the Howto)
+    deck = pt.shared_deck(name="cell", rings=0, nwall=n_wall, dt=dt, steps=steps,
+                          states="1.0 0.3", nstates=2, images="no", formulation=formulation,
+                          steady_tol=0, settle=0.25)
     wd = tmp_path / f"n{n_wall}-{formulation}"
     pt.run_deck_mpi(deck, wd, 1, dump=None)
     return list(csv.DictReader(open(wd / "cell.csv")))

@@ -84,11 +84,8 @@ def test_wall_blows_up_in_the_driest_state(tmp_path, nprocs):
     # one 24-particle cell, Table 1's k_wc per element: dt = 8 ns is below the wall bound of
     # the fresh wall (13.2 ns) but above that of the wall at X/X0 = 0.4 (its mass x 0.4):
     # 7.24 ns. Without the motion check, a wall particle leaves the box ("Bond atoms missing")
-    deck = ("variable name index cell\nvariable rings index 0\nvariable nwall index 24\n"
-            "variable dt index 8e-9\nvariable steps index 30000\nvariable images index no\n"
-            "variable formulation index paper\nvariable steady_tol index 0\n"
-            "variable settle index 0.25\n"
-            + (cs.ROOT / "examples" / "common" / "drying.in").read_text())
+    deck = pt.shared_deck(name="cell", rings=0, nwall=24, dt=8e-9, steps=30000, images="no",
+                          formulation="paper", steady_tol=0, settle=0.25)
     log, _ = run_failing(tmp_path, nprocs, deck=deck)
     # found by the motion check (a particle moving more than the skin; or one that nears the
     # box's fixed face first, not as fast as the tissue's centre of mass), or, earlier, by pair

@@ -315,6 +315,18 @@ def test_help():
     assert out.returncode == 0 and "--workers N" in out.stdout and "--timeout S" in out.stdout
 
 
+def test_a_decks_commands_leave_out_comments_not_quoted_text():
+    text = ('print "a # b"   # a note\n\n  # a comment line\nvariable  s  string \'x#y\'#z\n'
+            'print """\n  keep # this\n"""  # but not this\nrun 10#0\n')
+    assert sweep.spec.commands(text) == ('print "a # b"\nvariable s string \'x#y\'\nprint """\n'
+                                         '  keep # this\n"""\nrun 10\n')
+    # as LAMMPS reads them: a comment ends with its command, continuation lines included
+    assert sweep.spec.commands("print a # note &\nrun 10\n") == "print a\n"
+    assert sweep.spec.commands('print "x &\n# y"\n') == 'print "x # y"\n'
+    # blanks inside quotes are the command's own
+    assert sweep.spec.commands('print "a  b"\n') != sweep.spec.commands('print "a b"\n')
+
+
 def test_includes_relative_to_the_deck_and_case_identity(tmp_path):
     common = tmp_path / "decks" / "common" / "setup.in"
     common.parent.mkdir(parents=True)
@@ -328,6 +340,12 @@ def test_includes_relative_to_the_deck_and_case_identity(tmp_path):
     path.write_text("deck = '../decks/lj/in.lj'\nresults = 'lj.csv'\n[grid]\nn = [2]\n")
     first = sweep.load_sweep(path).cases[0].case_id
     assert run(path)["completed"] == 1
+    # comments and spacing are not part of a case's identity: the finished case is reused
+    deck.write_text(deck.read_text().replace("# relative to this deck's folder", "#  its folder")
+                    + "\n# a note on the deck\n")
+    common.write_text("# setup\n" + common.read_text().replace("variable", "variable  ", 1))
+    assert sweep.load_sweep(path).cases[0].case_id == first
+    assert run(path) == {"run": 0, "reused": 1, "completed": 0, "stopped": 0}
     common.write_text(common.read_text().replace("87287", "12345"))
     assert sweep.load_sweep(path).cases[0].case_id != first          # an include is part of the deck
     assert run(path) == {"run": 1, "reused": 0, "completed": 1, "stopped": 0}

@@ -343,6 +343,17 @@ def lmp_executable():
     return exe
 
 
+def shared_deck(after="", **variables):
+    """The shared drying deck (``examples/common/drying.in``) as a deck's text: the keyword
+    arguments first, each as ``variable NAME index VALUE`` (floats with all their digits, a
+    value with blanks in double quotes), then the deck, then the commands ``after``."""
+    def word(value):
+        text = repr(float(value)) if isinstance(value, float) else str(value)
+        return f'"{text}"' if any(c.isspace() for c in text) else text
+    head = "".join(f"variable {name} index {word(value)}\n" for name, value in variables.items())
+    return head + (source_root() / "examples" / "common" / "drying.in").read_text() + after
+
+
 def run_deck_mpi(deck_text, workdir, nprocs, dump="final.dump"):
     """Run a deck with ``mpirun -np nprocs lmp`` in ``workdir`` and read its dump.
 

@@ -70,12 +70,8 @@ def drying_deck(water="turgor", steps=6000, dt=4e-9, nwall=48, contact="particle
     """The 7-cell tissue (``nwall`` wall particles per cell, cell-cell ``contact``) dried
     1.0 -> 0.6 by examples/common/drying.in, no pictures; writes t7.csv, t7.csv.cells and
     t7.dump."""
-    deck = (ROOT / "examples" / "common" / "drying.in").read_text()
-    return (f"variable name index t7\nvariable rings index 1\nvariable nwall index {nwall}\n"
-            f"variable dt index {dt!r}\nvariable steps index {steps}\n"
-            "variable states index \"1.0 0.6\"\nvariable nstates index 2\n"
-            f"variable images index no\nvariable water index {water}\n"
-            f"variable contact index {contact}\n" + deck)
+    return pt.shared_deck(name="t7", rings=1, nwall=nwall, dt=dt, steps=steps, states="1.0 0.6",
+                          nstates=2, images="no", water=water, contact=contact)
 
 
 def run_cell(lmp, data, steps, dt, extra_vars=None):

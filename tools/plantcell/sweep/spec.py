@@ -93,6 +93,61 @@ class Sweep:
     mpirun: tuple = ("mpirun", "--bind-to", "none")
 
 
+def _logical_lines(text):
+    """The deck's commands as LAMMPS reads them (Input::file): a line whose last printable
+    character is ``&`` is joined to the next one (the ``&`` dropped), and lines are joined, with
+    their newlines, while the text holds an odd number of triple quotes."""
+    buf = ""
+    for line in text.splitlines():
+        buf += line
+        if buf.rstrip().endswith("&"):
+            buf = buf.rstrip()[:-1]
+            continue
+        if buf.count('"""') % 2:
+            buf += "\n"
+            continue
+        yield buf
+        buf = ""
+    if buf:
+        yield buf
+
+
+def commands(text):
+    """A deck's LAMMPS commands: each command without its comment, quoted text verbatim and
+    the blanks between words as one space; blank commands left out.
+
+    A ``#`` outside single, double or triple quotes starts a comment, which ends with the
+    command (its continuation lines included), as LAMMPS reads it; so what the commands do is
+    unchanged by an edit of the comments or of the spacing, and so is a case's identity
+    (:func:`resolve_includes`).
+    """
+    out = []
+    for line in _logical_lines(text):
+        kept, quote, k, blank = [], None, 0, False
+        while k < len(line):
+            if quote is None and line[k] == "#":
+                break
+            if quote is None and line[k] in " \t\n\v\f\r":
+                blank = True
+                k += 1
+                continue
+            if blank and kept:
+                kept.append(" ")
+            blank = False
+            for q in ('"""', '"', "'"):
+                if line.startswith(q, k) and quote in (None, q):
+                    quote = None if quote == q else q
+                    kept.append(q)
+                    k += len(q)
+                    break
+            else:
+                kept.append(line[k])
+                k += 1
+        if kept:
+            out.append("".join(kept))
+    return "\n".join(out) + "\n"
+
+
 def resolve_includes(deck):
     """The deck's text with relative ``include`` paths made absolute, and its hash.
 
@@ -103,16 +158,18 @@ def resolve_includes(deck):
     Returns
     -------
     (text, sha256) : tuple of str
-        The hash covers the deck and the files so included.
+        The hash covers the commands (:func:`commands`: not the comments) of the deck and of
+        the files so included.
     """
-    digest = hashlib.sha256(deck.read_bytes())
+    text = deck.read_text()
+    digest = hashlib.sha256(commands(text).encode())
     lines = []
-    for line in deck.read_text().splitlines():
+    for line in text.splitlines():
         m = INCLUDE.match(line)
         if m and not pathlib.Path(m.group(2)).is_absolute() and (deck.parent / m.group(2)).is_file():
             target = (deck.parent / m.group(2)).resolve()
             line = f"{m.group(1)}{target}{m.group(3)}"
-            digest.update(target.read_bytes())
+            digest.update(commands(target.read_text()).encode())
         lines.append(line)
     return "\n".join(lines) + "\n", digest.hexdigest()
 
