@@ -22,6 +22,8 @@ case "$mode" in
   *) echo "usage: $0 [quick|full] [ranks] [name ...]" >&2; exit 2 ;;
 esac
 py=${PLANTCELL_PYTHON:-python3}
+# empty a results folder for a new run, keeping its .gitignore (the large per-cell tables)
+fresh_results() { mkdir -p "$1" && find "$1" -mindepth 1 ! -name .gitignore -delete; }
 scratch=${PLANTCELL_BUILD:-$here/../build}/examples-${VARIANT:+$VARIANT-}$mode-$ranks
 for n in "${names[@]}"; do
   if [ -n "${VARIANT:-}" ] && { [ "$n" = single-cell ] || [ -f "$here/$n/in.$n" ]; }; then
@@ -41,7 +43,7 @@ for n in "${names[@]}"; do
       continue
     fi
     out=$here/$n/results-$mode-${ranks}ranks
-    mkdir -p "$out" && find "$out" -mindepth 1 ! -name .gitignore -delete    # a .gitignore (large tables) stays
+    fresh_results "$out"
     cp "$scratch/$n/log.lammps" "$out/"
     echo "$n: $((SECONDS - t0)) s, log in $out"
     continue
@@ -56,7 +58,7 @@ for n in "${names[@]}"; do
       continue
     fi
     out=$here/$n/results-${ranks}ranks
-    mkdir -p "$out" && find "$out" -mindepth 1 ! -name .gitignore -delete    # a .gitignore (large tables) stays
+    fresh_results "$out"
     cp "$scratch/$n/log.lammps" "$out/"
     echo "$n: $((SECONDS - t0)) s, log in $out"
     continue
@@ -80,7 +82,7 @@ for n in "${names[@]}"; do
    && "$py" -m plantcell.wrinkle "$n.dump" --cells "$n.csv.cells" --png walls.png \
         --moisture-png moisture.png > wrinkle.txt)
   out=$here/$n/results-${VARIANT:+$VARIANT-}$mode-${ranks}ranks
-  mkdir -p "$out" && find "$out" -mindepth 1 ! -name .gitignore -delete    # a .gitignore (large tables) stays
+  fresh_results "$out"
   cp "$scratch/$n/log.lammps" "$scratch/$n/$n.csv" "$scratch/$n/$n.csv.cells" \
      "$scratch/$n/predict.txt" "$scratch/$n/wrinkle.txt" "$out/"
   echo "$n: $((SECONDS - t0)) s, results in $out"

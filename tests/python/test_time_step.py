@@ -86,19 +86,30 @@ def coarse_tissue7(tmp_path, dt, nprocs=1, **variables):
     return completed, (tmp_path / "log.lammps").read_text()
 
 
+def tissue7_wall(fluid_share=False):
+    """By hand, for coarse_tissue7's walls (24 particles a cell, segment contact): the particle
+    mass m (the wall's, plus 1/n of the cell's fluid m_c = rho0 A Z0 of the built hexagon with
+    fluid_share), the element's stiffness k and the contact's slope k_c = f0 s^2 (9 s^8 - 5
+    s^4) / r0^2 at s = 1.1 (f0 = f0_c L0 / L0_ref, r0 = T_p / 2)."""
+    n, side = 24, tissue.hexagon_side(150e-6)
+    l0 = 6 * side / n
+    m = 0.1 * P["pc_rho0"] * math.pi * 150e-6 ** 2 / 4 * P["pc_Z0"] / n
+    if fluid_share:
+        m += P["pc_rho0"] * 1.5 * math.sqrt(3) * side ** 2 * P["pc_Z0"] / n
+    k = (4 * P["pc_G"] * P["pc_Z0"] * P["pc_T0"] + P["pc_k_wc_L"]) / l0
+    l0_ref = 6 * side / 96      # the parameter file's per-element values
+    f0, r0, s = P["pc_f0_c"] * l0 / l0_ref, 0.5 * P["pc_T_p"], 1.1
+    k_c = f0 * s ** 2 * (9 * s ** 8 - 5 * s ** 4) / r0 ** 2
+    return m, k, k_c
+
+
 def test_cell_contacts_enter_the_wall_bound(tmp_path):
     """Between cells the wall's bound takes the contact's slope too: the 24-particle coarse
     tissue7 (segment contact, f0 = f0_c L0 / L0_ref, r0 = T_p / 2) gets
     sqrt(m / (k + k_c / 2)), k_c = f0 s^2 (9 s^8 - 5 s^4) / r0^2 at s = 1.1, by hand; 'dt auto
     0.7' of it dries the tissue, while 0.7 x the bound without the contact (the rule before
     it) blows up in the first state's inflation, and the stop names the wall bound."""
-    n = 24
-    l0 = 6 * tissue.hexagon_side(150e-6) / n
-    m = 0.1 * P["pc_rho0"] * math.pi * 150e-6 ** 2 / 4 * P["pc_Z0"] / n
-    k = (4 * P["pc_G"] * P["pc_Z0"] * P["pc_T0"] + P["pc_k_wc_L"]) / l0
-    l0_ref = 6 * tissue.hexagon_side(150e-6) / 96      # the parameter file's per-element values
-    f0, r0, s = P["pc_f0_c"] * l0 / l0_ref, 0.5 * P["pc_T_p"], 1.1
-    k_c = f0 * s ** 2 * (9 * s ** 8 - 5 * s ** 4) / r0 ** 2
+    m, k, k_c = tissue7_wall()
     bound = math.sqrt(m / (k + k_c / 2))
     completed, log = coarse_tissue7(tmp_path / "auto", 0)
     assert completed
@@ -118,16 +129,8 @@ def test_the_fluids_inertia_enters_the_first_step(tmp_path, nprocs):
     sqrt((m + m_c / n) / (k + k_c / 2)) (the bound above, by hand) at 1 rank and at 2, where
     the elements across the ranks' border once kept the wall's mass alone in their ghost end
     until the next change of the fluid's share (step 17)."""
-    n = 24
-    side = tissue.hexagon_side(150e-6)
-    l0 = 6 * side / n
-    m = 0.1 * P["pc_rho0"] * math.pi * 150e-6 ** 2 / 4 * P["pc_Z0"] / n
-    m_share = P["pc_rho0"] * 1.5 * math.sqrt(3) * side ** 2 * P["pc_Z0"] / n
-    k = (4 * P["pc_G"] * P["pc_Z0"] * P["pc_T0"] + P["pc_k_wc_L"]) / l0
-    l0_ref = 6 * side / 96
-    f0, r0, s = P["pc_f0_c"] * l0 / l0_ref, 0.5 * P["pc_T_p"], 1.1
-    k_c = f0 * s ** 2 * (9 * s ** 8 - 5 * s ** 4) / r0 ** 2
-    bound = math.sqrt((m + m_share) / (k + k_c / 2))
+    m, k, k_c = tissue7_wall(fluid_share=True)
+    bound = math.sqrt(m / (k + k_c / 2))
     completed, log = coarse_tissue7(tmp_path, 0, nprocs, coarse_inertia="fluid", states="1.0",
                                     nstates=1, steps=40, steady_tol=0)
     assert completed
