@@ -177,13 +177,14 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
     }
 
     // eqn (7): dU/dphi = k_b tan(dphi/2); |F| on an end particle = k_b tan(dphi/2) / L
-    const double tan_half = num / den;
-    const double dudphi = k_b[type] * tan_half;
-    f1[0] = dudphi * ay / asq;
-    f1[1] = -dudphi * ax / asq;
+    // (one division: ca = dU/dphi / |a|^2, cb = dU/dphi / |b|^2)
+    const double w = k_b[type] * num / (den * asq * bsq);
+    const double ca = w * bsq, cb = w * asq;
+    f1[0] = ca * ay;
+    f1[1] = -ca * ax;
     f1[2] = 0.0;
-    f3[0] = dudphi * by / bsq;
-    f3[1] = -dudphi * bx / bsq;
+    f3[0] = cb * by;
+    f3[1] = -cb * bx;
     f3[2] = 0.0;
 
     if (newton_bond || i1 < nlocal) {
@@ -200,7 +201,7 @@ void AnglePlantCellBend::compute(int eflag, int vflag)
     }
 
     if (evflag) {
-      const double eangle = eflag ? energy(k_b[type], tan_half) : 0.0;
+      const double eangle = eflag ? energy(k_b[type], num / den) : 0.0;
       ev_tally(i1, i2, i3, nlocal, newton_bond, eangle, f1, f3, x[i1][0] - x[i2][0],
                x[i1][1] - x[i2][1], 0.0, x[i3][0] - x[i2][0], x[i3][1] - x[i2][1], 0.0);
     }

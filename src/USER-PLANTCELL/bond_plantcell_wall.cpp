@@ -193,7 +193,8 @@ void BondPlantCellWall::compute(int eflag, int vflag)
       target = contraction_target(type, lt0, x_moist);
       tension += kwc * (r - target);
     }
-    double fbond = -tension / r;
+    const double rinv = 1.0 / r;
+    double fbond = -tension * rinv;
 
     // eqn (4): dashpot on the relative velocity (along the bond, or in full)
     const double dvx = v[i1][0] - v[i2][0];
@@ -201,7 +202,7 @@ void BondPlantCellWall::compute(int eflag, int vflag)
     const double dvz = v[i1][2] - v[i2][2];
     double fdx = 0.0, fdy = 0.0, fdz = 0.0;
     if (damping == DAMP_BOND) {
-      fbond -= gamma[type] * (dvx * delx + dvy * dely + dvz * delz) / rsq;
+      fbond -= gamma[type] * (dvx * delx + dvy * dely + dvz * delz) * rinv * rinv;
     } else {
       fdx = -gamma[type] * dvx;
       fdy = -gamma[type] * dvy;

@@ -32,14 +32,16 @@ namespace PlantCellPolygon {
   inline void add_edge(double px, double py, double qx, double qy, double length, double *s,
                        int stride)
   {
+    // the constant factors as products (a division per edge and sum costs more than the sum)
+    constexpr double SIXTH = 1.0 / 6.0, TWELFTH = 1.0 / 12.0, TWENTYFOURTH = 1.0 / 24.0;
     const double cr = px * qy - qx * py;
     s[AREA * stride] += 0.5 * cr;
     s[PERIMETER * stride] += length;
-    s[CX * stride] += (px + qx) * cr / 6.0;
-    s[CY * stride] += (py + qy) * cr / 6.0;
-    s[IXX * stride] += (py * py + py * qy + qy * qy) * cr / 12.0;
-    s[IYY * stride] += (px * px + px * qx + qx * qx) * cr / 12.0;
-    s[IXY * stride] += (px * qy + 2.0 * px * py + 2.0 * qx * qy + qx * py) * cr / 24.0;
+    s[CX * stride] += (px + qx) * cr * SIXTH;
+    s[CY * stride] += (py + qy) * cr * SIXTH;
+    s[IXX * stride] += (py * py + py * qy + qy * qy) * cr * TWELFTH;
+    s[IYY * stride] += (px * px + px * qx + qx * qx) * cr * TWELFTH;
+    s[IXY * stride] += (px * qy + 2.0 * px * py + 2.0 * qx * qy + qx * py) * cr * TWENTYFOURTH;
   }
 
   // centroid (relative to the reference) and full axis lengths of the ellipse of equal second

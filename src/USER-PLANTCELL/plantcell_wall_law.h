@@ -33,19 +33,13 @@ namespace PlantCellWallLaw {
     return alpha(lambda, beta) * lambda * z0;
   }
 
-  // eqn (2) per G Z0 T0: F^e / (G Z0 T0) = lambda - 1 / (alpha^2 lambda^5)
-  inline double stiff_force_ratio(double lambda, double beta)
-  {
-    const double l5 = lambda * lambda * lambda * lambda * lambda;
-    return lambda - 1.0 / (alpha_squared(lambda, beta) * l5);
-  }
-
   // eqn (2)'s F^e / (G Z0 T0) at s = 1 + d, written without the cancellation of
   // s - 1 / (alpha^2 s^5) near s = 1: with q = s^6 and X = beta^2 q^2 + 4 (1 - beta) q,
   // alpha^2 q = (beta q + sqrt(X)) / 2 and alpha^2 q - 1 = 2 (q - 1) / (sqrt(X) + 2 - beta q), so
   // F^e / (G Z0 T0) = (alpha^2 q - 1) / (alpha^2 s^5) = 4 s (q - 1) / ((sqrt(X) + 2 - beta q)
   // (sqrt(X) + beta q)), q - 1 from d exactly; both factors are positive for 0 <= beta <= 1.
-  // One square root and one division: for the energy's quadrature
+  // One square root and one division (lambda - 1 / (alpha^2 lambda^5) as written takes two
+  // divisions and alpha_squared's): the bond's force at every step and the energy's quadrature
   inline double stiff_force_ratio_at_excess(double d, double beta)
   {
     const double s = 1.0 + d;
@@ -53,6 +47,13 @@ namespace PlantCellWallLaw {
     const double qm1 = d * (6.0 + d * (15.0 + d * (20.0 + d * (15.0 + d * (6.0 + d)))));
     const double x = std::sqrt(beta * beta * q * q + 4.0 * (1.0 - beta) * q);
     return 4.0 * s * qm1 / ((x + 2.0 - beta * q) * (x + beta * q));
+  }
+
+  // eqn (2) per G Z0 T0: F^e / (G Z0 T0) = lambda - 1 / (alpha^2 lambda^5), by the form above
+  // (lambda - 1 is exact for 0.5 <= lambda <= 2, Sterbenz)
+  inline double stiff_force_ratio(double lambda, double beta)
+  {
+    return stiff_force_ratio_at_excess(lambda - 1.0, beta);
   }
 
   // the energy of eqn (2) per L0 G Z0 T0, U^e = integral_1^lambda F^e ds. For 0.5 <= lambda <= 2
