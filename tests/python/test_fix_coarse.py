@@ -11,6 +11,7 @@ minimize (FIRE) reaches the same state in tens of iterations. Restart keeps the 
 
 import csv
 import math
+import re
 
 import pytest
 
@@ -443,3 +444,22 @@ def test_failure_in_a_minimize_or_the_last_evaluation_is_raised(tmp_path, how):
         + "fix coarse all plantcell/coarse damp 0.1\nfix nve all nve\nfix 2d all enforce2d\n"
         + "timestep 2e-9\n" + f"create_bonds single/bond 1 {a} {b} special no\n" + run,
         "Bond plantcell/wall: bond")
+
+
+@pytest.mark.parametrize("shape, expected", [
+    ({"rings": 1}, "fluid"),                              # hexagons: the fluid's inertia
+    ({"rings": 1, "sph_cells": "1"}, "none"),             # a mixed tissue: the SPH cells' step
+    ({"voronoi": 7}, "none"),                             # irregular walls: the wall's own mass
+    ({"voronoi": 7, "coarse_inertia": "fluid"}, "fluid"),  # asked for
+])
+def test_the_shared_deck_chooses_the_coarse_inertia(tmp_path, shape, expected):
+    """coarse_inertia auto (examples/common/drying.in's comment): fluid for hexagonal coarse
+    tissues, none with sph_cells and for irregular walls (irregular61: 2.4x the steps with it
+    for means within 2.2e-4); an explicit value is kept. 40 steps of the first state; the fix
+    as LAMMPS ran it (its echoed command in the log)."""
+    deck = pt.shared_deck(name="t", nwall=24, fluid="coarse", images="no", states="1.0",
+                          nstates=1, steps=40, steady_tol=0, **shape)
+    pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
+    fixes = re.findall(r"^fix\s+coarse all plantcell/coarse .* inertia (\w+)\s*$",
+                       (tmp_path / "log.lammps").read_text(), re.MULTILINE)
+    assert fixes and fixes[-1] == expected
