@@ -463,3 +463,30 @@ def test_the_shared_deck_chooses_the_coarse_inertia(tmp_path, shape, expected):
     fixes = re.findall(r"^fix\s+coarse all plantcell/coarse .* inertia (\w+)\s*$",
                        (tmp_path / "log.lammps").read_text(), re.MULTILINE)
     assert fixes and fixes[-1] == expected
+
+
+def test_the_short_schedule_is_its_four_settings(tmp_path):
+    """-var schedule short runs as coarse_damp 1, steady_window 1000, transition 1000 and
+    settle "0.025 first" given one by one (the coarse tissue7 at 24, five states: the same
+    per-state table to the last digit), and a setting given with it is kept."""
+    common = dict(name="t", rings=1, nwall=24, fluid="coarse", images="no")
+    pt.run_deck_mpi(pt.shared_deck(schedule="short", **common), tmp_path / "preset", 1, dump=None)
+    pt.run_deck_mpi(pt.shared_deck(coarse_damp=1, steady_window=1000, transition=1000,
+                                   settle="0.025 first", **common), tmp_path / "each", 1, dump=None)
+    assert (tmp_path / "preset" / "t.csv").read_text() == (tmp_path / "each" / "t.csv").read_text()
+    pt.run_deck_mpi(pt.shared_deck(schedule="short", coarse_damp=0.5, transition=20,
+                                   states="1.0", nstates=1, steps=40, steady_tol=0, **common),
+                    tmp_path / "kept", 1, dump=None)
+    assert re.search(r"^fix\s+coarse all plantcell/coarse damp 0\.5 ",
+                     (tmp_path / "kept" / "log.lammps").read_text(), re.MULTILINE)
+
+
+@pytest.mark.parametrize("variables, message", [
+    ({"fluid": "coarse", "schedule": "fast"}, "schedule must be standard or short, got fast"),
+    ({"schedule": "short"}, "schedule short is for coarse cells (fluid coarse), got fluid sph"),
+])
+def test_the_shared_deck_refuses_a_bad_schedule(tmp_path, variables, message):
+    deck = pt.shared_deck(name="t", rings=1, nwall=24, images="no", **variables)
+    with pytest.raises(RuntimeError) as failed:
+        pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
+    assert "drying.in: " + message in str(failed.value)
