@@ -53,7 +53,10 @@ def run_once(lmp, args, extra):
         text = (work / "log.lammps").read_text() if (work / "log.lammps").exists() else ""
         if done.returncode != 0:
             sys.exit(f"{lmp}: exit {done.returncode}: {done.stderr.strip()[-400:]}")
-        return loop_totals(text)
+        seconds, steps = loop_totals(text)
+        if steps == 0:
+            sys.exit(f"{lmp}: no run loop in {work / 'log.lammps'}")
+        return seconds, steps
 
 
 def main():

@@ -7,7 +7,7 @@
 #   examples/run_examples.sh [quick|full] [ranks] [name ...]
 # A variant of a drying example (its deck with more -var settings) goes to
 # results-<variant>-<mode>-<ranks>ranks/, e.g. micrograph27's drained run:
-#   VARIANT=drained VARS='-var water mass -var floor none -var nstates 10
+#   VARIANT=drained VARS='-var water mass -var floor none -var nstates 10 -var coarse_inertia fluid
 #     -var states "1.0 0.9 0.8 0.7 0.6 0.5 0.4 0.3 0.2 0.1"' examples/run_examples.sh quick 1 micrograph27
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)

@@ -50,10 +50,14 @@ namespace PlantCellWallLaw {
   }
 
   // eqn (2) per G Z0 T0: F^e / (G Z0 T0) = lambda - 1 / (alpha^2 lambda^5), by the form above
-  // (lambda - 1 is exact for 0.5 <= lambda <= 2, Sterbenz)
+  // up to lambda = 2 (lambda - 1 is exact for 0.5 <= lambda <= 2, Sterbenz); beyond, where
+  // sqrt(X) - beta q cancels (a relative error of q x 1e-16: 2e-10 at lambda = 20) and the
+  // printed form does not (its second term is below lambda^-2), as printed
   inline double stiff_force_ratio(double lambda, double beta)
   {
-    return stiff_force_ratio_at_excess(lambda - 1.0, beta);
+    if (lambda <= 2.0) return stiff_force_ratio_at_excess(lambda - 1.0, beta);
+    const double l5 = lambda * lambda * lambda * lambda * lambda;
+    return lambda - 1.0 / (alpha_squared(lambda, beta) * l5);
   }
 
   // the energy of eqn (2) per L0 G Z0 T0, U^e = integral_1^lambda F^e ds. For 0.5 <= lambda <= 2

@@ -53,3 +53,25 @@ TEST(PlantCellWallLaw, StiffEnergyAgainstClosedForms)
     EXPECT_NEAR(de / PlantCellWallLaw::stiff_force_ratio(lambda, 0.5), 1.0, 1e-9) << lambda;
   }
 }
+
+TEST(PlantCellWallLaw, StiffForceAgainstClosedForms)
+{
+  // eqn (2) per G Z0 T0, F = lambda - 1 / (alpha^2 lambda^5). beta = 0: alpha^2 = lambda^-3,
+  // F = lambda - lambda^-2 = (lambda^3 - 1) / lambda^2; beta = 1: alpha = 1, F = lambda -
+  // lambda^-5 = (lambda^6 - 1) / lambda^5 (by hand, with lambda^n - 1 = (lambda - 1) x the
+  // geometric sum, so that neither has a cancellation near lambda = 1); beta = 0.5 (Table 1)
+  // from eqn (3) as printed, away from lambda = 1. From a crushed to a blown-up element.
+  for (double lambda : {0.1, 0.25, 0.5, 0.9, 0.999, 1.0 + 1e-9, 1.04, 1.3, 2.0, 4.5, 20.0}) {
+    const double d = lambda - 1.0, l2 = lambda * lambda, l5 = l2 * l2 * lambda;
+    const double f0 = d * (1.0 + lambda + l2) / l2;
+    const double f1 = d * (1.0 + lambda + l2 + l2 * lambda + l2 * l2 + l5) / l5;
+    EXPECT_NEAR(PlantCellWallLaw::stiff_force_ratio(lambda, 0.0) / f0, 1.0, 1e-14) << lambda;
+    EXPECT_NEAR(PlantCellWallLaw::stiff_force_ratio(lambda, 1.0) / f1, 1.0, 1e-14) << lambda;
+    if (std::fabs(d) > 0.01) {
+      const double a2 = 0.5 * (0.5 + std::sqrt(0.25 + 2.0 / (l5 * lambda)));
+      EXPECT_NEAR(PlantCellWallLaw::stiff_force_ratio(lambda, 0.5) / (lambda - 1.0 / (a2 * l5)),
+                  1.0, 1e-13) << lambda;
+    }
+  }
+  EXPECT_EQ(PlantCellWallLaw::stiff_force_ratio(1.0, 0.5), 0.0);
+}

@@ -454,9 +454,9 @@ def test_failure_in_a_minimize_or_the_last_evaluation_is_raised(tmp_path, how):
 ])
 def test_the_shared_deck_chooses_the_coarse_inertia(tmp_path, shape, expected):
     """coarse_inertia auto (examples/common/drying.in's comment): fluid for hexagonal coarse
-    tissues, none with sph_cells and for irregular walls (irregular61: 2.4x the steps with it
-    for means within 2.2e-4); an explicit value is kept. 40 steps of the first state; the fix
-    as LAMMPS ran it (its echoed command in the log)."""
+    tissues, none with sph_cells (the SPH cells' step) and for irregular walls (irregular61:
+    2.6x the steps with it, the means within 2.2e-4); an explicit value is kept. 40 steps of
+    the first state; the fix as LAMMPS ran it (its echoed command in the log)."""
     deck = pt.shared_deck(name="t", nwall=24, fluid="coarse", images="no", states="1.0",
                           nstates=1, steps=40, steady_tol=0, **shape)
     pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
@@ -468,22 +468,27 @@ def test_the_shared_deck_chooses_the_coarse_inertia(tmp_path, shape, expected):
 def test_the_short_schedule_is_its_four_settings(tmp_path):
     """-var schedule short runs as coarse_damp 1, steady_window 1000, transition 1000 and
     settle "0.025 first" given one by one (the coarse tissue7 at 24, five states: the same
-    per-state table to the last digit), and a setting given with it is kept."""
+    per-state table to the last digit); a setting given with it is kept and the others still
+    apply, and its ramp, like auto's, is at most half a state (40 steps: 20)."""
     common = dict(name="t", rings=1, nwall=24, fluid="coarse", images="no")
     pt.run_deck_mpi(pt.shared_deck(schedule="short", **common), tmp_path / "preset", 1, dump=None)
     pt.run_deck_mpi(pt.shared_deck(coarse_damp=1, steady_window=1000, transition=1000,
                                    settle="0.025 first", **common), tmp_path / "each", 1, dump=None)
     assert (tmp_path / "preset" / "t.csv").read_text() == (tmp_path / "each" / "t.csv").read_text()
-    pt.run_deck_mpi(pt.shared_deck(schedule="short", coarse_damp=0.5, transition=20,
-                                   states="1.0", nstates=1, steps=40, steady_tol=0, **common),
+    pt.run_deck_mpi(pt.shared_deck(schedule="short", coarse_damp=0.5, states="1.0", nstates=1,
+                                   steps=40, steady_tol=0, **common),
                     tmp_path / "kept", 1, dump=None)
-    assert re.search(r"^fix\s+coarse all plantcell/coarse damp 0\.5 ",
-                     (tmp_path / "kept" / "log.lammps").read_text(), re.MULTILINE)
+    log = (tmp_path / "kept" / "log.lammps").read_text()
+    assert re.search(r"^fix\s+coarse all plantcell/coarse damp 0\.5 ", log, re.MULTILINE)
+    assert re.search(r"^fix\s+drying all plantcell/drying .* settle 0\.025 first transition 20 ",
+                     log, re.MULTILINE)
 
 
 @pytest.mark.parametrize("variables, message", [
     ({"fluid": "coarse", "schedule": "fast"}, "schedule must be standard or short, got fast"),
     ({"schedule": "short"}, "schedule short is for coarse cells (fluid coarse), got fluid sph"),
+    ({"fluid": "coarse", "schedule": "short", "sph_cells": "1"},
+     "schedule short is for coarse cells only, got sph_cells 1"),
 ])
 def test_the_shared_deck_refuses_a_bad_schedule(tmp_path, variables, message):
     deck = pt.shared_deck(name="t", rings=1, nwall=24, images="no", **variables)
