@@ -32,7 +32,7 @@ namespace PlantCellPolygon {
   inline void add_edge(double px, double py, double qx, double qy, double length, double *s,
                        int stride)
   {
-    // the constant factors as products (a division per edge and sum costs more than the sum)
+    // the sums' constant factors (as products: no division per edge)
     constexpr double SIXTH = 1.0 / 6.0, TWELFTH = 1.0 / 12.0, TWENTYFOURTH = 1.0 / 24.0;
     const double cr = px * qy - qx * py;
     s[AREA * stride] += 0.5 * cr;
