@@ -14,7 +14,6 @@ LD_LIBRARY_PATH, so a copied build (lmp + liblammps.so.0 in one folder) runs as 
 """
 
 import argparse
-import os
 import pathlib
 import re
 import shutil
@@ -22,8 +21,7 @@ import subprocess
 import sys
 import tempfile
 
-HERE = pathlib.Path(__file__).resolve().parent
-EXAMPLES = HERE.parent / "examples"
+import tissue_cost  # next to this script: the tissue deck's paths and lmp_env
 
 
 def loop_totals(log_text):
@@ -40,11 +38,9 @@ def run_once(lmp, args, extra):
     with tempfile.TemporaryDirectory(prefix="coarse_step_") as tmp:
         work = pathlib.Path(tmp) / "tissue19"
         work.mkdir()
-        shutil.copy(EXAMPLES / "tissue19" / "tissue19.in", work)
-        (pathlib.Path(tmp) / "common").symlink_to(EXAMPLES / "common")
-        env = dict(os.environ)
-        folder = str(pathlib.Path(lmp).resolve().parent)
-        env["LD_LIBRARY_PATH"] = folder + os.pathsep + env.get("LD_LIBRARY_PATH", "")
+        shutil.copy(tissue_cost.TISSUE, work)
+        (pathlib.Path(tmp) / "common").symlink_to(tissue_cost.RECIPE.parent)
+        env = tissue_cost.lmp_env(pathlib.Path(lmp).resolve().parent)
         cmd = [lmp, "-in", "tissue19.in", "-var", "name", "tissue", "-var", "fluid", "coarse",
                "-var", "nwall", str(args.nwall), "-var", "rings", str(args.rings),
                "-var", "images", "no", "-log", "log.lammps", "-nocite"] + extra

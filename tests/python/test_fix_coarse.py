@@ -446,6 +446,13 @@ def test_failure_in_a_minimize_or_the_last_evaluation_is_raised(tmp_path, how):
         "Bond plantcell/wall: bond")
 
 
+def echoed(log, pattern):
+    """The last command of a LAMMPS log that matches ``pattern`` as LAMMPS ran it (variables
+    substituted: the echo of the expanded line); a match object, or None."""
+    found = list(re.finditer(pattern, log, re.MULTILINE))
+    return found[-1] if found else None
+
+
 @pytest.mark.parametrize("shape, expected", [
     ({"rings": 1}, "fluid"),                              # hexagons: the fluid's inertia
     ({"rings": 1, "sph_cells": "1"}, "none"),             # a mixed tissue: the SPH cells' step
@@ -460,9 +467,9 @@ def test_the_shared_deck_chooses_the_coarse_inertia(tmp_path, shape, expected):
     deck = pt.shared_deck(name="t", nwall=24, fluid="coarse", images="no", states="1.0",
                           nstates=1, steps=40, steady_tol=0, **shape)
     pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
-    fixes = re.findall(r"^fix\s+coarse all plantcell/coarse .* inertia (\w+)\s*$",
-                       (tmp_path / "log.lammps").read_text(), re.MULTILINE)
-    assert fixes and fixes[-1] == expected
+    fix = echoed((tmp_path / "log.lammps").read_text(),
+                 r"^fix\s+coarse all plantcell/coarse .* inertia (\w+)\s*$")
+    assert fix and fix.group(1) == expected
 
 
 def test_the_short_schedule_is_its_four_settings(tmp_path):
@@ -479,9 +486,8 @@ def test_the_short_schedule_is_its_four_settings(tmp_path):
                                    steps=40, steady_tol=0, **common),
                     tmp_path / "kept", 1, dump=None)
     log = (tmp_path / "kept" / "log.lammps").read_text()
-    assert re.search(r"^fix\s+coarse all plantcell/coarse damp 0\.5 ", log, re.MULTILINE)
-    assert re.search(r"^fix\s+drying all plantcell/drying .* settle 0\.025 first transition 20 ",
-                     log, re.MULTILINE)
+    assert echoed(log, r"^fix\s+coarse all plantcell/coarse damp 0\.5 ")
+    assert echoed(log, r"^fix\s+drying all plantcell/drying .* settle 0\.025 first transition 20 ")
 
 
 @pytest.mark.parametrize("variables, message", [
