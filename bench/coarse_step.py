@@ -34,7 +34,9 @@ def loop_totals(log_text):
     return seconds, steps
 
 
-def run_once(lmp, args, extra):
+def run_once(lmp, args, extra, collect=None):
+    """Loop seconds and steps of one run; with `collect`, also what it returns for the run's
+    folder (before the folder goes)."""
     with tempfile.TemporaryDirectory(prefix="coarse_step_") as tmp:
         work = pathlib.Path(tmp) / "tissue19"
         work.mkdir()
@@ -52,7 +54,7 @@ def run_once(lmp, args, extra):
         seconds, steps = loop_totals(text)
         if steps == 0:
             sys.exit(f"{lmp}: no run loop in {work / 'log.lammps'}")
-        return seconds, steps
+        return (seconds, steps) if collect is None else (seconds, steps, collect(work))
 
 
 def main():

@@ -159,6 +159,9 @@ void FixPlantCellCoarse::init()
   if (PlantCellUtils::find_fix_style(modify, style) != this)
     error->all(FLERR, "{}: only one instance is allowed", STYLE);
   ring_stamp = -1;    // a new run: Verlet's setup restarts Neighbor::ncalls
+  // a minimizer's init (before this one) took its first step from dt: a run's 'dt auto' that
+  // min_setup's mass change moves comes too late for it
+  min_first_dt = (update->whichflag == 2) ? update->dt : 0.0;
   for (int i = 0; i < modify->nfix; i++) {
     if (modify->fix[i] == fluid) break;
     if (modify->fix[i] == this)
@@ -293,6 +296,18 @@ void FixPlantCellCoarse::min_setup(int vflag)
                STYLE, fluid->fluid_atoms());
   claim_cells();
   carry_fluid_mass();
+  // FIRE and quickmin step from the time step as it was at their init (carry_fluid_mass' 'dt
+  // auto' comes after it): after a run with the fluid's inertia (heavier walls, a longer 'dt
+  // auto') that step oversteps the walls' own bound and blew the walls up in three iterations
+  const double wall_dt = fluid->bounds().wall;
+  if (min_first_dt > wall_dt)
+    error->all(FLERR,
+               "{}: minimize starts from the time step {:.4g} s, above the wall's "
+               "time-step bound {:.4g} s at the wall's own mass (min_style fire and quickmin "
+               "take their step at their init, before 'dt auto' follows the walls' mass, which "
+               "a run with 'inertia fluid' made heavier): set 'timestep' to at most {:.4g} s "
+               "before minimize",
+               STYLE, min_first_dt, wall_dt, wall_dt);
   post_force(vflag);
 }
 

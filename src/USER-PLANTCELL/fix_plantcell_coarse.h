@@ -56,6 +56,7 @@ class FixPlantCellCoarse : public Fix {
   double drag;               // 'drag': drag per unit wall length on the wall's velocity
   double p_cav;              // 'cavitation': the largest suction the cell fluid holds (HUGE_VAL: none)
   int inertia_fluid;         // 'inertia fluid': the wall particles carry the cell's fluid mass
+  double min_first_dt = 0.0;    // a minimize's first step, as fire or quickmin took it at init
   double energy;             // the fluid's energy, sum over the coarse cells
   class FixPlantCellFluid *fluid;
   class FixPlantCellOsmosis *osmosis;

@@ -280,10 +280,41 @@ def test_group_must_be_all():
 @pytest.mark.parametrize("setting, message", [
     ("min_style cg\nfix_modify coarse energy yes\n", "needs min_style fire or quickmin, got 'cg'"),
     ("min_style fire\n", "needs the fluid's energy in pe: 'fix_modify coarse energy yes"),
+    # FIRE's first step is the time step at its init: here 76 x the ring's wall bound, 1.32e-8 s
+    ("timestep 1e-6\nmin_style fire\nfix_modify coarse energy yes\n",
+     "starts from the time step 1e-06 s, above the wall's"),
 ])
 def test_minimize_settings_are_checked(setting, message):
     pt.assert_fails(cc.ring(24) + setting + "minimize 0 1e-10 100 1000\n",
                     "Fix plantcell/coarse: minimize " + message)
+
+
+@pytest.mark.parametrize("inertia, reset, refused", [
+    ("fluid", "", True),                     # dt auto's step for walls 12 x heavier
+    ("fluid", "timestep 2e-9\n", False),     # below the wall's own bound, 1.32e-8 s
+    ("none", "", False),                     # dt auto's step for the wall's own mass
+])
+def test_a_minimize_after_a_run_starts_within_the_walls_bound(lmp, inertia, reset, refused):
+    """A run with 'inertia fluid' and 'dt auto' ends with a step for walls that carry their
+    cell's fluid (12 x the wall's mass: sqrt(12) x 0.7 x the wall's own bound); FIRE takes its
+    first step from it at its init, before the minimize's setup takes the fluid off the walls.
+    That minimize is refused before its first step; after 'timestep 2e-9', or after a run
+    with the wall's mass alone, it runs."""
+    text = cc.ring(24).replace("fix coarse all plantcell/coarse",
+                               f"fix coarse all plantcell/coarse inertia {inertia}")
+    text = text.replace(f"height {w.Z0!r}", f"height {w.Z0!r} dt auto 0.7")
+    assert "dt auto 0.7" in text and f"inertia {inertia}" in text
+    pt.run_commands(lmp, text + cc.dynamics() + "run 200\n")
+    assert (lmp.extract_global("dt") > 2.5e-8) == (inertia == "fluid")
+    minimize = (reset + "unfix damp\nfix_modify coarse energy yes\nmin_style fire\n"
+                "minimize 0 1e-10 100 1000\n")
+    if refused:
+        with pytest.raises(Exception) as failed:
+            pt.run_commands(lmp, minimize)
+        assert "Fix plantcell/coarse: minimize starts from the time step" in str(failed.value)
+    else:
+        pt.run_commands(lmp, minimize)     # no blow-up: the ring at its closed form
+        assert lmp.extract_variable("A") == pytest.approx(cc.closed_form(24)[0], rel=1e-3)
 
 
 def test_the_shared_deck_takes_several_sph_cells(tmp_path):
@@ -298,16 +329,19 @@ def test_the_shared_deck_takes_several_sph_cells(tmp_path):
         {c: "sph" if c in (1, 5) else "coarse" for c in range(1, 8)}
 
 
-@pytest.mark.parametrize("method", ["dynamic", "quasistatic"])
-def test_coarse_cell_dries_to_the_closed_form(tmp_path, method):
+@pytest.mark.parametrize("method, first", [("dynamic", "dynamic"), ("quasistatic", "dynamic"),
+                                           ("quasistatic", "minimize")])
+def test_coarse_cell_dries_to_the_closed_form(tmp_path, method, first):
     """One coarse cell of 24 wall particles dried 1.0 -> 0.3 by the shared deck
     (examples/common/drying.in, -var fluid coarse), by running each state to its steady state
-    or by minimizing it (-var method quasistatic): P/P0 at every state within 1e-4 of the
+    or by minimizing it (-var method quasistatic; its fresh state run, as the dynamic method
+    does, then a minimize from that run's end, or minimized too): P/P0 at every state within
+    1e-4 of the
     closed form of ``plantcell.predict`` (hoop balance of eqns 2, 3, 8 and 18 at the run's fresh
     stretch, k_wc,L of the parameter file). The SPH cell at 24 holds a fresh stretch 1.3 % below
     the closed form's (the wall-fluid gap); the coarse cell has no gap."""
     deck = pt.shared_deck(name="cell", rings=0, nwall=24, fluid="coarse", method=method,
-                          images="no", min_ftol="1e-7")
+                          fresh=first, images="no", min_ftol="1e-7")
     pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
     rows = list(csv.DictReader(open(tmp_path / "cell.csv")))
     fresh = [r for r in csv.DictReader(open(tmp_path / "cell.csv.cells")) if r["state"] == "1"]
@@ -319,8 +353,14 @@ def test_coarse_cell_dries_to_the_closed_form(tmp_path, method):
         pred = predict.perimeter_ratio(x, lam_t, n_wall=24, k_wc_length=k_wc_l)
         assert float(r["P"]) == pytest.approx(pred, rel=1e-4), f"X/X0 = {x}"
         assert float(r["P_mean"]) == pytest.approx(x * cc.P_T, rel=1e-6)   # osmotic equilibrium
-    if method == "quasistatic":
-        assert sum(int(r["steps"]) for r in rows) < 2000     # iterations; the dynamics: 40,000+
+    if method == "quasistatic":     # iterations; the dynamics: 10,000+ a state
+        assert sum(int(r["steps"]) for r in rows[1 if first == "dynamic" else 0:]) < 2000
+    log = (tmp_path / "log.lammps").read_text()
+    ran = re.findall(r"end of state (\d) \(X/X0 = [\d.]+\) after \d+ steps, (minimized|steady)",
+                     log)
+    how = "minimized" if method == "quasistatic" else "steady"
+    assert ran == [("1", "minimized" if first == "minimize" else "steady")] + \
+        [(str(k), how) for k in range(2, 6)]
 
 
 def drained_cell(tmp_path, after="", **extra):
@@ -495,6 +535,15 @@ def test_the_short_schedule_is_its_four_settings(tmp_path):
     ({"schedule": "short"}, "schedule short is for coarse cells (fluid coarse), got fluid sph"),
     ({"fluid": "coarse", "schedule": "short", "sph_cells": "1"},
      "schedule short is for coarse cells only, got sph_cells 1"),
+    ({"fluid": "coarse", "method": "quasistatic", "fresh": "run"},
+     "fresh must be dynamic or minimize, got run"),
+    ({"fluid": "coarse", "method": "static"}, "method must be dynamic or quasistatic, got static"),
+    ({"method": "quasistatic"},
+     "method quasistatic is for coarse cells (fluid coarse), got fluid sph"),
+    ({"fluid": "coarse", "method": "quasistatic", "sph_cells": "1"},
+     "method quasistatic is for coarse cells only, got sph_cells 1"),
+    ({"fluid": "coarse", "method": "quasistatic", "water": "mass"},
+     "method quasistatic needs water turgor, got water mass"),
 ])
 def test_the_shared_deck_refuses_a_bad_schedule(tmp_path, variables, message):
     deck = pt.shared_deck(name="t", rings=1, nwall=24, images="no", **variables)

@@ -44,6 +44,8 @@ def level(variables):
             extra += [f"{label} {variables[key]}"]
     if variables.get("method") == "quasistatic":
         extra += [f"quasi-static, ftol {float(variables.get('min_ftol', 1e-8)):.0e}"]
+        if variables.get("fresh") == "minimize":
+            extra += ["fresh state minimized"]    # the deck's default: run (fresh dynamic)
     return name + (f", {', '.join(extra)}" if extra else "")
 
 
