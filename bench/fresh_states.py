@@ -21,6 +21,7 @@ import re
 import shutil
 
 import coarse_step  # next to this script: one run of the coarse tissue19 deck
+from plantcell.sweep import tables
 
 HERE = pathlib.Path(__file__).resolve().parent
 
@@ -51,11 +52,8 @@ def fresh_state(work):
 
 def write(path, table):
     path.parent.mkdir(exist_ok=True)
-    with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(table[0]))
-        w.writeheader()
-        for row in table:
-            w.writerow({k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in row.items()})
+    tables.write_csv(path, [{k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in row.items()}
+                            for row in table])
 
 
 def main():
