@@ -17,7 +17,6 @@ path's (the deck's). Writes results/fresh_states.csv; LAMMPS runs in a temporary
 import argparse
 import csv
 import pathlib
-import re
 import shutil
 
 import coarse_step  # next to this script: one run of the coarse tissue19 deck
@@ -38,16 +37,13 @@ FRESH = ["states", "1.0", "nstates", "1", "steady_tol", "1e-8"]
 
 
 def fresh_state(work):
-    """The state's cells (cell: row of the .csv.cells) and how it ended (the drying fix's
-    line), from a finished run's folder."""
+    """The state's cells (cell: row of the .csv.cells), its steps and whether it ended steady
+    (the drying fix's per-state table: a minimize's iterations, 1 if it converged), from a
+    finished run's folder."""
     rows = {int(r["cell"]): r for r in csv.DictReader(open(work / "tissue.csv.cells"))
             if r["state"] == "1"}
-    log = (work / "log.lammps").read_text()
-    end = re.search(r"end of state 1 \(X/X0 = 1\) after (\d+) steps, "
-                    r"(steady|cap reached|minimized \((converged|NOT converged))", log)
-    if not end:
-        raise SystemExit(f"{work}: no end of state 1 in the log")
-    return rows, int(end.group(1)), end.group(3) or end.group(2)
+    state = next(r for r in csv.DictReader(open(work / "tissue.csv")) if r["state"] == "1")
+    return rows, int(state["steps"]), state["steady"] == "1"
 
 
 def write(path, table):
@@ -71,7 +67,10 @@ def main():
         extra = []
         for name, value in zip(variables[::2] + FRESH[::2], variables[1::2] + FRESH[1::2]):
             extra += ["-var", name, value]
-        _, _, (cells, steps, how) = coarse_step.run_once(lmp, args, extra, fresh_state)
+        _, _, (cells, steps, steady) = coarse_step.run_once(lmp, args, extra, fresh_state)
+        minimized = "minimize" in variables    # fresh minimize: FIRE's iterations
+        how = {(True, True): "converged", (True, False): "NOT converged",
+               (False, True): "steady", (False, False): "cap reached"}[(minimized, steady)]
         internal = [c for c, r in cells.items() if r["internal"] == "1"]
         ring1 = [c for c in internal if c != 1]    # molecule 1: the centre cell
         first = first or cells

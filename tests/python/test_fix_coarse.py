@@ -336,10 +336,9 @@ def test_coarse_cell_dries_to_the_closed_form(tmp_path, method, first):
     (examples/common/drying.in, -var fluid coarse), by running each state to its steady state
     or by minimizing it (-var method quasistatic; its fresh state run, as the dynamic method
     does, then a minimize from that run's end, or minimized too): P/P0 at every state within
-    1e-4 of the
-    closed form of ``plantcell.predict`` (hoop balance of eqns 2, 3, 8 and 18 at the run's fresh
-    stretch, k_wc,L of the parameter file). The SPH cell at 24 holds a fresh stretch 1.3 % below
-    the closed form's (the wall-fluid gap); the coarse cell has no gap."""
+    1e-4 of the closed form of ``plantcell.predict`` (hoop balance of eqns 2, 3, 8 and 18 at the
+    run's fresh stretch, k_wc,L of the parameter file). The SPH cell at 24 holds a fresh stretch
+    1.3 % below the closed form's (the wall-fluid gap); the coarse cell has no gap."""
     deck = pt.shared_deck(name="cell", rings=0, nwall=24, fluid="coarse", method=method,
                           fresh=first, images="no", min_ftol="1e-7")
     pt.run_deck_mpi(deck, tmp_path, 1, dump=None)
