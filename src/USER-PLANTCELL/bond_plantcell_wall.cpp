@@ -70,8 +70,11 @@ BondPlantCellWall::~BondPlantCellWall()
 
 double BondPlantCellWall::stiff_energy(int type, double lambda, double l0) const
 {
-  return l0 * g_mod[type] * z0[type] * t0[type] *
-         PlantCellWallLaw::stiff_energy_ratio(lambda, beta[type]);
+  const bool table =
+      type < (int) energy_table_beta.size() && energy_table_beta[type] == beta[type];
+  const double ratio = table ? energy_table[type](lambda)
+                             : PlantCellWallLaw::stiff_energy_ratio(lambda, beta[type]);
+  return l0 * g_mod[type] * z0[type] * t0[type] * ratio;
 }
 
 /* ----------------------------------------------------------------------
@@ -254,6 +257,15 @@ void BondPlantCellWall::init_style()
   failure.use(cells);
   store->ensure_fix();    // e.g. after read_restart, which restores the style but no fix
   store->fetch();
+
+  // the energy tables (NaN: none), built again only for a beta that changed
+  energy_table.resize(atom->nbondtypes + 1);
+  energy_table_beta.resize(atom->nbondtypes + 1, std::nan(""));
+  for (int i = 1; i <= atom->nbondtypes; i++) {
+    if (!setflag[i] || energy_table_beta[i] == beta[i]) continue;
+    const double worst = energy_table[i].build(beta[i]);
+    energy_table_beta[i] = (worst < 1e-13) ? beta[i] : std::nan("");
+  }
 
   bool damped = false;
   for (int i = 1; i <= atom->nbondtypes; i++)

@@ -19,6 +19,7 @@ BondStyle(plantcell/wall,BondPlantCellWall);
 #include "plantcell_utils.h"
 
 #include <array>
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -75,6 +76,11 @@ class BondPlantCellWall : public Bond {
   double *a_wc, *b_wc;    // empirical factors a, b of eqn (8)
   double *moisture;       // normalized moisture content X/X0 of eqn (8)
   double *r_max;          // upper bound of the bond length, for the communication cutoff check
+
+  // eqn (2)'s energy per type as a table, for the beta it was built with (init_style; the
+  // quadrature for a type without one)
+  std::vector<PlantCellWallLaw::StiffEnergyTable> energy_table;
+  std::vector<double> energy_table_beta;
 
   const class PlantCellRegistry *cells;    // X/X0 per cell, settling (optional)
   PlantCellUtils::DeferredFailure failure;    // found in compute(): raised on all ranks

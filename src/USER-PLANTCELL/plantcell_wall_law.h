@@ -109,6 +109,71 @@ namespace PlantCellWallLaw {
     return 0.5 * (lambda * lambda - 1.0) - integral;
   }
 
+  // stiff_energy_ratio(lambda, beta) for one beta, as a table for 0.5 <= lambda <= 2 (the
+  // quadrature outside): U = d^2 g(d), d = lambda - 1, g by Chebyshev interpolation of degree 9
+  // on 96 panels of width 1/64 from the quadrature's values at the nodes (d^2 keeps the
+  // relative accuracy at lambda = 1 +- 1e-6). A minimizer takes the energy at every iteration,
+  // and the quadrature's 8 force evaluations a bond were half of a FIRE iteration (115 of 225 us
+  // for tissue19 at 96); a lookup and 10 Clenshaw terms instead take 28 % off the iteration
+  // (bench/README.md, "Sixth pass"). build() checks the table against the quadrature at four
+  // points a panel: within 3e-15 for beta 0-1 (tests/cpp/test_wall_law.cpp)
+  class StiffEnergyTable {
+   public:
+    static constexpr int NPANEL = 96, NCOEF = 10;
+    static constexpr double DLO = -0.5, WIDTH = 1.0 / 64.0;
+
+    // the worst relative difference from the quadrature at the check points
+    double build(double beta_in)
+    {
+      beta = beta_in;
+      const double pi = 3.14159265358979323846;
+      double values[NCOEF];
+      for (int p = 0; p < NPANEL; p++) {
+        const double a = DLO + p * WIDTH;
+        for (int k = 0; k < NCOEF; k++) {
+          const double t = std::cos(pi * (k + 0.5) / NCOEF);
+          const double lambda = 1.0 + a + 0.5 * WIDTH * (t + 1.0);
+          const double d = lambda - 1.0;    // the excess the quadrature takes (exact)
+          values[k] = stiff_energy_ratio(lambda, beta) / (d * d);
+        }
+        for (int j = 0; j < NCOEF; j++) {
+          double c = 0.0;
+          for (int k = 0; k < NCOEF; k++) c += values[k] * std::cos(pi * j * (k + 0.5) / NCOEF);
+          coef[p][j] = (j == 0 ? 1.0 : 2.0) * c / NCOEF;
+        }
+      }
+      static const double at[4] = {0.0, 0.31, 0.77, 1.0};
+      double worst = 0.0;
+      for (int p = 0; p < NPANEL; p++)
+        for (double f : at) {
+          const double lambda = 1.0 + DLO + (p + f) * WIDTH;
+          const double exact = stiff_energy_ratio(lambda, beta);
+          if (exact != 0.0) worst = std::fmax(worst, std::fabs((*this)(lambda) / exact - 1.0));
+        }
+      return worst;
+    }
+
+    double operator()(double lambda) const
+    {
+      const double d = lambda - 1.0;
+      const double x = (d - DLO) / WIDTH;
+      if (!(x >= 0.0 && x <= NPANEL)) return stiff_energy_ratio(lambda, beta);
+      const int p = x < NPANEL ? (int) x : NPANEL - 1;
+      const double t = 2.0 * (x - p) - 1.0, t2 = 2.0 * t;
+      double b1 = 0.0, b2 = 0.0;    // Clenshaw
+      for (int j = NCOEF - 1; j >= 1; j--) {
+        const double b0 = coef[p][j] + t2 * b1 - b2;
+        b2 = b1;
+        b1 = b0;
+      }
+      return d * d * (coef[p][0] + t * b1 - b2);
+    }
+
+   private:
+    double beta = 0.0;
+    double coef[NPANEL][NCOEF] = {};
+  };
+
   // the largest pressure a free cylindrical cell of fresh radius r0 holds: the hoop balance
   // F^e(lambda) = P Z R with Z = alpha lambda Z0 (eqn 18), R = lambda r0 has a root only for
   // P <= G T0 max_lambda [stiff_force_ratio / (alpha lambda^2)] / r0 (lambda sampled in (1, 5])

@@ -75,3 +75,43 @@ TEST(PlantCellWallLaw, StiffForceAgainstClosedForms)
   }
   EXPECT_EQ(PlantCellWallLaw::stiff_force_ratio(1.0, 0.5), 0.0);
 }
+
+TEST(PlantCellWallLaw, StiffEnergyTableAgainstClosedForms)
+{
+  // the table of eqn (2)'s energy (plantcell_wall_law.h, StiffEnergyTable) against the same
+  // closed forms as the quadrature (beta 0 and 1) and the same 40-digit values (beta 0.5),
+  // inside its range (0.5 <= lambda <= 2: panel edges, the ends, lambda = 1 +- 1e-6) and
+  // outside (the quadrature's ln s rule)
+  PlantCellWallLaw::StiffEnergyTable t0, t1, th;
+  EXPECT_LT(t0.build(0.0), 1e-14);
+  EXPECT_LT(t1.build(1.0), 1e-14);
+  EXPECT_LT(th.build(0.5), 1e-14);
+  for (double lambda : {0.25, 0.45, 0.5, 0.5 + 1.0 / 64.0, 0.6, 0.9, 0.999, 1.0 - 1e-6, 1.0 + 1e-6,
+                        1.001, 1.0 + 1.0 / 64.0, 1.19, 1.21, 1.7, 1.99, 2.0, 2.6, 4.5}) {
+    const double l2 = lambda * lambda, l2m1 = (lambda - 1.0) * (lambda + 1.0);
+    const double u0 = (lambda - 1.0) * (lambda - 1.0) * (lambda + 2.0) / (2.0 * lambda);
+    const double u1 = l2m1 * l2m1 * (2.0 * l2 + 1.0) / (4.0 * l2 * l2);
+    const double tol = (lambda >= 0.5 && lambda <= 2.0) ? 2e-14 : 1e-13;
+    EXPECT_NEAR(t0(lambda) / u0, 1.0, tol) << lambda;
+    EXPECT_NEAR(t1(lambda) / u1, 1.0, tol) << lambda;
+  }
+  EXPECT_EQ(th(1.0), 0.0);
+  const double ref[][2] = {{0.6, 0.4788715078460489752},   {0.999, 2.001556945808857401e-6},
+                           {1.01, 1.984581984714119680e-4}, {1.25, 0.1050717174798275075},
+                           {1.7, 0.6498376794798198214},   {2.6, 2.537690774888015153}};
+  for (const auto &r : ref) EXPECT_NEAR(th(r[0]) / r[1], 1.0, 2e-14) << r[0];
+  // on both sides of every panel edge the quadrature's value (so continuous there), and its
+  // derivative the force (eqn 2)
+  for (int p = 1; p < PlantCellWallLaw::StiffEnergyTable::NPANEL; p++) {
+    const double edge = 0.5 + p / 64.0;
+    if (std::fabs(edge - 1.0) < 1e-12) continue;
+    for (double lambda : {std::nextafter(edge, 0.0), edge})
+      EXPECT_NEAR(th(lambda) / PlantCellWallLaw::stiff_energy_ratio(lambda, 0.5), 1.0, 2e-14)
+          << lambda;
+  }
+  for (double lambda : {0.7, 1.1, 1.5}) {
+    const double h = 1e-5;
+    const double de = (th(lambda + h) - th(lambda - h)) / (2.0 * h);
+    EXPECT_NEAR(de / PlantCellWallLaw::stiff_force_ratio(lambda, 0.5), 1.0, 1e-9) << lambda;
+  }
+}
