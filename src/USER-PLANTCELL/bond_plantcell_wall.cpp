@@ -136,12 +136,33 @@ inline void BondPlantCellWall::bond_state(int i1, int i2, double r, int type, do
   lt0 = turgid;
 }
 
+/* ----------------------------------------------------------------------
+   the energy tables, at the first energy evaluation after beta is set or changed (fix adapt
+   may change beta every step, and a run takes the energy only at its thermo steps); a beta
+   whose table fails its check keeps the quadrature (NaN in energy_table_beta) until it changes
+------------------------------------------------------------------------- */
+
+void BondPlantCellWall::energy_tables()
+{
+  const size_t n = atom->nbondtypes + 1;
+  energy_table.resize(n);
+  energy_table_beta.resize(n, std::nan(""));
+  energy_table_tried.resize(n, std::nan(""));
+  for (int i = 1; i <= atom->nbondtypes; i++) {
+    if (!setflag[i] || energy_table_tried[i] == beta[i]) continue;
+    energy_table_tried[i] = beta[i];
+    const double worst = energy_table[i].build(beta[i]);
+    energy_table_beta[i] = (worst < 1e-13) ? beta[i] : std::nan("");
+  }
+}
+
 /* ---------------------------------------------------------------------- */
 
 void BondPlantCellWall::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   store->fetch();
+  if (eflag) energy_tables();
 
   double **x = atom->x;
   double **v = atom->v;
@@ -257,15 +278,6 @@ void BondPlantCellWall::init_style()
   failure.use(cells);
   store->ensure_fix();    // e.g. after read_restart, which restores the style but no fix
   store->fetch();
-
-  // the energy tables (NaN: none), built again only for a beta that changed
-  energy_table.resize(atom->nbondtypes + 1);
-  energy_table_beta.resize(atom->nbondtypes + 1, std::nan(""));
-  for (int i = 1; i <= atom->nbondtypes; i++) {
-    if (!setflag[i] || energy_table_beta[i] == beta[i]) continue;
-    const double worst = energy_table[i].build(beta[i]);
-    energy_table_beta[i] = (worst < 1e-13) ? beta[i] : std::nan("");
-  }
 
   bool damped = false;
   for (int i = 1; i <= atom->nbondtypes; i++)

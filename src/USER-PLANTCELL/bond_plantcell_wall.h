@@ -77,10 +77,11 @@ class BondPlantCellWall : public Bond {
   double *moisture;       // normalized moisture content X/X0 of eqn (8)
   double *r_max;          // upper bound of the bond length, for the communication cutoff check
 
-  // eqn (2)'s energy per type as a table, for the beta it was built with (init_style; the
-  // quadrature for a type without one)
+  // eqn (2)'s energy per type as a table, for the beta it was built with (NaN: none, the
+  // quadrature), and the beta of the last build tried
   std::vector<PlantCellWallLaw::StiffEnergyTable> energy_table;
-  std::vector<double> energy_table_beta;
+  std::vector<double> energy_table_beta, energy_table_tried;
+  void energy_tables();
 
   const class PlantCellRegistry *cells;    // X/X0 per cell, settling (optional)
   PlantCellUtils::DeferredFailure failure;    // found in compute(): raised on all ranks

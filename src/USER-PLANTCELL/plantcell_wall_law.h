@@ -113,16 +113,16 @@ namespace PlantCellWallLaw {
   // quadrature outside): U = d^2 g(d), d = lambda - 1, g by Chebyshev interpolation of degree 9
   // on 96 panels of width 1/64 from the quadrature's values at the nodes (d^2 keeps the
   // relative accuracy at lambda = 1 +- 1e-6). A minimizer takes the energy at every iteration,
-  // and the quadrature's 8 force evaluations a bond were half of a FIRE iteration (115 of 225 us
-  // for tissue19 at 96); a lookup and 10 Clenshaw terms instead take 28 % off the iteration
-  // (bench/README.md, "Sixth pass"). build() checks the table against the quadrature at four
-  // points a panel: within 3e-15 for beta 0-1 (tests/cpp/test_wall_law.cpp)
+  // and the quadrature's 8 force evaluations a bond were half of a FIRE iteration (223-236 us
+  // for tissue19 at 96); a lookup and 10 Clenshaw terms instead: 162-174 us (bench/README.md,
+  // "Sixth pass"). build() checks the table against the quadrature at four points a panel:
+  // within 3e-15 for beta 0-1 (tests/cpp/test_wall_law.cpp); a NaN there fails the build
   class StiffEnergyTable {
    public:
     static constexpr int NPANEL = 96, NCOEF = 10;
     static constexpr double DLO = -0.5, WIDTH = 1.0 / 64.0;
 
-    // the worst relative difference from the quadrature at the check points
+    // the worst relative difference from the quadrature at the check points (NaN if any)
     double build(double beta_in)
     {
       beta = beta_in;
@@ -148,7 +148,9 @@ namespace PlantCellWallLaw {
         for (double f : at) {
           const double lambda = 1.0 + DLO + (p + f) * WIDTH;
           const double exact = stiff_energy_ratio(lambda, beta);
-          if (exact != 0.0) worst = std::fmax(worst, std::fabs((*this)(lambda) / exact - 1.0));
+          if (exact == 0.0) continue;
+          const double e = std::fabs((*this)(lambda) / exact - 1.0);
+          if (std::isnan(e) || e > worst) worst = e;    // a NaN stays: the build fails
         }
       return worst;
     }

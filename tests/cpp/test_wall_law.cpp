@@ -86,6 +86,10 @@ TEST(PlantCellWallLaw, StiffEnergyTableAgainstClosedForms)
   EXPECT_LT(t0.build(0.0), 1e-14);
   EXPECT_LT(t1.build(1.0), 1e-14);
   EXPECT_LT(th.build(0.5), 1e-14);
+  // beta 1.2 (outside eqn 3's range, as fix adapt could set it): the quadrature is NaN below
+  // lambda 0.907, so the table's check is NaN and the bond keeps the quadrature
+  PlantCellWallLaw::StiffEnergyTable bad;
+  EXPECT_TRUE(std::isnan(bad.build(1.2)));
   for (double lambda : {0.25, 0.45, 0.5, 0.5 + 1.0 / 64.0, 0.6, 0.9, 0.999, 1.0 - 1e-6, 1.0 + 1e-6,
                         1.001, 1.0 + 1.0 / 64.0, 1.19, 1.21, 1.7, 1.99, 2.0, 2.6, 4.5}) {
     const double l2 = lambda * lambda, l2m1 = (lambda - 1.0) * (lambda + 1.0);
