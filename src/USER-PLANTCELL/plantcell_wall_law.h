@@ -127,18 +127,22 @@ namespace PlantCellWallLaw {
     {
       beta = beta_in;
       const double pi = 3.14159265358979323846;
-      double values[NCOEF];
+      // the Chebyshev nodes and the cosine transform's matrix, the same for every panel
+      double node[NCOEF], dct[NCOEF][NCOEF], values[NCOEF];
+      for (int k = 0; k < NCOEF; k++) {
+        node[k] = std::cos(pi * (k + 0.5) / NCOEF);
+        for (int j = 0; j < NCOEF; j++) dct[j][k] = std::cos(pi * j * (k + 0.5) / NCOEF);
+      }
       for (int p = 0; p < NPANEL; p++) {
         const double a = DLO + p * WIDTH;
         for (int k = 0; k < NCOEF; k++) {
-          const double t = std::cos(pi * (k + 0.5) / NCOEF);
-          const double lambda = 1.0 + a + 0.5 * WIDTH * (t + 1.0);
+          const double lambda = 1.0 + a + 0.5 * WIDTH * (node[k] + 1.0);
           const double d = lambda - 1.0;    // the excess the quadrature takes (exact)
           values[k] = stiff_energy_ratio(lambda, beta) / (d * d);
         }
         for (int j = 0; j < NCOEF; j++) {
           double c = 0.0;
-          for (int k = 0; k < NCOEF; k++) c += values[k] * std::cos(pi * j * (k + 0.5) / NCOEF);
+          for (int k = 0; k < NCOEF; k++) c += values[k] * dct[j][k];
           coef[p][j] = (j == 0 ? 1.0 : 2.0) * c / NCOEF;
         }
       }
